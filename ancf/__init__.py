@@ -45,7 +45,8 @@ RotationField        -- rotation-based beam geometry: Euler-angle, rotation-vect
                         integrated centreline C_R, displacement curve C_r, closure gap
 interpolation_errors -- errors of a rotation field or an ANCF mesh against an exact framed curve
 objectivity          -- defect of an interpolation under a rigid rotation of the nodal data
-(reference curves, Euler angles: ``ancf.rotation``)
+(SO(3) maps and Euler angles: ``ancf.so3``; reference curves: ``ancf.reference_curves``;
+all of them: ``ancf.rotation``)
 
 Errors
 ------

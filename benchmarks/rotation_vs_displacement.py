@@ -44,7 +44,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from ancf import rotation as rot
-from ancf.rotation import FramedCurve
+from ancf.rotation import AlignmentCurve
 
 ROTATION_METHODS = ("euler", "rotvec", "slerp", "cj", "higher")
 ANCF_METHODS = ("ancf3", "ancf3_c2", "ancf5")
@@ -61,66 +61,6 @@ Q_YAW = Rotation.from_rotvec([0.0, 0.0, 0.8]).as_matrix()
 
 
 # ------------------------------------------------------------------------ track curve
-class TrackCurve(FramedCurve):
-    r"""A :class:`track.Alignment` centreline as a unit-speed framed curve.
-
-    The alignment is parameterised by the station ``u``; here by its 3D arc length
-    ``s(u)`` (``Alignment.arc_length``), inverted by Newton's method. With :math:`a = R'`,
-    :math:`b = R''`, :math:`c = R'''` (station derivatives) and :math:`\sigma = |a|`:
-    :math:`p_s = a/\sigma`, :math:`p_{ss} = b/\sigma^2 - (a\cdot b) a/\sigma^4`,
-    :math:`p_{sss} = c/\sigma^3 - 3(a\cdot b) b/\sigma^5 - (b\cdot b + a\cdot c) a/\sigma^5
-    + 4 (a\cdot b)^2 a/\sigma^7`. Frames are ``Alignment.frame`` (with bank), the body
-    curvature vector comes from the Euler-angle rates, :math:`\omega = \omega_u/\sigma`.
-    """
-
-    def __init__(self, alignment, name: str = "track"):
-        self.alignment = alignment
-        self.name = name
-        self.length = float(alignment.arc_length(alignment.length))
-        self._ulen = float(alignment.length)
-
-    def u_of_s(self, s):
-        s = np.asarray(s, dtype=float)
-        u = np.clip(s * (self._ulen / self.length), 0.0, self._ulen)
-        for _ in range(8):  # Newton, quadratic: converged to rounding after 3-4 steps
-            sig = np.linalg.norm(self.alignment.position(u, 1), axis=-1)
-            du = (self.alignment.arc_length(u) - s) / sig
-            u = np.clip(u - du, 0.0, self._ulen)
-            if np.abs(du).max(initial=0.0) <= 1e-15 * self._ulen:
-                break
-        return u
-
-    def stations_to_arc(self, u):
-        return self.alignment.arc_length(u)
-
-    def _derivative(self, s, nu):
-        u = self.u_of_s(s)
-        al = self.alignment
-        if nu == 0:
-            return al.position(u, 0)
-        a = al.position(u, 1)
-        sig = np.linalg.norm(a, axis=-1)[:, None]
-        if nu == 1:
-            return a / sig
-        b = al.position(u, 2)
-        ab = np.einsum("mi,mi->m", a, b)[:, None]
-        if nu == 2:
-            return b / sig**2 - ab * a / sig**4
-        c = al.position(u, 3)
-        bb = np.einsum("mi,mi->m", b, b)[:, None]
-        ac = np.einsum("mi,mi->m", a, c)[:, None]
-        return c / sig**3 - 3 * ab * b / sig**5 - (bb + ac) * a / sig**5 + 4 * ab**2 * a / sig**7
-
-    def _frame(self, s):
-        return self.alignment.frame(self.u_of_s(s))
-
-    def _darboux(self, s):
-        u = self.u_of_s(s)
-        al = self.alignment
-        sig = np.linalg.norm(al.position(u, 1), axis=-1)[:, None]
-        return rot.euler_angular_velocity(al.euler(u), al.euler(u, 1)) / sig
-
-
 def track_alignment():
     """The graded, canted test alignment (400 m; joints at dyadic fractions of the length).
 
@@ -185,9 +125,9 @@ def make_curves(names=CURVES):
         elif name == "bloss":
             out[name] = rot.bloss_spiral(1.0, math.pi / 2)
         elif name == "track":
-            out[name] = TrackCurve(track_alignment())
+            out[name] = AlignmentCurve(track_alignment())
         elif name == "track_smooth":
-            out[name] = TrackCurve(track_alignment_smooth(), name)
+            out[name] = AlignmentCurve(track_alignment_smooth(), name)
         else:
             raise SystemExit(f"unknown curve {name!r}; expected one of {CURVES + EXTRA_CURVES}")
     return out
@@ -196,8 +136,8 @@ def make_curves(names=CURVES):
 def node_parameters(curve, n_elements, nodes_per_element=2):
     """Node arc lengths: uniform in arc length, or at uniform stations for a track."""
     m = n_elements * (nodes_per_element - 1) + 1
-    if isinstance(curve, TrackCurve):
-        return curve.stations_to_arc(np.linspace(0.0, curve._ulen, m))
+    if isinstance(curve, AlignmentCurve):
+        return curve.arc_length_at(np.linspace(0.0, curve.station_length, m))
     return np.linspace(0.0, curve.length, m)
 
 

@@ -1,15 +1,12 @@
 """Tests of ancf.rotation: rotation-field interpolation against ANCF displacement interpolation.
 
-References: ancf.md 2.5 (cubic Hermite ANCF on circular arcs, recomputed table) and 3
-(one-element clothoid illustration: linear rotation gap 1.29e-1, chord 9.9e-2, cubic ANCF
-9.6e-3); closed forms (circle, helix), scipy (Rotation, quad, Fresnel integrals) and the
-theory of each interpolation (orders, objectivity; Crisfield & Jelenic 1999).
+References: naive Bernstein-form cubic Bezier curves (the Cable3 element with unit nodal
+slopes is the Bezier with inner control points ``P + (L/3) t``), closed forms (circle, helix,
+the integrated linear heading of a clothoid), scipy (Rotation, quad, Fresnel integrals) and the
+theory of each interpolation (orders, objectivity; Crisfield & Jelenic 1999, Proc. R. Soc.
+Lond. A 455:1125-1147).
 """
-
 from __future__ import annotations
-
-import importlib.util
-import pathlib
 
 import numpy as np
 import pytest
@@ -18,12 +15,14 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from numpy.testing import assert_allclose
 from scipy.integrate import quad
+from scipy.special import fresnel
 from scipy.spatial.transform import Rotation
 
 from ancf import CableMesh, fit
 from ancf.errors import AncfError, MeshError, ParameterError
 from ancf.rotation import (
     METHODS,
+    AlignmentCurve,
     RotationField,
     ancf_mesh,
     as_frames,
@@ -155,18 +154,30 @@ def test_rotvec_and_euler_not_exact_on_a_tilted_circle():
 
 
 # ------------------------------------------------------------------ ANCF on the circle
-@pytest.mark.parametrize("deg, ref", [(45.0, 9.81e-4), (22.5, 6.18e-5), (11.25, 3.87e-6)])
-def test_ancf_cubic_circle_matches_reference_2_5(deg, ref):
-    # ancf.md 2.5: nodal r and unit tangents of the exact arc, one element per angle
+def _bezier(p0, t0, p1, t1, L, xi):
+    """Naive Bernstein form of the cubic with end points p and unit end slopes t, length L."""
+    P = [p0, p0 + L / 3 * t0, p1 - L / 3 * t1, p1]
+    xi = np.asarray(xi)[:, None]
+    return sum(
+        c * xi**k * (1 - xi) ** (3 - k) * Pk for k, (c, Pk) in enumerate(zip((1, 3, 3, 1), P))
+    )
+
+
+@pytest.mark.parametrize("deg, approx", [(45.0, 9.81e-4), (22.5, 6.18e-5), (11.25, 3.87e-6)])
+def test_ancf_cubic_circle_radial_error_against_bezier(deg, approx):
+    # nodal r and unit tangents of the exact arc, one element per angle
     R = 7.0
     phi = np.radians(deg)
     a = np.array([0.0, phi])
     r = np.stack([R * np.cos(a), R * np.sin(a), 0 * a], -1)
     t = np.stack([-np.sin(a), np.cos(a), 0 * a], -1)
     mesh = CableMesh(R * a, r, t)
-    p = mesh.evaluate(np.linspace(0, R * phi, 4001))
+    xi = np.linspace(0, 1, 4001)
+    p = mesh.evaluate(R * phi * xi)
     err = np.abs(np.linalg.norm(p[:, :2], axis=1) - R).max() / R
-    assert_allclose(err, ref, rtol=6e-3)
+    ref = np.abs(np.linalg.norm(_bezier(r[0], t[0], r[1], t[1], R * phi, xi)[:, :2], axis=1) - R)
+    assert_allclose(err, ref.max() / R, rtol=1e-9)
+    assert_allclose(err, approx, rtol=6e-3)  # h^4: 16x smaller per halving
     # the Hermite displacement curve C_r of the same rotation-based nodes is that mesh
     F = Rotation.from_rotvec((a + np.pi / 2)[:, None] * [0, 0, 1]).as_matrix()
     f = RotationField(R * a, r, F, "slerp")
@@ -178,29 +189,52 @@ def test_ancf_cubic_circle_matches_reference_2_5(deg, ref):
     )
 
 
-def test_interpolation_errors_ancf3_circle_reference():
+def test_interpolation_errors_ancf3_circle_against_bezier():
     arc = circular_arc(1.0, np.pi / 2)
-    got = [
-        interpolation_errors(arc, np.linspace(0, arc.length, n + 1), "ancf3")["position_error"]
-        for n in (2, 4, 8)
-    ]
-    assert_allclose(got, [9.81e-4, 6.18e-5, 3.87e-6], rtol=6e-3)
+    xi = np.linspace(0, 1, 20001)
+    for n in (2, 4, 8):
+        phi = arc.angle / n
+        a = np.array([0.0, phi])
+        r = np.stack([np.sin(a), 1 - np.cos(a), 0 * a], -1)
+        t = np.stack([np.cos(a), np.sin(a), 0 * a], -1)
+        b = _bezier(r[0], t[0], r[1], t[1], phi, xi)
+        ref = np.abs(np.hypot(b[:, 0], b[:, 1] - 1) - 1).max()  # radial error about (0, 1)
+        got = interpolation_errors(arc, np.linspace(0, arc.length, n + 1), "ancf3")
+        assert_allclose(got["position_error"], ref, rtol=1e-6)
 
 
-# ------------------------------------------------------------------ ancf.md 3 clothoid
-def test_one_element_clothoid_reference_3():
+# ------------------------------------------------------------------ one-element clothoid
+def test_one_element_clothoid_against_closed_forms():
     c = clothoid(1.0, np.pi / 2)  # curvature linear in s, turning 45 deg over length 1
     x = np.array([0.0, 1.0])
+    # exact curve by the Fresnel integrals, dense
+    sd = np.linspace(0, 1, 4001)
+    aa = np.sqrt(np.pi / (np.pi / 2))
+    S, C = fresnel(sd / aa)
+    exact = np.stack([aa * C, aa * S, 0 * sd], -1)
+    # linear rotation: the heading psi_1 s is integrated to an arc of radius 1/psi_1
+    psi1 = np.pi / 4
+    end = np.array([np.sin(psi1), 1 - np.cos(psi1), 0.0]) / psi1
+    gap = np.linalg.norm(end - exact[-1])
     lin = interpolation_errors(c, x, "slerp", samples=401)
-    assert_allclose(lin["closure_gap"], 1.29e-1, rtol=5e-3)
-    assert_allclose(lin["position_error"], 1.29e-1, rtol=5e-3)
+    assert_allclose(lin["closure_gap"], gap, rtol=1e-12)
+    assert_allclose(lin["position_error"], gap, rtol=1e-3)  # the largest error is at the end
+    assert_allclose(gap, 1.29e-1, rtol=5e-3)
+    # cubic ANCF (Bezier with the unit end tangents) at equal parameter
+    t0, t1 = np.array([1.0, 0, 0]), np.array([np.cos(psi1), np.sin(psi1), 0])
+    bez = _bezier(exact[0], t0, exact[-1], t1, 1.0, sd)
     her = interpolation_errors(c, x, "ancf3", samples=401)
-    assert_allclose(her["position_error_param"], 9.6e-3, rtol=6e-3)
+    assert_allclose(
+        her["position_error_param"], np.linalg.norm(bez - exact, axis=1).max(), rtol=1e-4
+    )
+    # the chord of a two-node Reissner element: distance to the dense exact curve
     r, F, _ = c.nodes(x)
     f = RotationField(x, r, F, "slerp")
     s = np.linspace(0, 1, 2001)
     _, d = c.project(f.displacement(s, "lagrange"), s)
-    assert_allclose(d.max(), 9.9e-2, rtol=6e-3)
+    chord = exact[0] + sd[::4, None] * (exact[-1] - exact[0])
+    dref = np.linalg.norm(chord[:, None, :] - exact[None, ::2, :], axis=2).min(axis=1).max()
+    assert_allclose(d.max(), dref, rtol=1e-4)
 
 
 # ------------------------------------------------------------------ reference curves
@@ -560,20 +594,40 @@ def test_ancf_mesh_matches_fit_of_the_curve():
 
 
 # ------------------------------------------------------------------ the track curve
-def _benchmark():
-    path = (
-        pathlib.Path(__file__).resolve().parents[2] / "benchmarks" / "rotation_vs_displacement.py"
+def _track_alignment():
+    """400 m graded, canted alignment, joints at multiples of 50 m: Line 50, clothoid 100 to
+    R 300, Arc 150, clothoid 100 back; grade +1 %, parabolic vertical curve to -0.5 %, grade;
+    120 mm cant on the right rail with linear ramps over the spirals."""
+    from track.alignment import Alignment, Arc, Cant, Grade, Line, Spiral, VerticalCurve
+
+    k = 1.0 / 300.0
+    sup = lambda L, h0, h1, **kw: Cant.superelevation(L, h0, h1, side="right", **kw)
+    return Alignment(
+        [
+            Line(50.0),
+            Spiral(100.0, 0.0, k, law="clothoid"),
+            Arc(150.0, k),
+            Spiral(100.0, k, 0.0, law="clothoid"),
+        ],
+        vertical=[Grade(100.0, 0.01), VerticalCurve(100.0, 0.01, -0.005), Grade(200.0, -0.005)],
+        cant=[
+            sup(50.0, 0.0, 0.0),
+            sup(100.0, 0.0, 0.12),
+            sup(150.0, 0.12, 0.12, law="constant"),
+            sup(100.0, 0.12, 0.0),
+        ],
     )
-    spec = importlib.util.spec_from_file_location("rotation_vs_displacement", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 @pytest.fixture(scope="module")
 def track_curve():
     pytest.importorskip("track.alignment")
-    return _benchmark().TrackCurve(_benchmark().track_alignment())
+    return AlignmentCurve(_track_alignment())
+
+
+def _track_nodes(curve, n):
+    """Node arc lengths at n + 1 equally spaced stations."""
+    return curve.arc_length_at(np.linspace(0.0, curve.station_length, n + 1))
 
 
 def test_track_curve_is_unit_speed_with_consistent_derivatives(track_curve):
@@ -593,12 +647,11 @@ def test_track_curve_is_unit_speed_with_consistent_derivatives(track_curve):
 
 
 def test_track_orders(track_curve):
-    mod = _benchmark()
     ns = np.array([8, 16, 32])
     got = {}
     for m in ("slerp", "ancf3"):
         got[m] = [
-            interpolation_errors(track_curve, mod.node_parameters(track_curve, n), m)[
+            interpolation_errors(track_curve, _track_nodes(track_curve, n), m)[
                 "position_error"
             ]
             for n in ns
