@@ -36,6 +36,15 @@ class FramedCurve:
     ``_frame(s)`` and ``_darboux(s)`` (body curvature vector :math:`\omega`,
     :math:`[\omega] = F^T F'`) on 1-D arrays. Instances are callables ``curve(s, nu)`` as
     :func:`ancf.fit` expects.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ancf.reference_curves import helix
+    >>> c = helix(radius=1.0, rise=0.5, angle=np.pi)
+    >>> F = c.frame([0.3])[0]
+    >>> bool(np.allclose(F[:, 0], c.derivative([0.3], 1)[0], rtol=0, atol=1e-15))
+    True
     """
 
     length: float = 1.0
@@ -244,7 +253,16 @@ class _Helix(FramedCurve):
 
 
 def circular_arc(radius: float = 1.0, angle: float = np.pi / 2) -> FramedCurve:
-    """Planar circular arc (left turn from the origin heading +X), curvature ``1/radius``."""
+    """Planar circular arc (left turn from the origin heading +X), curvature ``1/radius``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ancf.reference_curves import circular_arc
+    >>> arc = circular_arc(2.0, np.pi / 2)
+    >>> arc.position(arc.length).round(12) + 0.0
+    array([2., 2., 0.])
+    """
     _positive(radius, "radius")
     _positive(angle, "angle")
     return _Arc(float(radius), float(angle))
@@ -253,7 +271,15 @@ def circular_arc(radius: float = 1.0, angle: float = np.pi / 2) -> FramedCurve:
 def helix(radius: float = 1.0, rise: float = 0.5, angle: float = np.pi) -> FramedCurve:
     r"""Circular helix :math:`(a\sin t, a(1-\cos t), b t)`, :math:`t \in [0, \text{angle}]`,
     :math:`\kappa = a/c^2`, :math:`\tau = b/c^2`, :math:`c = \sqrt{a^2+b^2}`; Frenet frame
-    (= track frame with constant pitch, no bank), :math:`\omega = (\tau, 0, \kappa)`."""
+    (= track frame with constant pitch, no bank), :math:`\omega = (\tau, 0, \kappa)`.
+
+    Examples
+    --------
+    >>> from ancf.reference_curves import helix
+    >>> c = helix(radius=1.0, rise=1.0)
+    >>> round(float(c.curvature(0.5)), 14), round(float(c.torsion(0.5)), 14)
+    (0.5, 0.5)
+    """
     _positive(radius, "radius")
     _positive(angle, "angle")
     if not np.isfinite(rise):
@@ -262,7 +288,15 @@ def helix(radius: float = 1.0, rise: float = 0.5, angle: float = np.pi) -> Frame
 
 
 def clothoid(length: float = 1.0, k_end: float = np.pi / 2) -> FramedCurve:
-    """Planar clothoid from curvature 0 to ``k_end`` over ``length`` (Fresnel integrals)."""
+    """Planar clothoid from curvature 0 to ``k_end`` over ``length`` (Fresnel integrals).
+
+    Examples
+    --------
+    >>> from ancf.reference_curves import clothoid
+    >>> c = clothoid(length=100.0, k_end=1 / 300.0)
+    >>> round(float(c.curvature(50.0)) * 600.0, 12)
+    1.0
+    """
     _positive(length, "length")
     if not np.isfinite(k_end) or k_end == 0:
         raise ParameterError(f"k_end must be finite and non-zero, got {float(k_end)!r}")
@@ -271,7 +305,15 @@ def clothoid(length: float = 1.0, k_end: float = np.pi / 2) -> FramedCurve:
 
 def bloss_spiral(length: float = 1.0, k_end: float = np.pi / 2) -> FramedCurve:
     r"""Planar Bloss spiral, :math:`\kappa = k_1 (3u^2 - 2u^3)`, :math:`u = s/L`; the
-    position is integrated by Gauss-Legendre quadrature of the (quartic) heading."""
+    position is integrated by Gauss-Legendre quadrature of the (quartic) heading.
+
+    Examples
+    --------
+    >>> from ancf.reference_curves import bloss_spiral
+    >>> c = bloss_spiral(length=1.0, k_end=2.0)
+    >>> round(float(c.curvature(0.5)), 12), round(float(c.darboux(1.0)[2]), 12)
+    (1.0, 2.0)
+    """
     _positive(length, "length")
     if not np.isfinite(k_end):
         raise ParameterError(f"k_end must be finite, got {float(k_end)!r}")
@@ -306,9 +348,9 @@ class AlignmentCurve(FramedCurve):
 
     Examples
     --------
-    >>> from track.alignment import Alignment, Arc, Line
+    >>> from track.alignment import Alignment, Arc, Spiral
     >>> from ancf.reference_curves import AlignmentCurve
-    >>> c = AlignmentCurve(Alignment([Line(10.0), Arc(20.0, 0.01)]))
+    >>> c = AlignmentCurve(Alignment([Spiral(10.0, 0.0, 0.01), Arc(20.0, 0.01)]))
     >>> round(c.length, 9), round(float(c.curvature(25.0)), 12)
     (30.0, 0.01)
     """

@@ -552,7 +552,20 @@ def rotation_field(
     omega: ArrayLike | None = None,
     nodes_per_element: int = 2,
 ) -> RotationField:
-    """Build a :class:`RotationField` (same parameters)."""
+    """Build a :class:`RotationField` (same parameters).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ancf.rotation_field import rotation_field
+    >>> x = np.array([0.0, np.pi / 2])                     # a quarter circle, radius 1
+    >>> r = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]]
+    >>> F = [np.eye(3), [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]]
+    >>> f = rotation_field(x, r, F, "slerp")
+    >>> p = f.centreline(np.pi / 4)                        # on the circle: exact
+    >>> bool(np.allclose(p, [np.sqrt(0.5), 1 - np.sqrt(0.5), 0.0], rtol=0, atol=1e-15))
+    True
+    """
     return RotationField(x, r, frames, method, omega, nodes_per_element)
 
 

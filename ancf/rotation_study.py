@@ -58,6 +58,30 @@ def ancf_mesh(
     (:func:`ancf.fit` with ``c2=True``; end slopes are the directors); ``"ancf5"``:
     ``Cable5`` with :math:`r''_k = R_k(\omega_k \times e_1)`, the curvature vector of a
     unit-speed curve whose frame has body curvature :math:`\omega_k` (needs ``omega``).
+
+    Parameters
+    ----------
+    x : (n,) float
+        Node parameters, strictly increasing.
+    r : (n, 3) float
+        Nodal positions.
+    frames : (n, 3, 3) or (n, 4) float
+        Nodal frames (tangent first) or scalar-last quaternions.
+    method : {"ancf3", "ancf3_c2", "ancf5"}
+    omega : (n, 3) float, optional
+        Nodal body curvature vectors (``"ancf5"`` only).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ancf.reference_curves import helix
+    >>> from ancf.rotation_study import ancf_mesh
+    >>> c = helix()
+    >>> x = np.linspace(0.0, c.length, 9)
+    >>> r, F, om = c.nodes(x)
+    >>> m = ancf_mesh(x, r, F, "ancf5", om)
+    >>> bool(np.abs(m.evaluate(x[:3] + 0.1) - c.position(x[:3] + 0.1)).max() < 1e-6)
+    True
     """
     if method not in ANCF_METHODS:
         raise ParameterError(f"unknown ANCF method {method!r}; expected one of {ANCF_METHODS}")
@@ -128,6 +152,17 @@ def interpolation_errors(
         :math:`C_R` is the integral of the mesh's own ``r_x`` from each element's first node
         (so gap and mismatch measure quadrature only: the geometry is unique) and
         the ``mismatch_*`` of other curves are None.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ancf.reference_curves import clothoid
+    >>> from ancf.rotation_study import interpolation_errors
+    >>> c = clothoid(1.0, np.pi / 2)
+    >>> e = [interpolation_errors(c, np.linspace(0, 1, n + 1), "slerp")["position_error"]
+    ...      for n in (8, 16)]
+    >>> round(float(np.log2(e[0] / e[1])), 1)                # third order
+    3.0
     """
     x = _as_nodes(x_nodes)
     if x[0] < -1e-12 * curve.length or x[-1] > curve.length * (1 + 1e-12):
@@ -252,6 +287,21 @@ def objectivity(
         0 for ANCF, which has no frame field), ``position``: largest distance between the
         centrelines (:math:`C_R` for rotation methods, the mesh for ANCF), ``relative``:
         ``position`` over the extent of the nodes.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from scipy.spatial.transform import Rotation
+    >>> from ancf.reference_curves import helix
+    >>> from ancf.rotation_study import objectivity
+    >>> c = helix()
+    >>> x = np.linspace(0.0, c.length, 5)
+    >>> r, F, om = c.nodes(x)
+    >>> Q = Rotation.from_rotvec([0.3, -0.7, 0.4]).as_matrix()
+    >>> bool(objectivity(x, r, F, "cj", Q)["relative"] < 1e-13)     # objective
+    True
+    >>> bool(objectivity(x, r, F, "rotvec", Q)["relative"] > 1e-5)  # not objective
+    True
     """
     Qm = as_frames(np.asarray(Q, dtype=float)[None])[0]
     xa = _as_nodes(x)

@@ -520,12 +520,15 @@ def main(argv=None):
     )
     ap.add_argument("--markdown", metavar="PATH", help="write the summary tables as Markdown")
     ap.add_argument(
-        "--max-elements", type=int, default=256, help="largest element count (power of 2)"
+        "--max-elements",
+        type=int,
+        default=256,
+        help="largest element count per curve, a power of 2 (default 256)",
     )
     ap.add_argument(
         "--curves",
         default=",".join(CURVES + EXTRA_CURVES),
-        help="comma-separated subset of " + ",".join(CURVES + EXTRA_CURVES),
+        help="comma-separated subset of " + ",".join(CURVES + EXTRA_CURVES) + " (default all)",
     )
     args = ap.parse_args(argv)
     if args.max_elements < 1:

@@ -42,7 +42,9 @@ def test_default_track(tmp_path):
         assert r["position_error"] < 1e-5 and r["curvature_error"] < 1e-6
     # the inner (left) rail of this right-cant, left-hand curve is shorter than the outer one
     assert res["left"]["rail_length"] < res["length"] < res["right"]["rail_length"]
-    # relative pitch in the spirals equals the cant gradient in the small-bank limit (track.md 1.4)
+    # relative pitch in the spirals equals the cant gradient in the small-bank limit: the rail
+    # heights differ by the cant h, which grows linearly over the ramp length L, so the rail
+    # pitches differ by h / L
     assert abs(res["max_relative_pitch"] - res["cant_gradient"]) < 0.01 * res["cant_gradient"]
     written = mod.write_outputs(res, tmp_path)
     import trimesh

@@ -18,7 +18,7 @@ from scipy.integrate import quad
 from scipy.special import fresnel
 from scipy.spatial.transform import Rotation
 
-from ancf import CableMesh, fit
+from ancf import CableMesh, fit, so3
 from ancf.errors import AncfError, MeshError, ParameterError
 from ancf.rotation import (
     METHODS,
@@ -658,3 +658,31 @@ def test_track_orders(track_curve):
         ]
     assert_allclose(_order(ns, got["slerp"]), 3.0, atol=0.2)
     assert_allclose(_order(ns, got["ancf3"]), 4.0, atol=0.2)
+
+
+# ------------------------------------------------------------------ SO(3) maps, per-element API
+def test_exp_log_hat_against_scipy(rng):
+    v = rng.normal(size=(40, 3)) * np.r_[np.full(20, 1.0), np.full(20, 1e-6)][:, None]
+    assert_allclose(so3.exp(v), Rotation.from_rotvec(v).as_matrix(), rtol=0, atol=1e-15)
+    assert_allclose(so3.log(so3.exp(v)), v, rtol=1e-12, atol=1e-18)
+    w = rng.normal(size=(40, 3))
+    assert_allclose(np.einsum("mij,mj->mi", so3.hat(v), w), np.cross(v, w), rtol=1e-15)
+    with pytest.raises(ParameterError, match="shape"):
+        so3.exp(np.zeros(2))
+    with pytest.raises(ParameterError, match="not orthonormal"):
+        so3.log(2 * np.eye(3))
+
+
+def test_element_evaluation_equals_evaluation_by_parameter():
+    curve = bloss_spiral(1.0, 1.5)
+    x, r, F, om = _rotated_nodes(curve, 4, Q0)
+    for m in METHODS:
+        f = RotationField(x, r, F, m, om)
+        s = np.linspace(0.01, 0.99, 13)
+        e, xi = f.locate(s)
+        assert_allclose(f.element_tangent(e, xi), f.tangent(s), rtol=0, atol=1e-15)
+        assert_allclose(f.element_tangent(e, xi), f.element_rotation(e, xi)[:, :, 0], atol=1e-15)
+        assert_allclose(
+            f.element_angular_velocity(e, xi), f.angular_velocity(s), rtol=0, atol=1e-14
+        )
+        assert_allclose(f.element_torsion(e, xi), f.torsion(s), rtol=0, atol=1e-12)
