@@ -12,7 +12,7 @@ with :func:`track.io.read_ifc`, then times
   (default also 10^6, the same stations; with fewer, per-station rates are compared),
 
 and prints stations/s and the ratio, plus the agreement of the positions on the common
-stations (ifcopenshell's frames inside cant transitions are known to be off, track.md §8, so
+stations (ifcopenshell's frames inside cant transitions are known to be off in ifcopenshell 0.9, so
 only positions are compared).
 
 Run: ``python benchmarks/bench_ifc.py [N] [N_IFC]``.

@@ -13,7 +13,8 @@ blend with its derivatives :math:`f', f'', f'''` (with respect to :math:`\xi`) a
 
 Laws (IFC 4.3 ``IfcAlignmentHorizontalSegmentTypeEnum`` / ``IfcAlignmentCantSegmentTypeEnum``;
 formulas as in the buildingSMART IFC alignment tutorial, "Section 2 - Horizontal Alignment",
-summarised in the track reference note §2):
+IFC 4.3 ``IfcClothoid``, ``IfcSecondOrderPolynomialSpiral``, ``IfcThirdOrderPolynomialSpiral``,
+``IfcCosineSpiral``, ``IfcSineSpiral``, ``IfcSeventhOrderPolynomialSpiral``):
 
 ============ ================================================ ==========================
 name         :math:`f(\xi)`                                   IFC

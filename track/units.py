@@ -3,7 +3,8 @@ r"""Industry units at the edges of :mod:`track`; SI (m, rad, m/s) inside.
 * :func:`convert` - linear conversions within one dimension (length, speed, angle, grade,
   curvature), ``convert(3.0, "in", "mm")``; unknown units or mixed dimensions raise
   :class:`~track.errors.UnitError`.
-* Degree of curve (US practice, 100 ft station, track reference note §2):
+* Degree of curve (US practice, 100 ft station; AREMA Manual for Railway Engineering ch. 5 for the
+  chord definition, AASHTO *A Policy on Geometric Design* for the arc definition):
 
   - chord definition (railroads): :math:`\sin(D/2) = (S/2)/R`, :math:`S` = 100 ft;
   - arc definition (highways): :math:`D = S/R` (rad), i.e. :math:`R = 5729.578/D` ft.
@@ -419,7 +420,7 @@ def arema_cant_coefficient(
     Returns
     -------
     float
-        About 0.0007 (0.0007001 for 60 in and the chord definition, track reference §6 #21).
+        About 0.0007 (0.0007001 for 60 in and the chord definition, E = 60 V^2/(g R), V in mph, R in ft).
     """
     b = _positive("base", base)
     r1 = float(degree_of_curve_to_radius(1.0, definition))

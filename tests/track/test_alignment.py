@@ -1,5 +1,6 @@
-"""Tests of track.alignment against the track reference note (track.md §1, §4, §6 cases 1-11,
-13, 23), scipy quadrature of the defining integrals, explicit rotation products and finite
+"""Tests of track.alignment against published reference values (Rathod & Shabana, ASME JCND
+1(3) 2006; the buildingSMART IFC alignment tutorial and the bSI IFC-Rail-Unit-Test-Reference-Code
+generated files; Fresnel closed forms), scipy quadrature of the defining integrals, explicit rotation products and finite
 differences."""
 
 from __future__ import annotations
@@ -65,18 +66,18 @@ def composite(law: str = "clothoid", pivot: str = "centre") -> Alignment:
     )
 
 
-# ----------------------------------------------------------------- track.md §6 cases 1-11
+# ----------------------------------------------------------------- published cases
 
 
 def test_case1_clothoid_end_point():
-    # track.md §6 #1: L=100, R inf->300, left: (99.7225792178, 5.5445423656), psi = 1/6
+    # bSI IFC-Rail-Unit-Test-Reference-Code, GENERATED__HorizontalAlignment_Clothoid file; Fresnel: L=100, R inf->300, left: (99.7225792178, 5.5445423656), psi = 1/6
     a = Alignment([Spiral(100.0, 0.0, 1 / 300)])
     assert_allclose(a.position(100.0)[:2], [99.7225792178, 5.5445423656], atol=1e-9)
     assert_allclose(a.euler(100.0)[0], 1 / 6, rtol=1e-15)
 
 
 def test_case2_clothoid_interior():
-    # track.md §6 #2: L=100, R inf->500 at s=50 and s=100
+    # Fresnel closed form: L=100, R inf->500 at s=50 and s=100
     a = Alignment([Spiral(100.0, 0.0, 1 / 500)])
     assert_allclose(a.position([50.0, 100.0])[:, :2],
                     [[49.9968750904, 0.4166480658], [99.9000462856, 3.3309531384]], atol=1e-9)
@@ -84,14 +85,14 @@ def test_case2_clothoid_interior():
 
 
 def test_case3_clothoid_from_finite_radius():
-    # track.md §6 #3: R 300 -> 1000, L=100, s=50: (49.825201, 3.674404), psi = 0.1375
+    # buildingSMART IFC alignment tutorial, Section 2: R 300 -> 1000, L=100, s=50: (49.825201, 3.674404), psi = 0.1375
     a = Alignment([Spiral(100.0, 1 / 300, 1 / 1000)])
     assert_allclose(a.position(50.0)[:2], [49.825201, 3.674404], atol=1e-6)
     assert_allclose(a.euler(50.0)[0], 0.1375, rtol=1e-14)
 
 
 def test_case4_arc():
-    # track.md §6 #4: R=300, s=50, left: (49.76883981, 4.15703053); §4 closed form
+    # closed form, buildingSMART IFC alignment tutorial: R=300, s=50, left: (49.76883981, 4.15703053)
     a = Alignment([Arc(50.0, 1 / 300)])
     assert_allclose(a.position(50.0)[:2], [49.76883981, 4.15703053], atol=1e-8)
     s = np.linspace(0, 50, 7)
@@ -101,7 +102,7 @@ def test_case4_arc():
 
 
 def test_case5_cubic_parabola():
-    # track.md §6 #5: y = x^3/(6RL), R=300, L=100 (arc length 100): x=99.727029, y=5.510184,
+    # y = x^3/(6RL), IfcPolynomialCurve: y = x^3/(6RL), R=300, L=100 (arc length 100): x=99.727029, y=5.510184,
     # slope 0.165758
     a = Alignment([Spiral(100.0, 0.0, 1 / 300, "cubic_parabola")])
     x, y, _ = a.position(100.0)
@@ -129,10 +130,10 @@ def test_cubic_parabola_leaving_is_the_mirror_image():
 
 @pytest.mark.parametrize(
     "law, end, psi",
-    [("bloss", (99.746806, 4.989811), 1 / 6),   # §6 #6
-     ("cosine", (99.748455, 4.945821), 1 / 6),  # §6 #7
-     ("sine", (99.756981, 4.701321), 1 / 6),    # §6 #8
-     ("helmert", (99.751763, 4.851061), 1 / 6)],  # §6 #9
+    [("bloss", (99.746806, 4.989811), 1 / 6),   # bSI tutorial end point
+     ("cosine", (99.748455, 4.945821), 1 / 6),  # bSI tutorial end point
+     ("sine", (99.756981, 4.701321), 1 / 6),    # bSI tutorial end point
+     ("helmert", (99.751763, 4.851061), 1 / 6)],  # bSI tutorial end point
 )
 def test_cases6to9_transition_end_points(law, end, psi):
     a = Alignment([Spiral(100.0, 0.0, 1 / 300, law)])
@@ -141,14 +142,14 @@ def test_cases6to9_transition_end_points(law, end, psi):
 
 
 def test_case9_helmert_half_point():
-    # track.md §6 #9: half (49.997244, 0.347204), psi = 1/36
+    # quadrature of Schramm's law; buildingSMART IFC alignment tutorial: half (49.997244, 0.347204), psi = 1/36
     a = Alignment([Spiral(100.0, 0.0, 1 / 300, "biquadratic")])
     assert_allclose(a.position(50.0)[:2], [49.997244, 0.347204], atol=1e-6)
     assert_allclose(a.euler(50.0)[0], 1 / 36, rtol=1e-14)
 
 
 def test_case10_composite_line_clothoid_arc():
-    # track.md §6 #10: Line 100, clothoid 100 (inf->500), arc 200 (R 500), s=300:
+    # closed form (Fresnel + arc): Line 100, clothoid 100 (inf->500), arc 200 (R 500), s=300:
     # (297.7434413, 23.1647912), psi = 0.3
     a = Alignment([Line(100.0), Spiral(100.0, 0.0, 1 / 500), Arc(200.0, 1 / 500)])
     assert_allclose(a.position(300.0)[:2], [297.7434413, 23.1647912], atol=1e-7)
@@ -163,7 +164,7 @@ def test_case10_composite_line_clothoid_arc():
 
 
 def test_case11_helix():
-    # track.md §6 #11: R_h=500, grade 1 %, s=100 (3D): (99.329765, 9.965718, 0.999950);
+    # helix closed form: R_h=500, grade 1 %, s=100 (3D): (99.329765, 9.965718, 0.999950);
     # kappa = cos^2(theta)/R_h = 1.9998e-3, tau = sin cos / R_h = 1.9998e-5
     th = math.atan(0.01)
     a = Alignment([Arc(300.0, 1 / 500)], vertical=[Grade(300.0, 0.01)])
@@ -181,7 +182,7 @@ def test_case11_helix():
 
 
 def test_case13_ifc_cant_frame():
-    # track.md §6 #13: CantRight 0.15, CantLeft 0, RailHeadDistance 1.0, grade 1 %:
+    # IFC 4.3 IfcAlignmentCantSegment, RailHeadDistance: CantRight 0.15, CantLeft 0, RailHeadDistance 1.0, grade 1 %:
     # lateral axis z = -0.14999, up z = 0.98864, axis lift +0.075
     a = Alignment([Line(100.0)], vertical=[Grade(100.0, 0.01)],
                   cant=[Cant(100.0, 0.0, 0.0, 0.15, 0.15, "constant")], rail_head_distance=1.0)
@@ -193,7 +194,7 @@ def test_case13_ifc_cant_frame():
 
 
 def test_case23_parabolic_vertical_curve():
-    # track.md §6 #23: g1=+1 %, g2=-1 %, L_v=200: z(100)=0.5, z(200)=0, R_v = 10000 m
+    # z = g1 x + (g2 - g1) x^2 / (2 L): g1=+1 %, g2=-1 %, L_v=200: z(100)=0.5, z(200)=0, R_v = 10000 m
     a = Alignment([Line(200.0)], vertical=[VerticalCurve(200.0, 0.01, -0.01)])
     assert_allclose(a.height([100.0, 200.0]), [0.5, 0.0], atol=1e-14)
     assert_allclose(a.grade([0.0, 100.0, 200.0]), [0.01, 0.0, -0.01], atol=1e-16)
@@ -220,7 +221,7 @@ def test_spirals_against_scipy_quad(law, k0, k1):
      (100.0, 0.0, 1 / 300), (180.0, 1 / 300, -1 / 600), (700.0, 0.0, 1 / 250)],  # even raw
 )
 def test_helmert_kink_on_a_panel_boundary(L, k0, k1):
-    """Schramm's biquadratic parabola (track.md §2) has a curvature-rate jump at xi = 1/2:
+    """Schramm's biquadratic parabola (IFC 4.3 spiral entities) has a curvature-rate jump at xi = 1/2:
     whatever the panel count max(4, ceil(L kmax / 0.25)) (odd or even), positions match
     scipy.quad with ``points=[L/2]`` to 1e-10 m (before the fix ~2e-6 m with odd counts)."""
     a = Alignment([Spiral(L, k0, k1, "helmert")])
@@ -285,7 +286,7 @@ def test_frame_is_rz_ry_rx_of_euler_angles():
     R = Rotation.from_euler("ZYX", np.column_stack([e[:, 0], -e[:, 1], e[:, 2]])).as_matrix()
     A = a.frame(u)
     assert_allclose(A, R, atol=1e-14)
-    # track.md §1.2 closed forms of t and j
+    # Rathod & Shabana 2006 closed forms of t and j
     psi, th, ph = e.T
     t = np.column_stack([np.cos(th) * np.cos(psi), np.cos(th) * np.sin(psi), np.sin(th)])
     j = np.column_stack([-np.sin(th) * np.sin(ph) * np.cos(psi) - np.cos(ph) * np.sin(psi),
@@ -374,7 +375,7 @@ def test_finite_difference_error_converges_at_order_two():
 
 
 def test_angular_velocity_from_euler_rates():
-    # track.md §1.2: omega = psi' e_Z - theta' Rz(psi) e_y + phi' t (per unit station here);
+    # Rathod & Shabana 2006: omega = psi' e_Z - theta' Rz(psi) e_y + phi' t (per unit station here);
     # compare with the skew part of dA/du A^T by central differences
     a = composite("cosine")
     u = _interior(a, 20)
@@ -393,7 +394,7 @@ def test_angular_velocity_from_euler_rates():
 
 
 def test_clothoid_with_linear_cant_ramp_closed_form():
-    # track.md §1.5: R=300, L_s=100, h1=0.150, b=1.5, left-hand curve, zero grade, rotation
+    # closed form of the clothoid with a linear cant ramp (FD-checked): R=300, L_s=100, h1=0.150, b=1.5, left-hand curve, zero grade, rotation
     # about the centreline; phi = -asin(h1 s/(L_s b)), phi' = -(h1/L_s)/sqrt(b^2 - h^2);
     # rails r = R +- (b/2) j (table at s=0, 50, 100; the rail tangents belong to track.rails)
     R, Ls, h1, b = 300.0, 100.0, 0.150, 1.5
@@ -542,7 +543,7 @@ def test_grade_kink_warns():
 
 
 def _rails_by_frame(a: Alignment, u: np.ndarray) -> np.ndarray:
-    """Naive rails R +- (b/2) j with j built from the Euler angles (track.md §1.2)."""
+    """Naive rails R +- (b/2) j with j built from the Euler angles (Rathod & Shabana 2006)."""
     psi, th, ph = a.euler(u).T
     j = np.column_stack([-np.sin(th) * np.sin(ph) * np.cos(psi) - np.cos(ph) * np.sin(psi),
                          -np.sin(th) * np.sin(ph) * np.sin(psi) + np.cos(ph) * np.cos(psi),
@@ -708,7 +709,7 @@ def test_superelevation_pivots():
 
 
 def test_cubic_parabola_end_curvature_jump_reported_and_warned():
-    # track.md §6 #5: y'' = x/(RL) at x = 99.727 and slope 0.165758 give an end curvature of
+    # y = x^3/(6RL), IfcPolynomialCurve: y'' = x/(RL) at x = 99.727 and slope 0.165758 give an end curvature of
     # 0.99727/(1 + 0.165758^2)^1.5 / 300, not 1/300: reported and warned (about 4 % off)
     k_end = (99.727029 / (300 * 100)) / (1 + 0.165758**2) ** 1.5
     assert f"{k_end:.5f}" == "0.00319"
@@ -721,7 +722,7 @@ def test_cubic_parabola_end_curvature_jump_reported_and_warned():
 
 
 def test_station_at_inverts_arc_length():
-    # helix of track.md §6 #11: s = 100 m of 3D arc is the station 100 cos(theta)
+    # helix of helix closed form: s = 100 m of 3D arc is the station 100 cos(theta)
     a = Alignment([Arc(300.0, 1 / 500)], vertical=[Grade(300.0, 0.01)])
     assert_allclose(a.station_at(100.0), 100.0 * math.cos(math.atan(0.01)), rtol=1e-13)
     b = composite("bloss", "inner")

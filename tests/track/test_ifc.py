@@ -1,14 +1,15 @@
 """Tests of track.io.read_ifc against ifcopenshell and closed forms.
 
-References: track.md §3.1 (IFC 4.3 alignment model, ifcopenshell API), §6 checks 1, 5-9,
-§8 (known faults of ifcopenshell 0.9: plan drift up to ~6.5e-7 m, wrong roll inside cant
+References: IFC 4.3 ADD2 §5.4.3 (IfcAlignment and its segment design parameters),
+ifcopenshell.api.alignment, the buildingSMART IFC alignment tutorial (Section 2) for the
+spiral end points; known faults of ifcopenshell 0.9 (plan drift up to ~6.5e-7 m, wrong roll inside cant
 transitions; hence cant transitions are checked against the IFC formulas sin(phi) =
 (D_L - D_R)/b and z raised by (D_L + D_R)/2, and against ifcopenshell only where the cant is
 constant); tests/data/README.md (the buildingSMART Railway Room sample files).
 
 One more ifcopenshell 0.9 fault found here: its HELMERTCURVE evaluation leaves the
 second-half law, e.g. a 100 m spiral inf -> 300 m ends at y = 4.850833 m instead of Schramm's
-4.851061 m (track.md §6 check 9; independent quadrature agrees with the latter). HELMERTCURVE
+4.851061 m (quadrature of Schramm's law; buildingSMART IFC alignment tutorial; independent quadrature agrees with the latter). HELMERTCURVE
 is therefore checked against quadrature, and against ifcopenshell only on its first half.
 """
 
@@ -41,7 +42,7 @@ CANT_CONST = DATA / "GENERATED__CantAlignment_ConstantCant_100.0_inf_300_1_Meter
 CANT_LINEAR = DATA / "GENERATED__CantAlignment_LinearTransition_100.0_inf_300_1_Meter.ifc"
 SAMPLES = [CLOTHOID, BLOSS, CANT_CONST, CANT_LINEAR]
 
-# ifcopenshell's plan positions drift by up to ~6.5e-7 m through spirals (track.md §8)
+# ifcopenshell's plan positions drift by up to ~6.5e-7 m through spirals (ifcopenshell 0.9 cant faults)
 TOL_POS_IFCOS = 2e-6
 TOL_DIR_IFCOS = 1e-6
 
@@ -61,9 +62,9 @@ def ifc_eval(curve, u):
 
 
 def _open(path):
-    from track import _ifc
+    from track.io.ifc import open_file
 
-    return _ifc._open(str(path), ifcopenshell)
+    return open_file(str(path), ifcopenshell)
 
 
 def _representation(f, kind):
@@ -77,8 +78,8 @@ def _representation(f, kind):
 
 # ------------------------------------------------------------------ sample files (bSI)
 def test_sample_clothoid_matches_file_and_fresnel():
-    """The file's closing point (99.7225792178275, 5.5445423656288) and Fresnel (track.md §6
-    check 1): A^2 = R L, end heading L/(2R) = 1/6."""
+    """The file's closing point (99.7225792178275, 5.5445423656288) and Fresnel
+    (A & S 7.3): A^2 = R L, end heading L/(2R) = 1/6."""
     a = read_ifc(CLOTHOID)
     assert_allclose(a.position(100.0)[:2], [99.7225792178275, 5.5445423656288], atol=1e-9)
     assert_allclose(a.euler(100.0)[0], 1 / 6, atol=1e-14)
@@ -90,7 +91,7 @@ def test_sample_clothoid_matches_file_and_fresnel():
 
 def test_sample_bloss_matches_file():
     """The file's closing point (99.7468064174602, 4.98981104238495), end heading 1/6
-    (track.md §6 check 6)."""
+    (quadrature of the Bloss law)."""
     a = read_ifc(BLOSS)
     assert_allclose(a.position(100.0)[:2], [99.7468064174602, 4.98981104238495], atol=1e-9)
     assert_allclose(a.euler(100.0)[0], 1 / 6, atol=1e-14)
@@ -252,7 +253,7 @@ def _quad_spiral(k0, k1, L, f, s, psi0=0.0):
 
 
 def test_written_helmert_vs_quadrature_and_ifcopenshell_first_half():
-    """HELMERTCURVE inf -> 300 m, L = 100 (track.md §6 check 9: half (49.997244, 0.347204),
+    """HELMERTCURVE inf -> 300 m, L = 100 (quadrature of Schramm's law; buildingSMART IFC alignment tutorial: half (49.997244, 0.347204),
     end (99.751763, 4.851061)) and back 300 -> inf: Schramm's two quadratic halves by
     independent quadrature (1e-9 m); ifcopenshell only on the first half (see module doc)."""
     f = new_file()
@@ -276,7 +277,7 @@ def test_written_helmert_vs_quadrature_and_ifcopenshell_first_half():
                     [1 / 300, (1 - 2 / 16) / 300, 0.5 / 300, 2 / 16 / 300], rtol=1e-12)
 
 
-BLENDS = {  # track.md §2, the cant laws of IfcAlignmentCantSegmentTypeEnum
+BLENDS = {  # IFC 4.3 spiral entities, the cant laws of IfcAlignmentCantSegmentTypeEnum
     "LINEARTRANSITION": lambda t: t,
     "BLOSSCURVE": lambda t: 3 * t**2 - 2 * t**3,
     "COSINECURVE": lambda t: (1 - np.cos(np.pi * t)) / 2,
@@ -291,7 +292,7 @@ def test_written_cant_closed_form_and_ifcopenshell_where_constant(law):
     """Cant about the low rail (right rail 0 -> 0.12 m over 100 m, b = 1.5 m) on a line with
     a 1 % grade: D(u), the bank sin(phi) = (D_L - D_R)/b, the lift (D_L + D_R)/2 from the IFC
     formulas; the frames and positions of ifcopenshell's IfcSegmentedReferenceCurve where the
-    cant is constant (ifcopenshell's transitions are faulty, track.md §8)."""
+    cant is constant (ifcopenshell's transitions are faulty, ifcopenshell 0.9 cant faults)."""
     f = new_file()
     h = [("LINE", 0, 0, 300.0)]
     v = [("CONSTANTGRADIENT", 300.0, 5.0, 0.01, 0.01)]
@@ -367,7 +368,7 @@ def test_ifc_errors_name_the_entity(tmp_path):
 
 def test_viennese_bend_with_cant_coupling_is_refused():
     """A VIENNESEBEND with GravityCenterLineHeight over a cant change carries IFC's cant-coupled
-    term (track.md §2), which the alignment does not model: the reader names the segment."""
+    term (IFC 4.3 spiral entities), which the alignment does not model: the reader names the segment."""
     f = new_file()
     plan = [("LINE", 0, 0, 50.0), ("VIENNESEBEND", 0, 500, 100.0), ("CIRCULARARC", 500, 500, 50.0)]
     write_alignment(f, plan, cant=[("CONSTANTCANT", p[3], 0, 0, 0, 0) for p in plan])

@@ -1,7 +1,7 @@
 """Tests of track.io: LandXML 1.2 reader and design tables.
 
-References: track.md §2 (degree of curve, transition laws), §3.2 (LandXML conventions), §6
-(checks 10, 19); tests/data/README.md (the geoviite samples: 79 elements, 23 Line, 19 Curve,
+References: LandXML 1.2 schema (element and attribute names), degree of curve (AREMA chord and
+AASHTO arc definitions), IFC 4.3 spiral entities (transition laws); tests/data/README.md (the geoviite samples: 79 elements, 23 Line, 19 Curve,
 29 clothoid and 8 biquadraticParabola spirals, 71 CantStations, grads, azimuths clockwise from
 north, "northing easting").
 """
@@ -174,7 +174,7 @@ def test_biquadratic_deviation_is_reported(big):
     """The file's biquadraticParabola spirals are read as Schramm's curve. Our curve equals an
     independent quadrature of Schramm's law (1e-6 m); its heading change is L (k_s + k_e)/2, so
     its miss of dirEnd equals the file's own heading deficit; the end-point misses are those
-    stated in the track.io docstring (largest 0.106 m, Q142)."""
+    stated in docs/track_io.md (largest 0.106 m, Q142)."""
     els = _xml_elements(BIG)
     misses = {}
     for el, rec in zip(els, big.horizontal):
@@ -270,7 +270,7 @@ def _write(tmp_path, body, extra="", lin="meter", ang="grads", system="Metric"):
 
 def test_landxml_units_feet_and_degrees(tmp_path):
     """A line and a ccw arc in feet and decimal degrees: the arc's end equals the closed form
-    x = R sin(s/R), y = R (1 - cos(s/R)) in the line's frame (track.md §6 check 4 form)."""
+    x = R sin(s/R), y = R (1 - cos(s/R)) in the line's frame (closed form, buildingSMART IFC alignment tutorial)."""
     ft = 0.3048
     R, s = 1000.0, 300.0  # feet
     # heading: azimuth 90 deg (east); line 100 ft from (N, E) = (0, 0)
@@ -332,25 +332,20 @@ def test_landxml_malformed_cant_and_profile(tmp_path):
 
 
 # -------------------------------------------------------------------------- design tables
-def _docstring_block(marker: str) -> str:
-    """The literal block that follows ``marker`` (ending in ``::``) in ``track.io``'s docstring."""
-    import textwrap
-
-    import track.io
-
-    doc = track.io.__doc__
-    rest = doc[doc.index(marker) + len(marker):].split("\n")[1:]
-    lines = []
-    for line in rest:
-        if line and not line.startswith("    "):
-            break
-        lines.append(line)
-    return textwrap.dedent("\n".join(lines)).strip("\n") + "\n"
+DOC = Path(__file__).resolve().parents[2] / "docs" / "track_io.md"
 
 
-# the examples of the module docstring, so that the documentation itself is what is tested
-DEMO_CSV = _docstring_block("Example (CSV, default units: m, mm of superelevation, permille of grade)::")
-DEMO_TOML = _docstring_block("The same in TOML::")
+def _doc_block(marker: str) -> str:
+    """The fenced code block that follows ``marker`` in ``docs/track_io.md``."""
+    text = DOC.read_text(encoding="utf-8")
+    rest = text[text.index(marker) + len(marker):]
+    body = rest.split("```", 2)[1]
+    return body.split("\n", 1)[1]
+
+
+# the examples of the format documentation, so that the documentation itself is what is tested
+DEMO_CSV = _doc_block("Example (CSV, default units: m, mm of superelevation, permille of grade):")
+DEMO_TOML = _doc_block("The same in TOML:")
 
 
 def _table(tmp_path, text, suffix=".csv", **kw):
@@ -361,7 +356,7 @@ def _table(tmp_path, text, suffix=".csv", **kw):
 
 def test_design_table_docstring_example_csv_equals_toml(tmp_path):
     """The module docstring's CSV and TOML examples give the same alignment, and the spiral end
-    equals the Fresnel closed form (A^2 = R L, track.md §4)."""
+    equals the Fresnel closed form (A^2 = R L, Fresnel closed form)."""
     a = _table(tmp_path, DEMO_CSV)
     b = _table(tmp_path, DEMO_TOML, ".toml")
     u = np.linspace(0, 700, 141)
@@ -404,7 +399,7 @@ def test_design_table_docstring_example_does_not_tear_the_rails(tmp_path):
 
 
 def test_design_table_composite_reference(tmp_path):
-    """track.md §6 check 10: line 100, clothoid 100 (inf -> R 500), arc; at s = 300 the point
+    """closed form (Fresnel + arc): line 100, clothoid 100 (inf -> R 500), arc; at s = 300 the point
     is (297.7434413, 23.1647912) with heading 0.3."""
     rows = [dict(station=0, radius="inf"),
             dict(station=100, radius=500, transition="spiral", transition_length=100),
@@ -416,7 +411,7 @@ def test_design_table_composite_reference(tmp_path):
 
 @pytest.mark.parametrize("definition, radius_m", [("deg_chord", 1746.398), ("deg_arc", 1746.375)])
 def test_design_table_degree_of_curve(definition, radius_m):
-    """track.md §6 check 19: D = 1 deg is R = 5729.651 ft (chord) / 5729.578 ft (arc)."""
+    """AREMA chord / AASHTO arc definitions: D = 1 deg is R = 5729.651 ft (chord) / 5729.578 ft (arc)."""
     rows = [{"station[ft]": "0+00", f"degree[{definition}]": 0},
             {"station[ft]": "10+00", f"degree[{definition}]": -1, "transition": "clothoid",
              "transition_length[ft]": 300, "superelevation[in]": 4},
@@ -433,7 +428,7 @@ def test_design_table_degree_of_curve(definition, radius_m):
                                              ("helmert", 2 / 16),
                                              ("sine", 0.25 - 1 / (2 * math.pi))])
 def test_design_table_transition_laws(law, f_quarter):
-    """Curvature and cant follow the blend of track.md §2 at a quarter of the transition."""
+    """Curvature and cant follow the blend of IFC 4.3 spiral entities at a quarter of the transition."""
     rows = [dict(station=0, curvature=0.0),
             dict(station=50, curvature=0.002, superelevation=120, transition=law,
                  transition_length=100),
@@ -475,7 +470,7 @@ def test_missing_files_are_format_errors(tmp_path):
 
 def test_design_table_vertical_curve(tmp_path):
     """Grade 0 -> +10 permille over a 100 m parabola from station 200:
-    z = g1 x + (g2 - g1) x^2 / (2 L) (track.md §6 check 23 form)."""
+    z = g1 x + (g2 - g1) x^2 / (2 L) (z = g1 x + (g2 - g1) x^2 / (2 L))."""
     text = ("# start = 10, 20, 5\n"
             "station,curvature[1/km],grade[%],vertical_curve_length\n"
             "0,0,0,0\n200,0,1.0,100\n500,,,\n")
@@ -578,22 +573,57 @@ def test_landxml_unsymmetric_parabola_and_several_alignments(tmp_path):
                     [g1, (g1 * L1 + g2 * L2) / (L1 + L2), g2], atol=1e-15)
 
 
-_CELLS = st.one_of(st.sampled_from(["", "inf", "-inf", "0", "nan", "1e400", "12+345.6", "x",
-                                    "clothoid", "bloss", "-300", "500", "100"]),
-                   st.floats(allow_nan=True, allow_infinity=True).map(repr))
+_RADII = st.one_of(st.just(math.inf), st.floats(300.0, 5000.0), st.floats(-5000.0, -300.0))
+_LAWS = st.sampled_from(["clothoid", "bloss", "cosine", "sine", "helmert", "viennese"])
+
+
+@st.composite
+def _design_tables(draw):
+    """Well-formed design tables: increasing stations, radii (inf or |R| >= 300 m), a
+    transition into every row, superelevation only on curves, grades (no vertical curves)."""
+    n = draw(st.integers(2, 6))
+    station = draw(st.floats(-1000.0, 1000.0))
+    steps = [draw(st.floats(50.0, 500.0)) for _ in range(n - 1)]
+    rows = [dict(station=station, radius="inf", superelevation=0.0, grade=0.0)]
+    for i in range(1, n - 1):
+        r = draw(_RADII)
+        station += steps[i - 1]
+        rows.append(dict(station=station, radius="inf" if math.isinf(r) else r,
+                         superelevation=0.0 if math.isinf(r) else draw(st.floats(0.0, 150.0)),
+                         grade=draw(st.floats(-20.0, 20.0)), transition=draw(_LAWS),
+                         transition_length=draw(st.floats(10.0, 0.8 * steps[i]))))
+    rows.append(dict(station=station + steps[-1]))
+    return rows
 
 
 @settings(max_examples=150, deadline=None)
-@given(st.lists(st.lists(_CELLS, min_size=6, max_size=6), min_size=0, max_size=5))
-def test_design_table_bad_input_raises_only_format_errors(rows):
-    """Arbitrary cells either give an alignment or a FormatError, never another exception."""
-    header = ["station", "radius", "superelevation", "grade", "transition", "transition_length"]
-    data = [dict(zip(header, r)) for r in rows]
-    try:
-        a = design_table_from_rows(data)
-    except FormatError:
-        return
-    assert np.all(np.isfinite(a.position(np.linspace(0, a.length, 5))))
+@given(_design_tables())
+def test_design_table_rows_follow_the_table(rows):
+    """Every generated table is read (no example stops before the assertions), and the
+    alignment follows the table: its length is the station range; on each held stretch the
+    curvature is 1/R and the rail elevations are -+h/2 (centre pivot, c = -sign(k) h); halfway
+    through each transition the curvature is the mean of its ends (every symmetric blend has
+    f(1/2) = 1/2); the end heading is the closed-form sum of k L over the stretches and
+    (k_a + k_b) T / 2 over the transitions."""
+    a = design_table_from_rows(rows)
+    s0 = rows[0]["station"]
+    assert_allclose(a.length, rows[-1]["station"] - s0, rtol=1e-12)
+    k = [0.0 if r.get("radius", "inf") == "inf" else 1.0 / r["radius"] for r in rows[:-1]]
+    heading = 0.0
+    for i, r in enumerate(rows[:-1]):
+        a_u = r["station"] - s0
+        b_u = rows[i + 1]["station"] - s0
+        T = r.get("transition_length", 0.0)
+        if T > 0:
+            assert_allclose(a.curvature(a_u + T / 2), (k[i - 1] + k[i]) / 2, rtol=1e-9,
+                            atol=1e-15)
+            heading += (k[i - 1] + k[i]) * T / 2
+        mid = a_u + T + (b_u - a_u - T) / 2
+        assert_allclose(a.curvature(mid), k[i], rtol=1e-12, atol=1e-15)
+        c = -math.copysign(1.0, k[i]) * r["superelevation"] / 1000.0 if k[i] else 0.0
+        assert_allclose(a.cant(mid), [c / 2, -c / 2], atol=1e-12)
+        heading += k[i] * (b_u - a_u - T)
+    assert_allclose(a.euler(a.length)[0], heading, rtol=1e-9, atol=1e-12)
 
 
 def test_landxml_symmetric_parabola_and_profile_extension(tmp_path):

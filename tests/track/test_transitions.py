@@ -1,4 +1,4 @@
-"""Tests of track.transitions: IFC blend definitions (track reference §2), derivatives against
+"""Tests of track.transitions: IFC blend definitions (IFC 4.3 spiral entities), derivatives against
 finite differences, integrals against scipy quadrature, the numba kernels against the numpy
 implementation."""
 
@@ -14,7 +14,7 @@ from track.errors import SegmentError, StationError
 
 BLENDS = ["linear", "bloss", "cosine", "sine", "helmert", "viennese"]
 
-# Independent transcriptions of the formulas of track.md §2 (bSI IFC alignment tutorial).
+# Independent transcriptions of the formulas of IFC 4.3 spiral entities (bSI IFC alignment tutorial).
 REFERENCE = {
     "linear": lambda x: x,
     "bloss": lambda x: 3 * x**2 - 2 * x**3,

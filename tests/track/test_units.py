@@ -1,4 +1,5 @@
-"""Tests of track.units against the track reference note (§2, §6 cases 12, 19-22)."""
+"""Tests of track.units against closed forms (degree of curve: AREMA chord and AASHTO arc
+definitions; sin(phi) = h/b; equilibrium cant h = b V^2/(g R))."""
 
 from __future__ import annotations
 
@@ -52,14 +53,14 @@ def test_convert_rejects_nan():
 
 
 def test_degree_of_curve_case19():
-    # track.md §6 #19: D = 1 deg chord / arc -> 5729.651 ft (1746.398 m) / 5729.578 ft (1746.375 m)
+    # AREMA chord / AASHTO arc definitions: D = 1 deg chord / arc -> 5729.651 ft (1746.398 m) / 5729.578 ft (1746.375 m)
     r_chord = units.degree_of_curve_to_radius(1.0, "chord")
     r_arc = units.degree_of_curve_to_radius(1.0, "arc")
     assert_allclose(r_chord / FT, 5729.651, atol=5e-4)
     assert_allclose(r_arc / FT, 5729.578, atol=5e-4)
     assert_allclose(r_chord, 1746.398, atol=5e-4)
     assert_allclose(r_arc, 1746.375, atol=5e-4)
-    # §2: D = 5 deg: 1146.279 ft (chord) vs 1145.916 ft (arc)
+    # D = 5 deg: 1146.279 ft (chord) vs 1145.916 ft (arc)
     assert_allclose(units.degree_of_curve_to_radius(5.0, "chord") / FT, 1146.279, atol=5e-4)
     assert_allclose(units.degree_of_curve_to_radius(5.0, "arc") / FT, 1145.916, atol=5e-4)
 
@@ -89,7 +90,7 @@ def test_degree_of_curve_domain(bad):
 
 
 def test_bank_angle_case12():
-    # track.md §6 #12: h = 150 mm, b = 1500 mm -> asin(0.1) = 5.7392 deg; with 1435 mm: 6.000 deg
+    # sin(phi) = h/b: h = 150 mm, b = 1500 mm -> asin(0.1) = 5.7392 deg; with 1435 mm: 6.000 deg
     assert_allclose(np.degrees(units.bank_angle(0.150, 1.5)), 5.7392, atol=5e-5)
     assert_allclose(np.degrees(units.bank_angle(0.150, 1.435)), 6.000, atol=5e-4)
     with pytest.raises(CantError, match="1.6"):
@@ -97,7 +98,7 @@ def test_bank_angle_case12():
 
 
 def test_equilibrium_cant_case20():
-    # track.md §6 #20: V = 100 km/h, R = 1000 m, b = 1500 mm -> 118.0 mm (11.8 V^2/R)
+    # h = b V^2/(g R): V = 100 km/h, R = 1000 m, b = 1500 mm -> 118.0 mm (11.8 V^2/R)
     v = units.convert(100.0, "km/h", "m/s")
     h = units.equilibrium_cant(v, 1000.0, 1.5)
     assert_allclose(h * 1000, 118.0, atol=0.05)
@@ -120,7 +121,7 @@ def test_cant_deficiency_and_speed_consistent():
 
 
 def test_arema_coefficient_case21():
-    # track.md §6 #21: 60 in base, chord definition -> 0.0007001
+    # E = 60 V^2/(g R): 60 in base, chord definition -> 0.0007001
     assert_allclose(units.arema_cant_coefficient(60.0), 0.0007001, atol=5e-8)
     # FRA form E = 0.0007 D V^2 against the SI equilibrium cant for D = 3 deg, 50 mph
     d, vmph = 3.0, 50.0
@@ -131,7 +132,7 @@ def test_arema_coefficient_case21():
 
 
 def test_inclination_case22():
-    # track.md §6 #22: 1:20 -> 2.8624 deg, 1:40 -> 1.4321 deg
+    # atan: 1:20 -> 2.8624 deg, 1:40 -> 1.4321 deg
     assert_allclose(np.degrees(units.inclination_angle([20, 40])), [2.8624, 1.4321], atol=5e-5)
 
 

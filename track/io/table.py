@@ -1,4 +1,8 @@
-"""Design-table reader (CSV / TOML); the format is documented in :mod:`track.io`."""
+"""Design tables (CSV, TOML or row dicts): :func:`read_design_table`,
+:func:`design_table_from_rows`.
+
+The format (columns, units, settings, an example): ``docs/track_io.md``.
+"""
 
 from __future__ import annotations
 
@@ -11,7 +15,8 @@ from typing import Any, Sequence
 
 from track.errors import FormatError, SegmentError, UnitError
 from track import units
-from track.io import (
+from track.io.records import (
+    build_alignment,
     UNIT_ALIASES,
     AlignmentRecord,
     HorizontalRecord,
@@ -23,6 +28,8 @@ from track.io import (
     length_factor,
 )
 from track.transitions import HORIZONTAL_LAWS, canonical_law
+
+__all__ = ["read_design_table", "design_table_from_rows", "COLUMNS"]
 
 #: column -> (kind, default unit)
 COLUMNS: dict[str, tuple[str, str]] = {
@@ -133,7 +140,7 @@ def _law(v: Any, where: str) -> str:
 def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], name: str,
                     start: Sequence[float], heading: float, rail_head_distance: float,
                     pivot: str, where=lambda i: f"row {i + 1}") -> AlignmentRecord:
-    """Turn design-table rows (dicts) into an :class:`~track.io.AlignmentRecord`."""
+    """Turn design-table rows (dicts) into an :class:`~track.io.records.AlignmentRecord`."""
     if pivot not in ("centre", "center", "inner"):
         raise FormatError(f"pivot must be 'centre' or 'inner', got {pivot!r}")
     pivot = "centre" if pivot == "center" else pivot
@@ -400,7 +407,7 @@ def _options(settings, where, **overrides):
 def read_table_records(path, *, name=None, start=None, heading=None, rail_head_distance=None,
                        pivot=None) -> AlignmentRecord:
     """Read a design table (a file, or a TOML-shaped dict) into an
-    :class:`~track.io.AlignmentRecord`."""
+    :class:`~track.io.records.AlignmentRecord`."""
     over = dict(name=name, start=start, heading=heading, rail_head_distance=rail_head_distance,
                 pivot=pivot)
     if isinstance(path, dict):
@@ -434,3 +441,96 @@ def read_table_records(path, *, name=None, start=None, heading=None, rail_head_d
             return f"{where}, row {i + 1} (line {line_no[i + 1]})"
     opts = _options(settings, os.path.splitext(where)[0], **over)
     return rows_to_records(rows, units=units, where=w, **opts)
+
+
+def read_design_table(
+    path: str | os.PathLike | dict,
+    *,
+    name: str | None = None,
+    start: Sequence[float] | None = None,
+    heading: float | None = None,
+    rail_head_distance: float | None = None,
+    pivot: str | None = None,
+    records: bool = False,
+):
+    """Read a CSV or TOML design table (format in ``docs/track_io.md``).
+
+    Parameters
+    ----------
+    path : path-like or dict
+        ``.csv`` (or any other suffix) is read as CSV, ``.toml`` as TOML; a dict is taken as
+        an already parsed TOML document (keys ``alignment``, ``units``, ``row``).
+    name, start, heading, rail_head_distance, pivot
+        Override the table's settings; ``heading`` in radians.
+    records : bool
+        Return the :class:`AlignmentRecord` instead of the Alignment.
+
+    Returns
+    -------
+    track.alignment.Alignment or AlignmentRecord
+
+    Raises
+    ------
+    FormatError
+        Malformed table; the message names the row and column.
+    """
+    rec = read_table_records(
+        path,
+        name=name,
+        start=start,
+        heading=heading,
+        rail_head_distance=rail_head_distance,
+        pivot=pivot,
+    )
+    return rec if records else build_alignment(rec)
+
+
+def design_table_from_rows(
+    rows: Sequence[dict[str, Any]],
+    *,
+    units: dict[str, str] | None = None,
+    name: str = "design table",
+    start: Sequence[float] = (0.0, 0.0, 0.0),
+    heading: float = 0.0,
+    rail_head_distance: float = 1.5,
+    pivot: str = "centre",
+    records: bool = False,
+):
+    """Build an alignment from design-table rows given as dicts.
+
+    Parameters
+    ----------
+    rows : sequence of dict
+        One dict per row with the column names of ``docs/track_io.md`` (``"radius"``,
+        ``"station"``, ...; a key may carry its unit, ``"radius[ft]"``). Values are numbers,
+        ``"inf"``, chainage strings or ``None``/``""`` (keep the previous value).
+    units : dict, optional
+        Units per column (``{"station": "ft", "superelevation": "in"}``).
+    name, start, heading, rail_head_distance, pivot
+        Table-wide settings (``heading`` in radians).
+    records : bool
+        Return the :class:`AlignmentRecord` instead of the Alignment.
+
+    Returns
+    -------
+    track.alignment.Alignment or AlignmentRecord
+
+    Examples
+    --------
+    >>> rows = [dict(station=0, radius="inf", superelevation=0, grade=0),
+    ...         dict(station=100, radius=600, superelevation=110, transition="clothoid",
+    ...              transition_length=90),
+    ...         dict(station=400)]
+    >>> design_table_from_rows(rows, records=True).length
+    400.0
+    """
+    rec = rows_to_records(
+        rows,
+        units=units or {},
+        name=name,
+        start=start,
+        heading=heading,
+        rail_head_distance=rail_head_distance,
+        pivot=pivot,
+    )
+    return rec if records else build_alignment(rec)

@@ -1,15 +1,22 @@
-"""IFC 4.3 alignment parser through ifcopenshell (records only; see :mod:`track.io`)."""
+"""IFC 4.3 alignments through ifcopenshell: :func:`read_ifc`, :func:`ifc_records`.
+
+Reads the business logic of ``IfcAlignment`` (IFC 4.3 ADD2, §5.4.3: the design parameters of
+``IfcAlignmentHorizontalSegment``, ``IfcAlignmentVerticalSegment`` and
+``IfcAlignmentCantSegment``). Supported segment types and checks: ``docs/track_io.md``.
+"""
 
 from __future__ import annotations
 
 import math
 import os
 import re
+from typing import Sequence
 
 import numpy as np
 
 from track.errors import FormatError, TrackError
-from track.io import (
+from track.io.records import (
+    build_alignment,
     AlignmentRecord,
     CantRecord,
     HorizontalRecord,
@@ -42,6 +49,9 @@ CANT_TYPES: dict[str, str] = {
     "VIENNESEBEND": "viennese",
 }
 LAYOUTS = ("horizontal", "vertical", "cant")
+
+__all__ = ["read_ifc", "ifc_records", "open_file", "HORIZONTAL_TYPES", "VERTICAL_TYPES",
+           "CANT_TYPES"]
 
 
 def _ifcopenshell():
@@ -203,13 +213,26 @@ def _cant(layout, ls: float, length: float, tol: float, ios):
 _SCHEMA_4X3 = re.compile(rb"FILE_SCHEMA\s*\(\s*\(\s*'IFC4X3'\s*\)\s*\)", re.IGNORECASE)
 
 
-def _open(p: str, ios):
+def open_file(p: str, ios=None):
     """Open an IFC file; a file declaring the schema 'IFC4X3' is read as IFC4X3_ADD2.
 
     ifcopenshell 0.9 knows IFC4X3_ADD2 but not the bare 'IFC4X3' identifier that some
     generators (e.g. the buildingSMART Railway Room test set) write for the same alignment
     entities.
+
+    Parameters
+    ----------
+    p : str
+        Path of the IFC (STEP) file.
+    ios : module, optional
+        The ifcopenshell module (imported when not given).
+
+    Returns
+    -------
+    ifcopenshell.file
     """
+    if ios is None:
+        ios = _ifcopenshell()
     try:
         return ios.open(p)
     except Exception as exc:  # ifcopenshell raises its own error types
@@ -270,7 +293,7 @@ def _check_horizontal(recs: list[HorizontalRecord], tol: float) -> None:
 
 
 def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=1e-3):
-    """Parse the IfcAlignments of an IFC 4.3 file into :class:`~track.io.AlignmentRecord`."""
+    """Parse the IfcAlignments of an IFC 4.3 file into :class:`~track.io.records.AlignmentRecord`."""
     ios = _ifcopenshell()
     bad = set(layouts) - set(LAYOUTS)
     if bad or "horizontal" not in layouts:
@@ -280,7 +303,7 @@ def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=1e-3):
         p = os.fspath(path_or_file)
         if not os.path.isfile(p):
             raise FormatError(f"no such IFC file {p!r}")
-        f = _open(p, ios)
+        f = open_file(p, ios)
     else:
         f = path_or_file
     try:
@@ -339,3 +362,53 @@ def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=1e-3):
                               f" found {names}")
         raise FormatError("no IfcAlignment with a horizontal layout in the file")
     return out
+
+
+def ifc_records(
+    path_or_file,
+    name: str | None = None,
+    *,
+    layouts: Sequence[str] = ("horizontal", "vertical", "cant"),
+    check_tol: float = 1e-3,
+) -> list[AlignmentRecord]:
+    """The :class:`AlignmentRecord` of every ``IfcAlignment`` (see :func:`read_ifc`)."""
+    return read_records(path_or_file, name, layouts=tuple(layouts), check_tol=check_tol)
+
+
+def read_ifc(
+    path_or_file,
+    name: str | None = None,
+    *,
+    layouts: Sequence[str] = ("horizontal", "vertical", "cant"),
+    check_tol: float = 1e-3,
+):
+    """Read IFC 4.3 alignments through ifcopenshell (optional extra ``ifc``).
+
+    Parameters
+    ----------
+    path_or_file : path-like or ifcopenshell.file
+    name : str, optional
+        ``Name`` of the IfcAlignment to read; without it one alignment gives that Alignment and
+        several a list.
+    layouts : sequence of {"horizontal", "vertical", "cant"}
+        Layouts to read (the horizontal one always); e.g. leave out a faulty cant layout.
+    check_tol : float
+        Largest mismatch (m, and rad for directions) between a segment's stated start and the
+        geometry of the segments before it.
+
+    Returns
+    -------
+    track.alignment.Alignment or list of them
+
+    Raises
+    ------
+    FormatError
+        Unsupported or inconsistent segments; the message names the entity (``#id``, type).
+    TrackError
+        If ifcopenshell is not installed.
+    """
+    recs = ifc_records(path_or_file, name, layouts=layouts, check_tol=check_tol)
+    alignments = [build_alignment(r) for r in recs]
+    if name is not None or len(alignments) == 1:
+        return alignments[0]
+    return alignments

@@ -1,15 +1,23 @@
-"""LandXML 1.2 / InfraModel alignment parser (records only; see :mod:`track.io`)."""
+"""LandXML 1.2 / InfraModel alignments: :func:`read_landxml`, :func:`landxml_records`.
+
+Element and attribute names follow the LandXML 1.2 schema
+(http://www.landxml.org/schema/LandXML-1.2/LandXML-1.2.xsd: ``CoordGeom``, ``Line``,
+``Curve``, ``Spiral``, ``Profile``/``ProfAlign``, ``Cant``/``CantStation``, ``Units``).
+Conventions, the spiral laws and what is checked: ``docs/track_io.md``.
+"""
 
 from __future__ import annotations
 
 import math
 import os
 import xml.etree.ElementTree as ET
+from typing import Sequence
 
 import numpy as np
 
 from track.errors import FormatError, SegmentError, UnitError
-from track.io import (
+from track.io.records import (
+    build_alignment,
     AlignmentRecord,
     HorizontalRecord,
     VerticalRecord,
@@ -18,6 +26,8 @@ from track.io import (
     length_factor,
 )
 from track.transitions import canonical_law
+
+__all__ = ["read_landxml", "landxml_records", "SPIRAL_TYPES", "ROTATION_POINTS"]
 
 #: LandXML spiType -> law of :class:`track.alignment.Spiral`.
 SPIRAL_TYPES: dict[str, str] = {
@@ -30,7 +40,7 @@ SPIRAL_TYPES: dict[str, str] = {
     "cubicparabola": "cubic_parabola",
 }
 
-#: LandXML rotationPoint -> pivot of :func:`track.io.cant_elevations`.
+#: LandXML rotationPoint -> pivot of :func:`track.io.records.cant_elevations`.
 ROTATION_POINTS: dict[str, str] = {
     "insiderail": "inner",
     "center": "centre",
@@ -390,7 +400,7 @@ def _cant(align: ET.Element, units: _Units, sta0: float, length: float, aname: s
 
 def read_records(path: str | os.PathLike, name: str | None = None, *, direction="azimuth",
                  rail_head_distance=None, check_tol=1e-3) -> list[AlignmentRecord]:
-    """Parse a LandXML file into :class:`~track.io.AlignmentRecord` objects."""
+    """Parse a LandXML file into :class:`~track.io.records.AlignmentRecord` objects."""
     try:
         tree = ET.parse(os.fspath(path))
     except ET.ParseError as exc:
@@ -457,3 +467,63 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
                               f" found {all_names}")
         raise FormatError(f"{os.fspath(path)!r}: no <Alignment> element")
     return out
+
+
+def landxml_records(
+    path: str | os.PathLike,
+    name: str | None = None,
+    *,
+    direction: str = "azimuth",
+    rail_head_distance: float | None = None,
+    check_tol: float = 1e-3,
+) -> list[AlignmentRecord]:
+    """The :class:`AlignmentRecord` of every ``<Alignment>`` in a LandXML file.
+
+    See :func:`read_landxml` for the parameters.
+    """
+    return read_records(
+        path, name, direction=direction, rail_head_distance=rail_head_distance, check_tol=check_tol
+    )
+
+
+def read_landxml(
+    path: str | os.PathLike,
+    name: str | None = None,
+    *,
+    direction: str = "azimuth",
+    rail_head_distance: float | None = None,
+    check_tol: float = 1e-3,
+):
+    """Read LandXML 1.2 alignments (horizontal, profile, cant).
+
+    Parameters
+    ----------
+    path : path-like
+        A LandXML 1.2 (or InfraModel) file.
+    name : str, optional
+        Name of the ``<Alignment>`` to read (compared after stripping blanks). Without it a file
+        with one alignment gives that Alignment and a file with several a list.
+    direction : {"azimuth", "math"}
+        How ``dir``/``dirStart``/``dirEnd`` are measured: clockwise from north (InfraModel) or
+        counter-clockwise from east.
+    rail_head_distance : float, optional
+        b (m); default ``gauge + 0.065`` from the ``<Cant>`` element, else 1.5.
+    check_tol : float
+        Largest gap (m) allowed between an element's ``<Start>`` and the previous ``<End>``.
+
+    Returns
+    -------
+    track.alignment.Alignment or list of them
+
+    Raises
+    ------
+    FormatError
+        Malformed file; the message names the element (tag, name, index).
+    """
+    recs = landxml_records(
+        path, name, direction=direction, rail_head_distance=rail_head_distance, check_tol=check_tol
+    )
+    alignments = [build_alignment(r) for r in recs]
+    if name is not None or len(alignments) == 1:
+        return alignments[0]
+    return alignments
