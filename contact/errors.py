@@ -41,3 +41,7 @@ class ConvergenceError(ContactError):
     def __init__(self, message: str, residual: float | None = None):
         super().__init__(message)
         self.residual = residual
+
+
+class ConformalContactError(ContactError):
+    """Relative curvatures that admit no Hertz contact (A or B not positive: conformal or receding)."""
