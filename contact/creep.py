@@ -1,0 +1,450 @@
+"""Tangential contact forces: FASTSIM, Shen-Hedrick-Elkins, Polach; frames, Y/Q and Nadal.
+
+All functions return the force on the **wheel** in the contact frame (``x`` rolling direction,
+``y`` lateral in the contact plane, ``z`` the contact normal), with the sign of Kalker's linear
+theory: a positive creepage gives a negative force (``Fx = -G c^2 C11 xi`` for small ``xi``).
+Creepages are ``xi = (v_wheel - v_rail)_x / V``, ``eta`` likewise laterally, and the spin
+``phi = (omega_wheel - omega_rail)_z / V`` in 1/m (see :mod:`contact.creepage`).
+
+Methods
+-------
+- :func:`fastsim` - Kalker's simplified theory (Kalker 1982, "A fast algorithm for the
+  simplified theory of rolling contact", Vehicle System Dynamics 11, 1-13) on the Hertz
+  ellipse, parabolic (original) or elliptic (Hertz) traction bound, numba kernel.
+- :func:`shen_hedrick_elkins` - Kalker's linear theory saturated by Johnson-Vermeulen's cubic
+  (Shen, Hedrick & Elkins 1983, "A comparison of alternative creep force models for rail vehicle
+  dynamic analysis", VSD 12 suppl., 79-83).
+- :func:`polach` - Polach (1999, "A fast wheel-rail forces calculation computer code", VSD 33
+  suppl., 728-739; 2005, "Creep forces in simulations of traction vehicles running on adhesion
+  limit", Wear 258, 992-1000) with the reduction factors ``kA``, ``kS`` and falling friction.
+
+Frames and limits: :func:`to_track`, :func:`y_over_q`, :func:`nadal_limit` (Nadal 1908).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from contact._creep_kernels import _fastsim
+from contact.errors import CreepError, LoadError, NoContactError
+from contact.kalker import coefficients
+
+__all__ = [
+    "CreepForces",
+    "flexibilities",
+    "fastsim",
+    "shen_hedrick_elkins",
+    "polach",
+    "to_track",
+    "y_over_q",
+    "nadal_limit",
+]
+
+_BOUNDS = ("parabolic", "elliptic")
+_FLEX = ("blended", "three", "weighted")
+
+
+@dataclass(frozen=True)
+class CreepForces:
+    """Creep forces (N) and spin moment (N m) on the wheel in the contact frame."""
+
+    Fx: NDArray[np.float64]
+    Fy: NDArray[np.float64]
+    Mz: NDArray[np.float64]
+
+    @property
+    def resultant(self) -> NDArray[np.float64]:
+        """``sqrt(Fx^2 + Fy^2)`` (N)."""
+        return np.hypot(self.Fx, self.Fy)
+
+
+def _finite(name: str, v: NDArray) -> None:
+    bad = ~np.isfinite(v)
+    if np.any(bad):
+        raise CreepError(f"{name} must be finite, got {float(v[bad].ravel()[0])}")
+
+
+def _prepare(xi, eta, phi, a, b, N, mu, G, nu):
+    """Validate and broadcast the common inputs of the creep force laws."""
+    xi, eta, phi, a, b, N, mu, G, nu = (np.asarray(v, dtype=np.float64)
+                                        for v in (xi, eta, phi, a, b, N, mu, G, nu))
+    _finite("creepage xi", xi)
+    _finite("creepage eta", eta)
+    _finite("spin creepage phi", phi)
+    for name, v in (("normal load N", N), ("friction coefficient mu", mu)):
+        bad = ~np.isfinite(v) | (v < 0.0)
+        if np.any(bad):
+            raise LoadError(f"{name} must be finite and >= 0, got {float(v[bad].ravel()[0])}")
+    if np.any(N == 0.0):
+        raise NoContactError("creepages given for a contact without load (N = 0.0): no contact")
+    for name, v in (("semi-axis a", a), ("semi-axis b", b)):
+        bad = ~(v > 0.0) | ~np.isfinite(v)
+        if np.any(bad):
+            raise NoContactError(
+                f"{name} must be finite and > 0 (a contact patch), got {float(v[bad].ravel()[0])} m"
+            )
+    bad = ~(G > 0.0) | ~np.isfinite(G)
+    if np.any(bad):
+        raise CreepError(f"shear modulus G must be finite and > 0, got {float(G[bad].ravel()[0])}")
+    return np.broadcast_arrays(xi, eta, phi, a, b, N, mu, G, nu)
+
+
+def flexibilities(
+    a: ArrayLike, b: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28,
+    kind: str = "three", xi: ArrayLike = 0.0, eta: ArrayLike = 0.0, phi: ArrayLike = 0.0,
+    N: ArrayLike = 1.0, mu: ArrayLike = 0.3,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Flexibilities ``L1, L2, L3`` (m/Pa) of Kalker's simplified theory.
+
+    Parameters
+    ----------
+    a, b : float or array
+        Semi-axes along the rolling direction and lateral (m).
+    G, nu : float or array
+        Shear modulus (Pa) and Poisson ratio.
+    kind : {"three", "weighted", "blended"}
+        ``"three"``: ``L1 = 8a/(3 C11 G)``, ``L2 = 8a/(3 C22 G)``,
+        ``L3 = pi a sqrt(a/b) / (4 C23 G)`` (Kalker 1982), which make FASTSIM equal to the
+        linear theory for ``Fx``, ``Fy`` at vanishing creepage. ``"weighted"``: the single
+        ``L = (L1|xi| + L2|eta| + L3 c|phi|) / sqrt(xi^2 + eta^2 + c^2 phi^2)`` (Kalker 1982).
+        ``"blended"``: the three values shifted towards the cross value
+        ``L_x = (xi^2 + eta^2 + (f phi)^2) / (xi^2/L1 + eta^2/L2 + (f phi)^2/L3)``, ``f = 3 pi a/32``,
+        with weight ``min(1, r/3)``, ``r`` the creepage relative to the saturation creepages
+        ``mu N / (G c^2 C11)``, ``mu N / (G c^2 C22)``, ``mu N / (G c^3 C23)`` with the spin in
+        1/mm (Vollebregt, CONTACT user guide, "FASTSIM"; as coded in its ``simpflex``).
+    xi, eta, phi, N, mu
+        Creepages, load and friction; used by ``"weighted"`` and ``"blended"`` only.
+
+    Returns
+    -------
+    L1, L2, L3 : float arrays (m/Pa)
+
+    Examples
+    --------
+    >>> L1, L2, L3 = flexibilities(8e-3, 4e-3, 8.2e10, 0.28)
+    >>> round(float(L1) * 1e14, 4)  # 1e-5 mm^3/N
+    4.9996
+    """
+    if kind not in _FLEX:
+        raise CreepError(f"unknown flexibility kind {kind!r}; expected one of {_FLEX}")
+    a, b, G, nu = (np.asarray(v, dtype=np.float64) for v in (a, b, G, nu))
+    k = coefficients(a / b, nu)
+    L1 = 8.0 * a / (3.0 * k.C11 * G)
+    L2 = 8.0 * a / (3.0 * k.C22 * G)
+    L3 = np.pi * a * np.sqrt(a / b) / (4.0 * k.C23 * G)
+    if kind == "three":
+        return L1, L2, L3
+    xi, eta, phi, N, mu = (np.asarray(v, dtype=np.float64) for v in (xi, eta, phi, N, mu))
+    c = np.sqrt(a * b)
+    if kind == "weighted":
+        norm = np.sqrt(xi**2 + eta**2 + (c * phi) ** 2)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            L = (L1 * np.abs(xi) + L2 * np.abs(eta) + L3 * c * np.abs(phi)) / norm
+        L = np.where(norm > 0.0, L, (L1 + L2 + L3) / 3.0)
+        return L, L, L
+    # blended (CONTACT's choice), spin and its saturation value measured in 1/mm there
+    f = (np.pi * a**2 / 4.0) / (8.0 * a / 3.0)
+    num = xi**2 + eta**2 + (phi * f) ** 2
+    den = xi**2 / L1 + eta**2 / L2 + (phi * f) ** 2 / L3
+    with np.errstate(invalid="ignore", divide="ignore"):
+        Lx = num / den
+    Lx = np.where(den > 0.0, Lx, L1)
+    ch1 = mu * N / (c**2 * G * k.C11)
+    ch2 = mu * N / (c**2 * G * k.C22)
+    ch3 = mu * N / (c**3 * G * k.C23) * 1e-3
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = np.sqrt((xi**2 + eta**2 + (phi * 1e-3) ** 2) / (ch1**2 + ch2**2 + ch3**2))
+    w = np.clip(np.nan_to_num(r / 3.0, nan=0.0), 0.0, 1.0)
+    return ((1 - w) * L1 + w * Lx, (1 - w) * L2 + w * Lx, (1 - w) * L3 + w * Lx)
+
+
+def fastsim(
+    xi: ArrayLike, eta: ArrayLike, phi: ArrayLike, a: ArrayLike, b: ArrayLike, N: ArrayLike,
+    mu: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28, nx: int = 40,
+    ny: int | None = None, bound: str = "parabolic", flexibility: str = "three",
+) -> CreepForces:
+    """Kalker's FASTSIM on the Hertz ellipse: creep forces and spin moment on the wheel.
+
+    Parameters
+    ----------
+    xi, eta : float or array
+        Longitudinal and lateral creepage (-).
+    phi : float or array
+        Spin creepage (1/m).
+    a, b : float or array
+        Hertz semi-axes along the rolling direction and lateral (m).
+    N : float or array
+        Normal load (N), > 0.
+    mu : float or array
+        Coulomb friction coefficient, >= 0.
+    G, nu : float or array
+        Shear modulus (Pa) and Poisson ratio (for Kalker's coefficients).
+    nx, ny : int
+        Elements per strip and number of strips (``ny`` defaults to ``nx``), >= 1.
+    bound : {"parabolic", "elliptic"}
+        Traction bound ``mu p_n``: the parabolic pressure ``2N/(pi a b)(1 - x^2/a^2 - y^2/b^2)``
+        of the original FASTSIM, or the Hertz pressure ``3N/(2 pi a b) sqrt(...)``.
+    flexibility : {"three", "weighted", "blended"}
+        See :func:`flexibilities`.
+
+    Returns
+    -------
+    CreepForces
+        ``Fx``, ``Fy`` (N) and ``Mz`` (N m, about the patch centre), broadcast shape.
+
+    Notes
+    -----
+    In each strip ``y`` the traction is marched from the leading edge ``x = a(y)``,
+    ``a(y) = a sqrt(1 - y^2/b^2)``: ``p <- p - dx (xi/L1 - phi y/L3, eta/L2 + phi x/L3)``
+    (adhesion, ``u = L p``), and where ``|p| > mu p_n`` it is scaled back onto the bound
+    (slip). Forces by the trapezoid rule in ``x`` and the midpoint rule in ``y``
+    (Kalker 1982; Kalker 1990, §3.4).
+
+    Examples
+    --------
+    >>> f = fastsim(0.0, -6.25e-4, 0.625, 8e-3, 4e-3, 8.2e4, 0.3, nx=40)
+    >>> f.Fy.shape, round(float(f.Fy / (0.3 * 8.2e4)), 3)
+    ((), -0.651)
+    """
+    if bound not in _BOUNDS:
+        raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
+    ny = nx if ny is None else ny
+    for name, n in (("nx", nx), ("ny", ny)):
+        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or n < 1:
+            raise CreepError(f"grid size {name} must be an integer >= 1, got {n!r}")
+    xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
+    L1, L2, L3 = flexibilities(a, b, G, nu, flexibility, xi, eta, phi, N, mu)
+    shape = xi.shape
+    flat = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=np.float64).ravel()
+            for v in (a, b, N, mu, xi, eta, phi, L1, L2, L3)]
+    out = np.empty((flat[0].size, 3))
+    _fastsim(*flat, int(nx), int(ny), bound == "elliptic", out)
+    return CreepForces(Fx=out[:, 0].reshape(shape), Fy=out[:, 1].reshape(shape),
+                       Mz=out[:, 2].reshape(shape))
+
+
+def shen_hedrick_elkins(
+    xi: ArrayLike, eta: ArrayLike, phi: ArrayLike, a: ArrayLike, b: ArrayLike, N: ArrayLike,
+    mu: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28,
+) -> CreepForces:
+    """Shen-Hedrick-Elkins: Kalker's linear forces saturated by Johnson-Vermeulen's cubic.
+
+    Parameters
+    ----------
+    xi, eta, phi, a, b, N, mu, G, nu
+        As in :func:`fastsim`.
+
+    Returns
+    -------
+    CreepForces
+        ``F = eps F_lin`` for ``Fx``, ``Fy`` and ``Mz`` with ``F' = |F_lin|``,
+        ``beta = F'/(mu N)`` and ``eps = (mu N / F') (beta - beta^2/3 + beta^3/27)`` for
+        ``beta <= 3``, ``eps = mu N / F'`` beyond (Shen, Hedrick & Elkins 1983, eq. 5); the
+        resultant is exactly ``mu N`` for ``beta >= 3``.
+
+    Examples
+    --------
+    >>> f = shen_hedrick_elkins(0.05, 0.0, 0.0, 6e-3, 5e-3, 1e5, 0.3)
+    >>> round(float(-f.Fx), 6)
+    30000.0
+    """
+    xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
+    k = coefficients(a / b, nu)
+    c = np.sqrt(a * b)
+    Fx = -G * c**2 * k.C11 * xi
+    Fy = -G * c**2 * (k.C22 * eta + c * k.C23 * phi)
+    Mz = G * c**3 * (k.C23 * eta - c * k.C33 * phi)
+    F = np.hypot(Fx, Fy)
+    muN = mu * N
+    with np.errstate(invalid="ignore", divide="ignore"):
+        beta = F / muN
+        sat = np.where(beta <= 3.0, muN * (beta - beta**2 / 3.0 + beta**3 / 27.0), muN)
+        eps = np.where(F > 0.0, sat / F, 1.0)
+    eps = np.where(muN > 0.0, eps, 0.0)
+    return CreepForces(Fx=eps * Fx, Fy=eps * Fy, Mz=eps * Mz)
+
+
+def polach(
+    xi: ArrayLike, eta: ArrayLike, phi: ArrayLike, a: ArrayLike, b: ArrayLike, N: ArrayLike,
+    mu: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28, kA: float = 1.0,
+    kS: float = 1.0, A: float = 1.0, B: float = 0.0, V: float = 0.0,
+) -> CreepForces:
+    """Polach's creep force model with spin (Polach 1999, 2005).
+
+    Parameters
+    ----------
+    xi, eta, phi, a, b, N, G, nu
+        As in :func:`fastsim`.
+    mu : float or array
+        Static friction coefficient ``mu0``.
+    kA, kS : float
+        Reduction factors of the initial slope in the adhesion and slip areas,
+        ``0 < kS <= kA <= 1`` (Polach 2005; 1, 1 is the 2000 model).
+    A, B, V : float
+        Falling friction ``mu = mu0 ((1 - A) exp(-B w) + A)`` with ``w = s_C V`` the slip
+        speed (m/s); ``A = 1`` (default) is constant friction. ``B`` in s/m, ``V`` in m/s.
+
+    Returns
+    -------
+    CreepForces
+        ``Fx = -F xi/s_C``, ``Fy = -F eta/s_C + F_yS`` with
+        ``F = (2 N mu / pi) (kA e/(1 + (kA e)^2) + arctan(kS e))``,
+        ``e = pi G a b C_j s_C / (4 N mu)``, ``C_j = sqrt((C11 xi/s)^2 + (C22 eta/s)^2)``,
+        ``s = |(xi, eta)|``, ``s_C = |(xi, eta_C)|`` with ``eta_C = eta + phi a`` where
+        ``|eta + phi a| > |eta|`` (else ``eta``), and the spin force
+        ``F_yS = -(9/16) a N mu K_M k_s phi / s_C``, ``k_s = 1 + 6.3 (1 - exp(-a/b))``,
+        ``K_M = |e_M| (delta^2/2 - delta^3/3 - 1/6) + (1 - delta^2)^(3/2)/3``,
+        ``delta = (e_M^2 - 1)/(e_M^2 + 1)``, ``e_M = 8 G b c C23 s_C / (3 k_s N mu)``
+        (Polach 1999, eqs. 12-19). Polach gives no spin moment: ``Mz`` is Kalker's linear
+        moment scaled by ``|F| / |F_lin|`` of the creep part.
+
+    Examples
+    --------
+    >>> f = polach(1.0, 0.0, 0.0, 6e-3, 5e-3, 1e5, 0.3)
+    >>> round(float(-f.Fx) / 3e4, 4)
+    1.0
+    """
+    xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
+    if not (0.0 < kS <= kA <= 1.0):
+        raise CreepError(f"Polach reduction factors need 0 < kS <= kA <= 1, got kA = {float(kA)}, "
+                         f"kS = {float(kS)}")
+    if not (0.0 <= A <= 1.0) or B < 0.0 or V < 0.0:
+        raise CreepError(f"falling friction needs 0 <= A <= 1, B >= 0, V >= 0, got A = {float(A)}, "
+                         f"B = {float(B)}, V = {float(V)}")
+    k = coefficients(a / b, nu)
+    c = np.sqrt(a * b)
+    s = np.hypot(xi, eta)
+    eta_c = np.where(np.abs(eta + phi * a) > np.abs(eta), eta + phi * a, eta)
+    sC = np.hypot(xi, eta_c)
+    mu_eff = mu * ((1.0 - A) * np.exp(-B * sC * V) + A)
+    muN = mu_eff * N
+    with np.errstate(invalid="ignore", divide="ignore"):
+        Cj = np.where(s > 0.0, np.hypot(k.C11 * xi / s, k.C22 * eta / s), 0.0)
+        e = np.pi * G * a * b * Cj * sC / (4.0 * muN)
+        F = 2.0 * muN / np.pi * (kA * e / (1.0 + (kA * e) ** 2) + np.arctan(kS * e))
+        ks = 1.0 + 6.3 * (1.0 - np.exp(-a / b))
+        eM = 8.0 * G * b * c * k.C23 * sC / (3.0 * ks * muN)
+        d = (eM**2 - 1.0) / (eM**2 + 1.0)
+        KM = np.abs(eM) * (d**2 / 2.0 - d**3 / 3.0 - 1.0 / 6.0) + (1.0 - d**2) ** 1.5 / 3.0
+        Fx = np.where(sC > 0.0, -F * xi / sC, 0.0)
+        FyS = np.where(sC > 0.0, -(9.0 / 16.0) * a * muN * KM * ks * phi / sC, 0.0)
+        Fy = np.where(sC > 0.0, -F * eta / sC, 0.0) + FyS
+        Fx_l = -G * c**2 * k.C11 * xi
+        Fy_l = -G * c**2 * (k.C22 * eta + c * k.C23 * phi)
+        Fl = np.hypot(Fx_l, Fy_l)
+        scale = np.where(Fl > 0.0, np.hypot(Fx, Fy) / Fl, 1.0)
+    Mz = scale * G * c**3 * (k.C23 * eta - c * k.C33 * phi)
+    return CreepForces(Fx=Fx, Fy=Fy, Mz=Mz)
+
+
+def to_track(
+    forces: CreepForces, N: ArrayLike, frames: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Contact forces and spin moments on the wheel as vectors in the frame of ``frames``.
+
+    Parameters
+    ----------
+    forces : CreepForces
+        Creep forces of ``m`` contacts (shape ``(m,)`` or scalar).
+    N : (m,) float
+        Normal loads (N), along the contact normal (on the wheel, pushing it off the rail).
+    frames : (m, 3, 3) float
+        Contact frames, columns ``[t, l, n]`` (rolling direction, lateral, normal) expressed in
+        the target frame (the track frame or global), e.g. from
+        :func:`contact.creepage.contact_frames`.
+
+    Returns
+    -------
+    force : (m, 3) float
+        ``Fx t + Fy l + N n`` (N).
+    moment : (m, 3) float
+        ``Mz n`` (N m), about each contact point.
+
+    Examples
+    --------
+    >>> f = CreepForces(np.array([1.0]), np.array([2.0]), np.array([0.5]))
+    >>> F, M = to_track(f, [10.0], np.eye(3)[None])
+    >>> F.tolist(), M.tolist()
+    ([[1.0, 2.0, 10.0]], [[0.0, 0.0, 0.5]])
+    """
+    R = np.asarray(frames, dtype=np.float64)
+    if R.ndim != 3 or R.shape[1:] != (3, 3):
+        raise CreepError(f"frames must have shape (m, 3, 3), got {R.shape}")
+    m = R.shape[0]
+    Fx, Fy, Mz = (np.broadcast_to(np.asarray(v, dtype=np.float64), (m,))
+                  for v in (forces.Fx, forces.Fy, forces.Mz))
+    N = np.broadcast_to(np.asarray(N, dtype=np.float64), (m,))
+    for name, v in (("Fx", Fx), ("Fy", Fy), ("Mz", Mz), ("N", N)):
+        _finite(name, v)
+    local = np.stack([Fx, Fy, N], axis=-1)
+    force = np.einsum("mij,mj->mi", R, local)
+    moment = R[:, :, 2] * Mz[:, None]
+    return force, moment
+
+
+def y_over_q(force: ArrayLike, wheel: ArrayLike | None = None) -> NDArray[np.float64]:
+    """Ratio Y/Q of lateral to vertical wheel force, summed over each wheel's contacts.
+
+    Parameters
+    ----------
+    force : (m, 3) float
+        Contact forces on the wheel in the track frame (``t``, ``j`` lateral left, ``k`` up),
+        e.g. from :func:`to_track`.
+    wheel : (m,) int, optional
+        Wheel index of each contact (e.g. 0 right, 1 left); default all one wheel.
+
+    Returns
+    -------
+    (n_wheels,) float
+        ``sum F_j / sum F_k`` per wheel index ``0 .. max(wheel)`` (signed: positive when the
+        lateral force on the wheel points left).
+
+    Examples
+    --------
+    >>> y_over_q([[0.0, 3.0, 10.0], [0.0, 1.0, 10.0]], [0, 0]).tolist()
+    [0.2]
+    """
+    F = np.asarray(force, dtype=np.float64)
+    if F.ndim != 2 or F.shape[1] != 3:
+        raise CreepError(f"force must have shape (m, 3), got {F.shape}")
+    _finite("force", F)
+    w = np.zeros(F.shape[0], dtype=np.intp) if wheel is None else np.asarray(wheel)
+    if w.shape != (F.shape[0],) or (w.size and w.min() < 0):
+        raise CreepError(f"wheel must be (m,) non-negative integers, got shape {w.shape}")
+    n = int(w.max()) + 1 if w.size else 0
+    Y = np.bincount(w, F[:, 1], minlength=n)
+    Q = np.bincount(w, F[:, 2], minlength=n)
+    if np.any(Q <= 0.0):
+        i = int(np.flatnonzero(Q <= 0.0)[0])
+        raise LoadError(f"wheel {i} has no vertical load (Q = {float(Q[i])} N)")
+    return Y / Q
+
+
+def nadal_limit(gamma: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
+    """Nadal's flange-climb limit ``Y/Q = (tan gamma - mu) / (1 + mu tan gamma)`` (Nadal 1908).
+
+    Parameters
+    ----------
+    gamma : float or array
+        Flange contact angle (rad), in (0, pi/2).
+    mu : float or array
+        Friction coefficient, >= 0.
+
+    Examples
+    --------
+    >>> round(float(nadal_limit(np.radians(70.0), 0.3)), 4)
+    1.3416
+    """
+    g = np.asarray(gamma, dtype=np.float64)
+    m = np.asarray(mu, dtype=np.float64)
+    bad = ~((g > 0.0) & (g < np.pi / 2))
+    if np.any(bad):
+        raise CreepError(f"contact angle must lie in (0, pi/2) rad, got {float(g[bad].ravel()[0])}")
+    bad = ~(m >= 0.0) | ~np.isfinite(m)
+    if np.any(bad):
+        raise LoadError(f"friction coefficient must be finite and >= 0, got {float(m[bad].ravel()[0])}")
+    t = np.tan(g)
+    return (t - m) / (1.0 + m * t)
