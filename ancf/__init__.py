@@ -16,8 +16,11 @@ Cable3, Cable5 -- two-node Hermite cable elements (``ancf.elements``)
 
 Meshes and geometry
 -------------------
-CableMesh      -- mesh of cable elements; evaluation, curvature, torsion, frames, length
-fit            -- interpolate a parametric curve (C1, C2-constrained cubic, or quintic)
+CableMesh      -- mesh of cable elements; evaluation, curvature, torsion, frames, length;
+                  its continuity record (``continuity``, ``c1_nodes``)
+interpolate    -- a mesh through nodal values (C1, C2-constrained cubic, or quintic),
+                  recording its continuity
+fit            -- sample a parametric curve and interpolate it
 curvature, torsion, frenet, arc_length, closest_point
 
 B-splines
@@ -64,6 +67,7 @@ from ancf.elements import Cable3, Cable5
 from ancf.errors import AncfError, BSplineError, ConvergenceError, MeshError, ParameterError
 from ancf.forces import elastic_forces, mass_matrix, strain_energy
 from ancf.geometry import arc_length, closest_point, curvature, fit, frenet, torsion
+from ancf._interpolate import interpolate
 from ancf.mesh import CableMesh
 from ancf.model import AnisotropicSectionWarning, Model, Section
 from ancf.rotation import RotationField, interpolation_errors, objectivity
@@ -77,6 +81,7 @@ __all__ = [
     "Cable5",
     # meshes and geometry
     "CableMesh",
+    "interpolate",
     "fit",
     "curvature",
     "torsion",

@@ -207,12 +207,15 @@ def _end_derivatives(mesh: CableMesh, k: int):
     return end.sum(axis=1), start.sum(axis=1), bound
 
 
-def _continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
-    """Continuity order at each interior breakpoint (between consecutive elements).
+def _detected_continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
+    """Continuity order at each interior breakpoint (between consecutive elements), detected
+    from the jumps of the end derivatives.
 
-    Derivative ``k`` counts as continuous where its jump is at most ``rel`` times its
-    magnitude there plus the rounding bound of the two evaluations (translation invariant up
-    to the rounding of the coordinates themselves).
+    Derivative ``k`` counts as continuous where its jump is at most ``rel`` times the scale of
+    that derivative over the whole mesh (its largest end value; a jump of round-off size on a
+    straight part, where ``r_xx`` is itself round-off, stays continuous) plus the rounding
+    bound of the two evaluations (translation invariant up to the rounding of the coordinates
+    themselves).
     """
     p = mesh.order
     ne = mesh.n_elements
@@ -222,26 +225,53 @@ def _continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
     done = np.zeros(ne - 1, dtype=bool)
     for k in range(p):
         left, right, bound = _end_derivatives(mesh, k)
-        mag = np.maximum(np.abs(left), np.abs(right)).max(axis=1)
-        tol = rel * mag + 2 * np.finfo(float).eps * bound.max(axis=1)
+        scale = float(np.maximum(np.abs(left), np.abs(right)).max())
+        tol = rel * scale + 2 * np.finfo(float).eps * bound.max(axis=1)
         jump = np.abs(left - right).max(axis=1) > tol
         cont[jump & ~done] = k - 1
         done |= jump
     return cont
 
 
+def _continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
+    """Continuity order at each interior breakpoint: the mesh's record
+    (:attr:`CableMesh.continuity`) where the coordinates still honour it, else detected.
+
+    A record is the builder's knowledge and is never raised by detection (round-off cannot
+    make a node smoother or rougher than it was built); a breakpoint whose recorded
+    derivatives jump by more than the detection tolerance (coordinates changed by
+    :meth:`CableMesh.with_q` without keeping the smoothness, e.g. a deformed C1 mesh) falls
+    back to the detected value, so the spline always equals the mesh.
+    """
+    rec = mesh.continuity
+    if rec is None:
+        return _detected_continuity(mesh, rel)
+    det = _detected_continuity(mesh, rel)
+    return np.where(det < rec, det, rec).astype(np.int64)
+
+
 def knot_multiplicities(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -> NDArray[np.int64]:
     """Multiplicity ``p - c`` (clamped to ``1..p``) of each interior breakpoint of the mesh.
 
-    ``c`` is the continuity order present at the breakpoint (see :func:`to_bspline`). With
-    ``reduce=False`` the element's own continuity is assumed wherever it holds by
-    construction (Cable3: 2, Cable5: 3) and only joints get more.
+    ``c`` is the continuity order at the breakpoint: the mesh's record
+    (:attr:`CableMesh.continuity`, set by :func:`ancf.interpolate`, :func:`ancf.fit`,
+    :func:`ancf.from_bspline`), or, for a mesh built from raw arrays, the one detected from
+    derivative jumps with the tolerance ``rel`` relative to the mesh's scale of each
+    derivative (see :func:`to_bspline`). With ``reduce=False`` the element's own continuity
+    is assumed wherever it holds by construction (Cable3: 1, Cable5: 2) and only joints get
+    more.
+
+    Examples
+    --------
+    >>> import ancf
+    >>> ancf.knot_multiplicities(ancf.CableMesh.straight(3.0, 3)).tolist()
+    [1, 1]
     """
     rel = TOL.c2_rel if rel is None else rel
     p = mesh.order
     cont = _continuity(mesh, rel)
     if not reduce:
-        cont = np.minimum(cont, mesh.element.vectors_per_node - 1)
+        cont = np.minimum(cont, mesh.element.continuity)
     return np.clip(p - cont, 1, p)
 
 
@@ -253,12 +283,13 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
     ----------
     mesh : CableMesh
     rel : float, optional
-        Relative tolerance on derivative jumps for a node to count as smoother
-        (default ``TOL.c2_rel``): a derivative counts as continuous where its jump is at most
-        ``rel`` times its magnitude there plus the rounding bound of its evaluation. On
-        very fine meshes far from the origin a jump can be smaller than the rounding of the
-        stored coordinates themselves; the node may then count as smoother, and the spline
-        still equals the mesh to that rounding.
+        Only where the continuity is not recorded (a mesh built from raw arrays; see
+        :attr:`CableMesh.continuity`) or no longer holds: relative tolerance on derivative
+        jumps (default ``TOL.c2_rel``). A derivative counts as continuous where its jump is
+        at most ``rel`` times the largest value of that derivative at the mesh's breakpoints
+        plus the rounding bound of its evaluation. On very fine meshes far from the origin a
+        jump can be smaller than the rounding of the stored coordinates themselves; the node
+        may then count as smoother, and the spline still equals the mesh to that rounding.
     reduce : bool
         ``False`` keeps the element's own multiplicity (Cable3: 2, Cable5: 3) even where the
         mesh happens to be smoother.
@@ -267,7 +298,18 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
     -------
     scipy.interpolate.BSpline
         Degree 3 (``Cable3``) or 5 (``Cable5``), clamped, ``c`` of shape (n_ctrl, 3), the same
-        parameter as the mesh.
+        parameter as the mesh. The interior knot multiplicities are ``p - c`` with ``c`` the
+        recorded continuity of each breakpoint (:func:`knot_multiplicities`), so a C2 cubic
+        mesh has ``n_elements + 3`` control points plus one per C1 node and two per joint.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import ancf
+    >>> x = np.linspace(0.0, 2.0, 5)
+    >>> mesh = ancf.interpolate(x, np.c_[x, x**2, 0 * x], np.c_[1 + 0 * x, 2 * x, 0 * x], c2=True)
+    >>> ancf.to_bspline(mesh).c.shape
+    (7, 3)
     """
     if not isinstance(mesh, CableMesh):
         raise BSplineError(f"expected a CableMesh, got {type(mesh).__name__}")
@@ -389,7 +431,10 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
     CableMesh
         Nodes at the distinct knots. Where the spline is less smooth than the element's
         own continuity (e.g. a cubic knot of multiplicity 3, a quintic one of multiplicity
-        >= 4), the node becomes a C0 joint (repeated parameter) carrying both sides.
+        >= 4), the node becomes a C0 joint (repeated parameter) carrying both sides. The
+        continuity of the spline, ``C^(k - m)`` at a knot of multiplicity ``m``, is recorded
+        (:attr:`CableMesh.continuity`; C1-only nodes of a cubic mesh in
+        :attr:`CableMesh.c1_nodes`), so :func:`to_bspline` gives the same knots back.
     """
     if isinstance(spline, RationalBSpline):
         return _from_rational(spline, order, tol)
@@ -424,7 +469,12 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
                        | np.repeat(~smooth, 2) & np.tile([False, True], smooth.size))
     ]
     V = np.concatenate([start[:1], inner_nodes, end[-1:]])
-    return CableMesh(node_x, V[:, 0], V[:, 1], V[:, 2] if nvec == 3 else None)
+    # the record: C^(k - m) at a knot of multiplicity m (as smooth as a knot can be: p - 1)
+    cont = np.minimum(k - counts, p - 1).astype(np.int64)
+    node_after = np.cumsum(np.concatenate([[1], reps[:-1]])) + (reps - 1)  # node index per knot
+    c1 = node_after[smooth & (cont == 1)]
+    return CableMesh(node_x, V[:, 0], V[:, 1], V[:, 2] if nvec == 3 else None,
+                     continuity=cont, c1_nodes=c1)
 
 
 def _from_rational(curve: RationalBSpline, order, tol):
@@ -461,8 +511,8 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
     Rows: per interior node (not a joint) the three components of
     ``r_xx(end of element e) - r_xx(start of element e + 1)``; per joint the three
     components of ``r_i - r_{i+1}`` (the two nodes of a joint share their position, slopes
-    stay free: C0). Nodes at the parameters ``c1_at`` (where the modelled curve is only C1)
-    get no row. For ``Cable5`` meshes only the joint rows remain (C2 by construction).
+    stay free: C0). The mesh's recorded C1 nodes (:attr:`CableMesh.c1_nodes`) and the nodes
+    at the parameters ``c1_at`` (where the modelled curve is only C1) get no row. For ``Cable5`` meshes only the joint rows remain (C2 by construction).
 
     Returns
     -------
@@ -477,7 +527,7 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
         lens = mesh.element_lengths
         en = mesh.element_nodes
         inner = np.flatnonzero(en[:-1, 1] == en[1:, 0])  # element e ends where e+1 starts
-        skip = _c1_nodes(mesh.x, c1_at)
+        skip = np.union1d(mesh.c1_nodes, _c1_nodes(mesh.x, c1_at))
         inner = inner[~np.isin(en[inner, 1], skip)]
         for e in inner:  # per interior node: 24 entries (element loop is in setup, not hot)
             bl = Cable3.shape_functions([1.0], lens[e], 2)[0]
@@ -542,7 +592,7 @@ def c2_basis(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_matrix:
         return sps.csr_matrix((np.ones(mesh.n_dofs), (rows, cols)), shape=(mesh.n_dofs, int(keep.sum())))
     offset = 0
     row_idx, col_idx, vals = [], [], []
-    c1 = _c1_nodes(mesh.x, c1_at)
+    c1 = np.union1d(mesh.c1_nodes, _c1_nodes(mesh.x, c1_at))
     for a, b in _chains(mesh):
         V, D, _ = _spline_node_maps(mesh.x[a:b], c1[(c1 > a) & (c1 < b - 1)] - a)
         nc = V.shape[1]

@@ -19,13 +19,12 @@ from typing import Callable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import make_interp_spline
 from scipy.spatial import cKDTree
 
 from ancf import _kernels
 from ancf._config import TOL
 from ancf.errors import AncfError, MeshError, ParameterError
-from ancf.mesh import CableMesh, _c1_nodes, _real_array
+from ancf.mesh import CableMesh, _real_array
 
 __all__ = ["curvature", "torsion", "frenet", "arc_length", "closest_point", "fit"]
 
@@ -274,7 +273,7 @@ def fit(
     c2: bool = False,
     c1_at: ArrayLike | None = None,
 ) -> CableMesh:
-    """Interpolate a parametric curve by an ANCF cable mesh.
+    """Interpolate a parametric curve by an ANCF cable mesh: sample, then :func:`ancf.interpolate`.
 
     Parameters
     ----------
@@ -294,24 +293,31 @@ def fit(
         from the curve. This is curvature continuity without raising the order or adding
         coordinates: the mesh equals the clamped cubic spline interpolant of the nodes.
     c1_at : (k,) float, optional
-        With ``c2=True``: interior node parameters where the curve itself is only C1 (its
-        curvature jumps, e.g. a line meeting an arc); no curvature condition is imposed there
-        and the nodal slope is the curve's, so the mesh is never smoother than the curve.
+        Parameters where the curve itself is only C1 (its curvature jumps, e.g. a line
+        meeting an arc): recorded on the mesh (:attr:`CableMesh.c1_nodes`); with ``c2=True``
+        no curvature condition is imposed there and the nodal slope is the curve's, so the
+        mesh is never smoother than the curve. See :func:`ancf.interpolate`.
 
     Returns
     -------
     CableMesh
+        With its continuity record (:attr:`CableMesh.continuity`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import ancf
+    >>> helix = lambda x, nu: np.stack([np.cos(x + nu * np.pi / 2), np.sin(x + nu * np.pi / 2),
+    ...                                 (nu == 0) * x + (nu == 1) * np.ones_like(x)], -1)
+    >>> mesh = ancf.fit(helix, np.linspace(0.0, 6.0, 13), c2=True)
+    >>> mesh.n_elements, int(mesh.continuity.min())
+    (12, 2)
     """
+    from ancf._interpolate import _node_params, interpolate
+
     if not callable(curve):
         raise ParameterError(f"curve must be a callable curve(x, nu), got {type(curve).__name__}")
-    x = _real_array("x_nodes", x_nodes)
-    if x.ndim != 1 or x.size < 2:
-        raise MeshError(f"x_nodes must be 1-D with at least 2 values, got shape {x.shape}")
-    if not np.isfinite(x).all():
-        raise MeshError(f"node parameter {x[~np.isfinite(x)][0]!r} is not finite")
-    if (np.diff(x) < 0).any():
-        i = int(np.argmax(np.diff(x) < 0))
-        raise MeshError(f"x_nodes must be non-decreasing: {x[i + 1]!r} follows {x[i]!r}")
+    x = _node_params(x_nodes)
     if order not in (3, 5):
         raise ParameterError(f"order must be 3 or 5, got {order!r}")
     if c2 and order != 3:
@@ -331,21 +337,4 @@ def fit(
             vals[nu][right] = _one_sided(curve, x[right], nu, +1, np.where(hr > 0, hr, h))
         # the position is continuous at a joint: take one value for both nodes
         vals[0][right] = vals[0][left]
-    if c2:
-        c1 = _c1_nodes(x, c1_at)
-        bounds = np.unique(np.concatenate([[0], joint + 1, c1 + 1, [x.size]]))
-        for a, b in zip(bounds[:-1], bounds[1:]):
-            if c1.size and a - 1 in c1:
-                a -= 1  # a C1 node ends one chain and starts the next
-            if b - a < 3:
-                continue
-            xc = x[a:b]
-            # relative to the first node and its parameter: the slopes then carry no rounding
-            # from large coordinates (railway positions are often 1e5 m from the origin)
-            spl = make_interp_spline(
-                xc - xc[0], vals[0][a:b] - vals[0][a], k=3,
-                bc_type=([(1, vals[1][a])], [(1, vals[1][b - 1])]),
-            )
-            vals[1][a + 1 : b - 1] = spl(xc[1:-1] - xc[0], 1)
-    return CableMesh(x, *vals)
-
+    return interpolate(x, vals[0], vals[1], vals[2] if order == 5 else None, c2=c2, c1_at=c1_at)

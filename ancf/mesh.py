@@ -4,6 +4,12 @@ A :class:`CableMesh` is a chain of two-node cable elements over a reference para
 (arc length of the reference configuration). Nodes sit at non-decreasing parameters; a
 parameter given twice is a **C0 joint**: the same position, but independent slopes (and
 ``r_xx``) on each side, the ANCF counterpart of a B-spline knot of full multiplicity (a kink).
+
+A mesh may carry the **continuity record** of whoever built it (:func:`ancf.interpolate`,
+:func:`ancf.fit`, :func:`ancf.from_bspline`, :meth:`CableMesh.straight`): the continuity order
+at each breakpoint (:attr:`CableMesh.continuity`) and the nodes where the modelled curve itself
+is only C1 (:attr:`CableMesh.c1_nodes`). :func:`ancf.to_bspline`, :func:`ancf.c2_basis` and
+``Model(c2=True)`` use it instead of guessing continuity from jumps that carry round-off.
 """
 
 from __future__ import annotations
@@ -69,6 +75,16 @@ class CableMesh:
     r_xx : (n, 3) float, optional
         Nodal second derivatives; given, the mesh is of quintic ``Cable5`` elements, otherwise
         of cubic ``Cable3`` elements.
+    continuity : (n_elements - 1,) int, optional
+        The continuity order the builder knows at each breakpoint between consecutive elements
+        (see :attr:`continuity`): 0 .. p - 1 at a joint, the element's own order
+        (``Cable3``: 1, ``Cable5``: 2) .. p - 1 elsewhere, ``p`` the element degree. Without
+        it (a mesh from raw arrays) the continuity is detected numerically where needed.
+    c1_nodes : (k,) int, optional
+        Interior, non-joint nodes where the modelled curve is only C1 (its curvature jumps,
+        e.g. a line meeting an arc); ``Cable3`` only (a ``Cable5`` node is C2 by
+        construction: use a joint there). C2 conditions (:func:`ancf.c2_basis`,
+        ``Model(c2=True)``) are never imposed at them.
 
     Notes
     -----
@@ -89,7 +105,16 @@ class CableMesh:
     array([0.5, 1.5])
     """
 
-    def __init__(self, x: ArrayLike, r: ArrayLike, r_x: ArrayLike, r_xx: ArrayLike | None = None):
+    def __init__(
+        self,
+        x: ArrayLike,
+        r: ArrayLike,
+        r_x: ArrayLike,
+        r_xx: ArrayLike | None = None,
+        *,
+        continuity: ArrayLike | None = None,
+        c1_nodes: ArrayLike | None = None,
+    ):
         x = _real_array("x", x)
         if x.ndim != 1 or x.size < 2:
             raise MeshError(f"x must be a 1-D array of at least 2 node parameters, got shape {x.shape}")
@@ -132,6 +157,62 @@ class CableMesh:
         self._x0 = np.ascontiguousarray(x[starts])
         self._lens = np.ascontiguousarray(dx[starts])
         self._coords = self._element_coords()
+        self._continuity, self._c1_nodes = self._check_record(continuity, c1_nodes)
+
+    def _check_record(self, continuity, c1_nodes):
+        """Validated, read-only continuity record (see :attr:`continuity`, :attr:`c1_nodes`)."""
+        ne = self.n_elements
+        en = self._elem_nodes
+        at_joint = en[1:, 0] != en[:-1, 1]
+        own = self._element.continuity
+        p = self._element.degree
+        cont = None
+        if continuity is not None:
+            c0 = np.asarray(continuity)
+            if c0.shape != (ne - 1,) or (c0.size and c0.dtype.kind not in "iu"):
+                raise MeshError(
+                    f"continuity must be {ne - 1} integers (one per breakpoint), got "
+                    f"shape {c0.shape} of dtype {c0.dtype}"
+                )
+            cont = c0.astype(np.int64)
+            lo = np.where(at_joint, 0, own)
+            bad = (cont < lo) | (cont > p - 1)
+            if bad.any():
+                b = int(np.flatnonzero(bad)[0])
+                where = "joint" if at_joint[b] else "node"
+                raise MeshError(
+                    f"continuity {int(cont[b])} at the {where} x = {float(self._x0[b + 1])} "
+                    f"(breakpoint {b}) outside {int(lo[b])}..{p - 1} for {self._element.name}"
+                )
+            cont.setflags(write=False)
+        if c1_nodes is None:
+            c1 = np.zeros(0, dtype=np.int64)
+        else:
+            c1a = np.atleast_1d(np.asarray(c1_nodes))
+            if c1a.ndim != 1 or (c1a.size and c1a.dtype.kind not in "iu"):
+                raise MeshError(f"c1_nodes must be node indices (integers), got {c1_nodes!r}")
+            c1 = np.unique(c1a.astype(np.int64))
+            inner = en[1:, 0][~at_joint]  # interior non-joint nodes
+            bad = ~np.isin(c1, inner)
+            if bad.any():
+                raise MeshError(
+                    f"c1_nodes: node {int(c1[bad][0])} is not an interior node outside a joint"
+                )
+            if c1.size and own >= 2:
+                raise MeshError(
+                    f"c1_nodes {c1.tolist()}: {self._element.name} nodes are C2 by construction; "
+                    "make the node a joint (a repeated parameter) where the curve is only C1"
+                )
+            if cont is not None:
+                b = np.searchsorted(en[1:, 0], c1)  # breakpoint of each node
+                wrong = cont[b] != 1
+                if wrong.any():
+                    raise MeshError(
+                        f"c1 node {int(c1[wrong][0])} has recorded continuity "
+                        f"{int(cont[b[wrong][0]])}, expected 1"
+                    )
+        c1.setflags(write=False)
+        return cont, c1
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -162,11 +243,13 @@ class CableMesh:
         x = np.linspace(0.0, float(length), int(n_elements) + 1)
         r = o + x[:, None] * d
         r_x = np.tile(d, (x.size, 1))
+        if order not in (3, 5):
+            raise MeshError(f"order must be 3 or 5, got {order!r}")
+        # a straight line is smooth everywhere: every breakpoint as smooth as a knot can be
+        cont = np.full(int(n_elements) - 1, order - 1, dtype=np.int64)
         if order == 3:
-            return cls(x, r, r_x)
-        if order == 5:
-            return cls(x, r, r_x, np.zeros_like(r))
-        raise MeshError(f"order must be 3 or 5, got {order!r}")
+            return cls(x, r, r_x, continuity=cont)
+        return cls(x, r, r_x, np.zeros_like(r), continuity=cont)
 
     def _element_coords(self) -> NDArray[np.float64]:
         vecs = [self._r, self._r_x] + ([self._r_xx] if self._r_xx is not None else [])
@@ -234,6 +317,30 @@ class CableMesh:
         return np.flatnonzero(np.diff(self._x) == 0)
 
     @property
+    def continuity(self) -> NDArray[np.int64] | None:
+        """(n_elements - 1,) int continuity order at each breakpoint, or ``None``.
+
+        Entry ``b`` is the order ``c`` of the derivatives that agree between element ``b`` and
+        element ``b + 1`` (``C^c``), as recorded by whoever built the mesh
+        (:func:`ancf.interpolate`, :func:`ancf.fit`, :func:`ancf.from_bspline`,
+        :meth:`straight`): 0 at a kink, 1 where only the slope is continuous, up to ``p - 1``
+        (``p`` the degree; every node stays a knot). ``None`` for a mesh built from raw arrays;
+        :func:`ancf.to_bspline` then detects it numerically. Kept by :meth:`with_q`.
+        Read-only.
+        """
+        return self._continuity
+
+    @property
+    def c1_nodes(self) -> NDArray[np.int64]:
+        """(k,) int interior nodes (not joints) where the modelled curve is only C1.
+
+        There the curvature of the curve jumps (a line meeting an arc); C2 conditions
+        (:func:`ancf.c2_constraints`, :func:`ancf.c2_basis`, ``Model(c2=True)``) are never
+        imposed. Empty when none are recorded. Kept by :meth:`with_q`. Read-only.
+        """
+        return self._c1_nodes
+
+    @property
     def dofs_per_node(self) -> int:
         return self._element.dofs_per_node()
 
@@ -261,7 +368,8 @@ class CableMesh:
         if q.shape != (self.n_dofs,):
             raise MeshError(f"q must have shape ({self.n_dofs},), got {q.shape}")
         v = q.reshape(self.n_nodes, self._element.vectors_per_node, 3)
-        return CableMesh(self._x, v[:, 0], v[:, 1], v[:, 2] if self._r_xx is not None else None)
+        return CableMesh(self._x, v[:, 0], v[:, 1], v[:, 2] if self._r_xx is not None else None,
+                         continuity=self._continuity, c1_nodes=self._c1_nodes)
 
     def __repr__(self) -> str:
         return (
