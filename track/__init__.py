@@ -39,9 +39,12 @@ Rails, profiles, surfaces (:mod:`track.rails`, :mod:`track.profiles`, :mod:`trac
 RailPair -- left/right rail curves of an alignment: position, tangent, profile_frame (zero
     yaw), pitch, relative_pitch, to_ancf, to_bspline
 RailCurve -- one rail; ancf_rail_errors -- ANCF rail error against element length
+RailSweep, SweepSample -- the public sweep protocol (rail point and profile frame with two
+    station derivatives) that RailCurve, AncfRailSweep (a rail as an ANCF mesh) and
+    BSplineRailSweep (a rail as a B-spline) implement
 RailProfile -- rail profiles (60E1 from data, .prr and two-column readers, inclination)
-RailSurface, BSplineSurface, rail_surfaces -- swept rail surfaces: normals, principal
-    curvatures, B-spline surface, trimesh
+RailSurface, BSplineSurface, rail_surfaces -- swept rail surfaces over any RailSweep: normals,
+    principal curvatures, locate (the inverse), B-spline surface, trimesh
 
 Input files (:mod:`track.io`)
 -----------------------------
@@ -89,7 +92,15 @@ from track.errors import (
     UnitError,
 )
 from track.profiles import RailProfile
-from track.rails import RailCurve, RailPair, ancf_rail_errors
+from track.rails import (
+    AncfRailSweep,
+    BSplineRailSweep,
+    RailCurve,
+    RailPair,
+    RailSweep,
+    SweepSample,
+    ancf_rail_errors,
+)
 from track.surface import BSplineSurface, RailSurface, rail_surfaces
 from track.io import design_table_from_rows, read_design_table, read_ifc, read_landxml
 from track.transitions import LAWS, blend, blend_integral, canonical_law
@@ -112,6 +123,10 @@ __all__ = [
     "RailPair",
     "RailCurve",
     "ancf_rail_errors",
+    "RailSweep",
+    "SweepSample",
+    "AncfRailSweep",
+    "BSplineRailSweep",
     "RailProfile",
     "RailSurface",
     "BSplineSurface",

@@ -64,7 +64,7 @@ Sany, Shabana, UIC Tech. Rep. MBS00-4-UIC 2000 (curved track with ANCF); track.m
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -75,7 +75,9 @@ from track.alignment import Alignment, station_array
 from track.errors import ContinuityError, GeometryError, StationError, TrackError
 from track.transitions import KINKS
 
-__all__ = ["RailCurve", "RailPair", "RailTolerances", "RAIL_TOL", "ancf_rail_errors"]
+__all__ = ["RailCurve", "RailPair", "RailSweep", "SweepSample", "AncfRailSweep",
+           "BSplineRailSweep", "zero_yaw_frame", "RailTolerances", "RAIL_TOL",
+           "ancf_rail_errors"]
 
 Side = Literal["left", "right"]
 Parameter = Literal["arc_length", "station"]
@@ -111,6 +113,9 @@ class RailTolerances:
     merge: float = 1e-9
     #: largest probe step (m) for one-sided limits at repeated mesh nodes
     one_sided_step: float = 1e-4
+    #: relative mismatch (to the rail length) allowed between the parameter range of a mesh
+    #: or B-spline and the rail's arc length (or station) range it stands for
+    sweep_range: float = 1e-6
 
 
 RAIL_TOL = RailTolerances()
@@ -174,6 +179,147 @@ def _breakpoints(alignment) -> NDArray[np.float64]:
         if np.min(np.abs(out - p)) > tol:
             out = np.sort(np.append(out, p))
     return out
+
+
+# ----------------------------------------------------------------------------- sweep protocol
+@dataclass(frozen=True)
+class SweepSample:
+    """A rail sweep at stations: rail point, profile frame and their station derivatives.
+
+    Attributes
+    ----------
+    position : (..., 3) float
+        Rail point :math:`r(u)` in m.
+    position_u, position_uu : (..., 3) float or None
+        :math:`r_u`, :math:`r_{uu}` (``None`` above the requested order).
+    frame : (..., 3, 3) float
+        Profile frame :math:`P = [T, j_p, k_p]` (columns): unit tangent, lateral (left), up.
+    frame_u, frame_uu : (..., 3, 3) float or None
+        :math:`P'`, :math:`P''` (``None`` above the requested order).
+    """
+
+    position: NDArray[np.float64]
+    position_u: NDArray[np.float64] | None
+    position_uu: NDArray[np.float64] | None
+    frame: NDArray[np.float64]
+    frame_u: NDArray[np.float64] | None
+    frame_uu: NDArray[np.float64] | None
+
+    @classmethod
+    def from_flat(cls, shape: tuple[int, ...], r: tuple[NDArray, ...],
+                  P: tuple[NDArray, ...]) -> "SweepSample":
+        """From flat ``(m, 3)`` / ``(m, 3, 3)`` derivative tuples, reshaped to ``shape``."""
+        rr = [a.reshape(shape + (3,)) for a in r] + [None] * (3 - len(r))
+        PP = [a.reshape(shape + (3, 3)) for a in P] + [None] * (3 - len(P))
+        return cls(rr[0], rr[1], rr[2], PP[0], PP[1], PP[2])
+
+
+@runtime_checkable
+class RailSweep(Protocol):
+    """What a rail surface needs of a rail: the public sweep protocol.
+
+    Implemented by the exact :class:`RailCurve`, by :class:`AncfRailSweep` (a rail given as an
+    ANCF cable mesh) and by :class:`BSplineRailSweep` (a rail given as a B-spline); any object
+    with these members serves :class:`track.surface.RailSurface`.
+
+    Attributes
+    ----------
+    side : {"left", "right"}
+    sign : float
+        ``+1.0`` on the left rail, ``-1.0`` on the right: the profile's ``y`` (to the field
+        side) runs along ``sign * j_p``.
+    station_range : (float, float)
+        Stations ``(u_start, u_end)`` in m over which :meth:`sweep` is defined.
+    breakpoints : (n,) float
+        Stations (both ends included, increasing) between which the sweep is smooth.
+    breakpoint_continuity : (n,) int
+        Continuity order of the rail point in the station at each breakpoint (-1 torn, 0
+        kink, 1, 2; 2 at the two ends).  The profile frame follows the tangent and is one
+        order less smooth.
+    """
+
+    side: str
+    sign: float
+
+    @property
+    def station_range(self) -> tuple[float, float]: ...
+
+    @property
+    def breakpoints(self) -> NDArray[np.float64]: ...
+
+    @property
+    def breakpoint_continuity(self) -> NDArray[np.int64]: ...
+
+    def sweep(self, u: ArrayLike, der: int = 2) -> SweepSample:
+        """Rail point and profile frame with station derivatives up to ``der`` at ``u``."""
+        ...
+
+
+def _sweep_der(der: object) -> int:
+    if isinstance(der, (bool, np.bool_)) or der not in (0, 1, 2):
+        raise GeometryError(f"sweep derivative order {der!r}: expected 0, 1 or 2")
+    return int(der)  # type: ignore[arg-type]
+
+
+def _unit(w: tuple[NDArray, ...]) -> tuple[NDArray, ...]:
+    r"""Unit vector :math:`n = w/|w|` and its derivatives from those of :math:`w`.
+
+    With :math:`\rho = |w|`: :math:`\rho' = n\cdot w'`, :math:`n' = (w' - \rho' n)/\rho`,
+    :math:`\rho'' = n'\cdot w' + n\cdot w''`, :math:`n'' = (w'' - \rho'' n - 2\rho' n')/\rho`.
+    """
+    rho = _norm(w[0])[:, None]
+    if np.any(rho == 0.0):
+        raise GeometryError("degenerate rail sweep: zero tangent or lateral axis parallel to "
+                            "the tangent")
+    n = w[0] / rho
+    out = [n]
+    if len(w) > 1:
+        rho1 = _dot(n, w[1])[:, None]
+        n1 = (w[1] - rho1 * n) / rho
+        out.append(n1)
+        if len(w) > 2:
+            rho2 = (_dot(n1, w[1]) + _dot(n, w[2]))[:, None]
+            out.append((w[2] - rho2 * n - 2.0 * rho1 * n1) / rho)
+    return tuple(out)
+
+
+def zero_yaw_frame(T: tuple[NDArray, ...], j: tuple[NDArray, ...]) -> tuple[NDArray, ...]:
+    r"""Profile frame with zero yaw from a unit tangent and the track frame's lateral axis.
+
+    Parameters
+    ----------
+    T : tuple of (m, 3) float
+        Unit rail tangent and its first ``d`` station derivatives (``d`` = 0, 1 or 2).
+    j : tuple of (m, 3) float
+        Lateral axis of the track frame and the same derivatives.
+
+    Returns
+    -------
+    tuple of (m, 3, 3) float
+        :math:`P = [T, j_p, k_p]` and its first ``d`` derivatives, with
+        :math:`j_p = (j - (j\cdot T)T)/|j - (j\cdot T)T|` (Gram-Schmidt) and
+        :math:`k_p = T\times j_p`.  For the exact rail this is the frame
+        :math:`A R_y(-\beta) R_z(\gamma)` of :meth:`RailCurve.profile_frame`: the track frame
+        pitched about :math:`j` until its first axis is the rail tangent (Marquis, Zaazaa,
+        Sinokrot & Shabana, ASME J. Comput. Nonlinear Dyn. 5(1) 011007, 2010).
+    """
+    d = len(T) - 1
+    c = [_dot(j[0], T[0])[:, None]]
+    w = [j[0] - c[0] * T[0]]
+    if d >= 1:
+        c.append((_dot(j[1], T[0]) + _dot(j[0], T[1]))[:, None])
+        w.append(j[1] - c[1] * T[0] - c[0] * T[1])
+    if d >= 2:
+        c2 = (_dot(j[2], T[0]) + 2.0 * _dot(j[1], T[1]) + _dot(j[0], T[2]))[:, None]
+        w.append(j[2] - c2 * T[0] - 2.0 * c[1] * T[1] - c[0] * T[2])
+    jp = _unit(tuple(w))
+    kp = [np.cross(T[0], jp[0])]
+    if d >= 1:
+        kp.append(np.cross(T[1], jp[0]) + np.cross(T[0], jp[1]))
+    if d >= 2:
+        kp.append(np.cross(T[2], jp[0]) + 2.0 * np.cross(T[1], jp[1])
+                  + np.cross(T[0], jp[2]))
+    return tuple(np.stack([T[i], jp[i], kp[i]], axis=2) for i in range(d + 1))
 
 
 # ----------------------------------------------------------------------------- rail curve
@@ -402,8 +548,9 @@ class RailCurve:
         s = shape + (3, 3)
         return P[0].reshape(s), P[1].reshape(s), P[2].reshape(s)
 
-    def _sweep(self, uu: NDArray) -> tuple[tuple[NDArray, ...], tuple[NDArray, ...]]:
-        r"""(r, r_u, r_uu) and (P, P', P'') at validated 1-D stations, one kinematics pass.
+    def _sweep(self, uu: NDArray, der: int = 2
+               ) -> tuple[tuple[NDArray, ...], tuple[NDArray, ...]]:
+        r"""(r, r_u, r_uu) and (P, P', P'') up to ``der`` at validated 1-D stations.
 
         :math:`P = A R_y(-\beta) R_z(\gamma)` turns with
         :math:`\Omega = \omega - \beta' j + \gamma' k_\beta` (:math:`k_\beta` the pitched up
@@ -412,22 +559,54 @@ class RailCurve:
         :math:`\Omega' = \omega' - \beta'' j - \beta'\,\omega\times j + \gamma'' k_\beta
         + \gamma' (\omega - \beta' j)\times k_\beta`.
         """
-        kin = self._kinematics(uu)
+        kin = self._kinematics(uu, 1 if der == 0 else 2)
         ang = self._angles(kin)
-        b2, g2 = self._angle_second_derivatives(uu)
-        w, w1 = self._omega(uu)
         P0 = self._pitched(kin["A"], ang["beta"], ang["gamma"])
+        r = (kin["r0"], kin["r1"], kin["r2"]) if der else (kin["r0"],)
+        if der == 0:
+            return r[:1], (P0,)
+        w, w1 = self._omega(uu)
         j = kin["A"][:, :, 1]
         kb = P0[:, :, 2]
         cols = (P0[:, :, 0], P0[:, :, 1], kb)
         b1, g1 = ang["beta1"][:, None], ang["gamma1"][:, None]
         W = w - b1 * j + g1 * kb
+        d1 = tuple(np.cross(W, c) for c in cols)
+        P1 = np.stack(d1, axis=2)
+        if der == 1:
+            return r[:2], (P0, P1)
+        b2, g2 = self._angle_second_derivatives(uu)
         W1 = (w1 - b2[:, None] * j - b1 * np.cross(w, j) + g2[:, None] * kb
               + g1 * np.cross(w - b1 * j, kb))
-        d1 = tuple(np.cross(W, c) for c in cols)
         d2 = tuple(np.cross(W1, c) + np.cross(W, dc) for c, dc in zip(cols, d1))
-        P = (P0, np.stack(d1, axis=2), np.stack(d2, axis=2))
-        return (kin["r0"], kin["r1"], kin["r2"]), P
+        return r, (P0, P1, np.stack(d2, axis=2))
+
+    # ------------------------------------------------------------------ sweep protocol
+    @property
+    def station_range(self) -> tuple[float, float]:
+        """(float, float): the stations ``(0, length of the alignment)`` in m."""
+        return 0.0, float(self.alignment.length)
+
+    def sweep(self, u: ArrayLike, der: int = 2) -> SweepSample:
+        """The rail sweep at stations ``u``: :class:`RailSweep` protocol, exact.
+
+        Parameters
+        ----------
+        u : (m,) float or float
+            Stations in m.
+        der : {0, 1, 2}
+            Highest station derivative returned.
+
+        Returns
+        -------
+        SweepSample
+            Rail point, profile frame (:meth:`profile_frame`) and their station derivatives
+            (:meth:`profile_frame_derivatives` for the accuracy of :math:`P''`).
+        """
+        der = _sweep_der(der)
+        uu, shape = self._stations(u)
+        r, P = self._sweep(uu, der)
+        return SweepSample.from_flat(shape, r, P)
 
     def _angle_second_derivatives(self, uu: NDArray) -> tuple[NDArray, NDArray]:
         h = RAIL_TOL.angle_step
@@ -500,15 +679,15 @@ class RailCurve:
         raise StationError(f"station of rail arc length did not converge ({np.abs(f).max():.3e} m)")
 
     # ------------------------------------------------------------------ parametric evaluation
-    def evaluate(self, x: ArrayLike, nu: int = 0,
+    def evaluate(self, x: ArrayLike, der: int = 0,
                  parameter: Parameter = "arc_length") -> NDArray[np.float64]:
-        r"""The ``nu``-th derivative of the rail with respect to a mesh parameter.
+        r"""The ``der``-th derivative of the rail with respect to a mesh parameter.
 
         Parameters
         ----------
         x : (m,) float
             Rail arc length (``parameter="arc_length"``) or station (``"station"``).
-        nu : {0, 1, 2}
+        der : {0, 1, 2}
         parameter : {"arc_length", "station"}
 
         Returns
@@ -520,34 +699,66 @@ class RailCurve:
         Raises
         ------
         GeometryError
-            ``nu`` above 2 (the alignment has exact derivatives up to order 2 only).
+            ``der`` above 2 (the alignment has exact derivatives up to order 2 only).
         """
-        if nu not in (0, 1, 2):
-            raise GeometryError(f"rail derivative order {nu!r}: available 0, 1, 2")
+        if isinstance(der, (bool, np.bool_)) or der not in (0, 1, 2):
+            raise GeometryError(f"rail derivative order {der!r}: available 0, 1, 2")
         if parameter == "station":
-            return self.position(station_array(x, "rail station")[0], nu)
+            return self.position(station_array(x, "rail station")[0], der)
         if parameter != "arc_length":
             raise TrackError(f"mesh parameter {parameter!r}: expected 'arc_length' or 'station'")
         uu = self.station(station_array(x, "rail arc length")[0])
-        kin = self._kinematics(uu, nu)
-        if nu == 0:
+        kin = self._kinematics(uu, der)
+        if der == 0:
             return kin["r0"]
         d = kin["r1"]
         sigma = _norm(d)[:, None]
         T = d / sigma
-        if nu == 1:
+        if der == 1:
             return T
         dd = kin["r2"]
         return (dd - _dot(dd, T)[:, None] * T) / sigma**2
 
+    def __call__(self, x: ArrayLike, nu: int = 0) -> NDArray[np.float64]:
+        """The rail as a curve in its arc length, with scipy's curve protocol.
+
+        ``rail(x, nu)`` is ``evaluate(x, der=nu, parameter="arc_length")``; the keyword is
+        ``nu`` here only because this is the call signature of
+        ``scipy.interpolate.BSpline.__call__(x, nu)``, which :func:`ancf.fit` expects of a
+        curve.  Everywhere else the derivative order is ``der``.
+
+        Examples
+        --------
+        >>> from track.alignment import Alignment, Line
+        >>> rail = RailPair(Alignment([Line(10.0)])).left
+        >>> rail(2.0, 1).tolist()
+        [1.0, 0.0, 0.0]
+        """
+        return self.evaluate(x, nu, "arc_length").reshape(np.shape(x) + (3,))
+
     # ------------------------------------------------------------------ joints
     @property
-    def joints(self) -> NDArray[np.float64]:
-        """(n,) float: stations where the rail may lose smoothness (including 0 and the end):
-        every joint of the alignment (horizontal, vertical, cant) plus the interior break of
-        each piecewise transition law (the midpoint of a Helmert / Schramm segment, where the
-        law's second derivative jumps)."""
+    def breakpoints(self) -> NDArray[np.float64]:
+        """(n,) float: design stations where the rail may lose smoothness (0 and the end
+        included): every joint of the alignment (horizontal, vertical, cant) plus the interior
+        break of each piecewise transition law (the midpoint of a Helmert / Schramm segment,
+        where the law's second derivative jumps).  Between two breakpoints the rail is smooth.
+
+        Not to be confused with :attr:`ancf.CableMesh.joints`, the indices of the C0 nodes of a
+        mesh; :attr:`joints` is the former name of this property and stays as an alias.
+        """
         return self._breaks.copy()
+
+    @property
+    def joints(self) -> NDArray[np.float64]:
+        """(n,) float: alias of :attr:`breakpoints` (design stations, not mesh nodes)."""
+        return self.breakpoints
+
+    @property
+    def breakpoint_continuity(self) -> NDArray[np.int64]:
+        """(n,) int: continuity order of the rail point in the station at each breakpoint
+        (:meth:`joint_continuity` with ``parameter="station"``; :class:`RailSweep` protocol)."""
+        return self.joint_continuity("station")
 
     def joint_continuity(self, parameter: Parameter = "arc_length") -> NDArray[np.int64]:
         r"""Continuity order (-1, 0, 1 or 2) of this rail at each joint (2 at the two ends).
@@ -564,7 +775,7 @@ class RailCurve:
         if parameter not in ("arc_length", "station"):
             raise TrackError(f"mesh parameter {parameter!r}: expected 'arc_length' or 'station'")
         if self._continuity is None:
-            j = self.joints
+            j = self.breakpoints
             self._continuity = {}
             jumps = self.joint_jumps(j[1:-1]) if j.size > 2 else None
             for par, key in (("arc_length", "curvature"), ("station", "second")):
@@ -615,7 +826,7 @@ class RailCurve:
     def tears(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Stations (k,) where this rail is torn (:meth:`joint_continuity` -1) and the gaps
         (k,) in m there."""
-        j = self.joints
+        j = self.breakpoints
         torn = np.flatnonzero(self.joint_continuity() == -1)
         if torn.size == 0:
             return np.zeros(0), np.zeros(0)
@@ -636,7 +847,7 @@ class RailCurve:
             Indices into ``x_nodes`` of C1 joints where a ``c2=True`` cubic chain ends.
         """
         element_length = _element_length(element_length)
-        j = self.joints
+        j = self.breakpoints
         xj = self.arc_length(j) if parameter == "arc_length" else j.copy()
         if parameter not in ("arc_length", "station"):
             raise TrackError(f"mesh parameter {parameter!r}: expected 'arc_length' or 'station'")
@@ -706,7 +917,7 @@ class RailCurve:
         c2 = bool(c2) and order == 3
         x, breaks = self.node_parameters(element_length, parameter, order, c2)
         nvec = 3 if order == 5 else 2
-        vals = [self.evaluate(x, nu, parameter) for nu in range(nvec)]
+        vals = [self.evaluate(x, der, parameter) for der in range(nvec)]
         rep = np.flatnonzero(np.diff(x) == 0.0)
         if rep.size:
             # one-sided limits at repeated nodes by quadratic extrapolation from inside each
@@ -715,15 +926,15 @@ class RailCurve:
             h = np.diff(x)
             hl = h[rep - 1]
             hr = h[rep + 1]
-            for nu in range(nvec):
+            for der in range(nvec):
                 left = self._one_sided(x[rep], -np.minimum(RAIL_TOL.one_sided_step, 0.01 * hl),
-                                       nu, parameter)
+                                       der, parameter)
                 right = self._one_sided(x[rep], np.minimum(RAIL_TOL.one_sided_step, 0.01 * hr),
-                                        nu, parameter)
-                if nu == 0:  # equal at kinks; the midpoint of a gap with tear="close"
+                                        der, parameter)
+                if der == 0:  # equal at kinks; the midpoint of a gap with tear="close"
                     left = right = 0.5 * (left + right)
-                vals[nu][rep] = left
-                vals[nu][rep + 1] = right
+                vals[der][rep] = left
+                vals[der][rep + 1] = right
         if c2:
             # clamped cubic spline slopes inside each chain between joints (C2 there), the
             # chain-end slopes from the rail: the mesh is the spline interpolant of the nodes
@@ -740,11 +951,11 @@ class RailCurve:
                 vals[1][a + 1 : b_incl - 1] = spl(xc[1:-1], 1)
         return ancf.CableMesh(x, *vals)
 
-    def _one_sided(self, xj: NDArray, step: NDArray, nu: int, parameter: Parameter
+    def _one_sided(self, xj: NDArray, step: NDArray, der: int, parameter: Parameter
                    ) -> NDArray[np.float64]:
-        """Limit of the ``nu``-th derivative at ``xj`` from the side of ``sign(step)``:
+        """Limit of the ``der``-th derivative at ``xj`` from the side of ``sign(step)``:
         quadratic extrapolation ``3 f(x+d) - 3 f(x+2d) + f(x+3d)``."""
-        f = [self.evaluate(xj + k * step, nu, parameter) for k in (1, 2, 3)]
+        f = [self.evaluate(xj + k * step, der, parameter) for k in (1, 2, 3)]
         return 3.0 * f[0] - 3.0 * f[1] + f[2]
 
     def to_bspline(self, element_length: float, order: int = 3, c2: bool = True,
@@ -857,6 +1068,249 @@ class RailPair:
                    ) -> dict[str, BSpline]:
         """B-splines ``{"left": ..., "right": ...}`` (:meth:`RailCurve.to_bspline`)."""
         return {r.side: r.to_bspline(element_length, order, c2, parameter, tear) for r in self}
+
+
+# ----------------------------------------------------------------------------- curve sweeps
+class _CurveSweep:
+    r"""A :class:`RailSweep` along a curve ``c(x)`` that represents a rail of an alignment.
+
+    The curve's parameter ``x`` is the rail's arc length or the station, as
+    :meth:`RailCurve.to_ancf` parameterises, so station ``u`` maps to ``x(u)`` of the exact
+    rail (its arc length :math:`x(u) = \int_0^u |r_u|\,du`, :math:`x' = |r_u|`,
+    :math:`x'' = r_u\cdot r_{uu}/|r_u|`, or :math:`x = u`).  The tangent is the curve's own;
+    the lateral axis is the track frame's :math:`j(u)`, orthonormalised against it
+    (:func:`zero_yaw_frame`).
+    """
+
+    _what = "curve"
+
+    def __init__(self, rail: RailCurve, parameter: Parameter, x_range: tuple[float, float]):
+        if not isinstance(rail, RailCurve):
+            raise GeometryError(f"rail must be a RailCurve, got {type(rail).__name__}")
+        if parameter not in ("arc_length", "station"):
+            raise TrackError(f"mesh parameter {parameter!r}: expected 'arc_length' or 'station'")
+        self.rail = rail
+        self.side: Side = rail.side
+        self.sign = rail.sign
+        self.parameter: Parameter = parameter
+        hi = rail.length if parameter == "arc_length" else float(rail.alignment.length)
+        x0, x1 = float(x_range[0]), float(x_range[1])
+        tol = RAIL_TOL.sweep_range * max(1.0, hi)
+        if abs(x0) > tol or abs(x1 - hi) > tol:
+            raise GeometryError(
+                f"the {self._what} spans the parameter range [{x0!r}, {x1!r}] m, but the "
+                f"{rail.side} rail's {parameter.replace('_', ' ')} runs over [0.0, {hi!r}] m"
+            )
+        self._x_range = (x0, x1)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.side}, parameter={self.parameter!r})"
+
+    def _curve(self, x: NDArray, der: int) -> NDArray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    @property
+    def station_range(self) -> tuple[float, float]:
+        """(float, float): the stations ``(0, length of the alignment)`` in m."""
+        return self.rail.station_range
+
+    def _nodes(self) -> tuple[NDArray, NDArray]:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    @property
+    def breakpoints(self) -> NDArray[np.float64]:
+        """(n,) float: stations of the curve's distinct nodes (knots), ends included."""
+        x, _ = self._nodes()
+        u = x if self.parameter == "station" else self.rail.station(np.clip(x, 0.0,
+                                                                            self.rail.length))
+        return np.clip(u, *self.station_range)
+
+    @property
+    def breakpoint_continuity(self) -> NDArray[np.int64]:
+        """(n,) int: continuity of the curve at each breakpoint (2 at the ends)."""
+        return self._nodes()[1]
+
+    def _map(self, uu: NDArray, der: int) -> tuple[dict, list[NDArray]]:
+        """Exact track kinematics at ``uu`` and ``x, x', x''`` (up to ``der``)."""
+        rail = self.rail
+        kin = rail._kinematics(uu, der) if self.parameter == "station" or der == 0 else \
+            rail._kinematics(uu, max(der, 1))
+        if self.parameter == "station":
+            xs = [uu, np.ones_like(uu), np.zeros_like(uu)]
+        else:
+            x = rail._arc(uu)
+            xs = [x]
+            if der >= 1:
+                sig = _norm(kin["r1"])
+                xs.append(sig)
+                xs.append(_dot(kin["r1"], kin["r2"]) / sig if der >= 2 else None)
+        xs[0] = np.clip(xs[0], *self._x_range)
+        return kin, xs[: der + 1]
+
+    def sweep(self, u: ArrayLike, der: int = 2) -> SweepSample:
+        """The sweep at stations ``u`` (:class:`RailSweep` protocol).
+
+        Parameters
+        ----------
+        u : (m,) float or float
+            Stations in m.
+        der : {0, 1, 2}
+
+        Returns
+        -------
+        SweepSample
+            :math:`r(u) = c(x(u))`, :math:`r_u = c_x x'`, :math:`r_{uu} = c_{xx} x'^2 + c_x x''`;
+            tangent :math:`T = c_x/|c_x|` with :math:`T_u = T_x x'`,
+            :math:`T_{uu} = T_{xx} x'^2 + T_x x''`; frame by :func:`zero_yaw_frame` from
+            :math:`T` and the track frame's :math:`j` with their derivatives.
+        """
+        der = _sweep_der(der)
+        uu, shape = self.rail._stations(u)
+        kin, xs = self._map(uu, der)
+        c = [self._curve(xs[0], k) for k in range(der + 2)]
+        That = _unit(tuple(c[1:]))
+        r = [c[0]]
+        T = [That[0]]
+        if der >= 1:
+            x1 = xs[1][:, None]
+            r.append(c[1] * x1)
+            T.append(That[1] * x1)
+        if der >= 2:
+            x2 = xs[2][:, None]
+            r.append(c[2] * x1**2 + c[1] * x2)
+            T.append(That[2] * x1**2 + That[1] * x2)
+        j = tuple(kin[f"A{k}" if k else "A"][:, :, 1] for k in range(der + 1))
+        P = zero_yaw_frame(tuple(T), j)
+        return SweepSample.from_flat(shape, tuple(r), P)
+
+    def position(self, u: ArrayLike, der: int = 0) -> NDArray[np.float64]:
+        """Rail point (``der=0``) or its station derivatives, shape ``u.shape + (3,)``."""
+        smp = self.sweep(u, _sweep_der(der))
+        return (smp.position, smp.position_u, smp.position_uu)[der]
+
+    def profile_frame(self, u: ArrayLike) -> NDArray[np.float64]:
+        """Profile frames ``[T, j_p, k_p]`` (zero yaw), shape ``u.shape + (3, 3)``."""
+        return self.sweep(u, 0).frame
+
+
+class AncfRailSweep(_CurveSweep):
+    """A rail given as an ANCF cable mesh, as a :class:`RailSweep`.
+
+    Parameters
+    ----------
+    mesh : ancf.CableMesh
+        The rail (reference or deformed), parameterised as :meth:`RailCurve.to_ancf` does:
+        its ``x`` runs over the rail's arc length ``[0, rail.length]`` (default) or over the
+        stations ``[0, alignment.length]``.
+    rail : RailCurve
+        The exact rail the mesh stands for: its alignment gives the track frame (lateral axis
+        :math:`j`) and its arc length the map from station ``u`` to ``x``.
+    parameter : {"arc_length", "station"}
+
+    Notes
+    -----
+    The profile frame has the mesh's own unit tangent and the lateral axis of the track frame
+    orthonormalised against it (zero yaw relative to the track frame), as for rail profile
+    frames on ANCF track (Rathod & Shabana, ASME J. Comput. Nonlinear Dyn. 1(3) 190-196,
+    2006; Marquis et al. 2010).  Derivatives are exact (mesh derivatives up to ``r_xxx``).
+
+    Examples
+    --------
+    >>> from track.alignment import Alignment, Arc
+    >>> rail = RailPair(Alignment([Arc(40.0, 1 / 200.0)])).left
+    >>> sweep = AncfRailSweep(rail.to_ancf(5.0), rail)
+    >>> exact, approx = rail.sweep(12.5), sweep.sweep(12.5)
+    >>> bool(np.abs(approx.position - exact.position).max() < 1e-6)
+    True
+    """
+
+    _what = "mesh"
+
+    def __init__(self, mesh: ancf.CableMesh, rail: RailCurve,
+                 parameter: Parameter = "arc_length"):
+        if not isinstance(mesh, ancf.CableMesh):
+            raise GeometryError(f"mesh must be an ancf.CableMesh, got {type(mesh).__name__}")
+        self.mesh = mesh
+        super().__init__(rail, parameter, (float(mesh.x[0]), float(mesh.x[-1])))
+
+    @classmethod
+    def from_rail(cls, rail: RailCurve, element_length: float, order: int = 3,
+                  c2: bool = True, parameter: Parameter = "arc_length",
+                  tear: Tear = "raise") -> "AncfRailSweep":
+        """The sweep along ``rail.to_ancf(element_length, order, c2, parameter, tear)``."""
+        return cls(rail.to_ancf(element_length, order, c2, parameter, tear), rail, parameter)
+
+    def _curve(self, x: NDArray, der: int) -> NDArray:
+        return self.mesh.evaluate(x, der)
+
+    def _nodes(self) -> tuple[NDArray, NDArray]:
+        x = self.mesh.x
+        xu = np.unique(x)
+        cont = np.full(xu.size, 2 if self.mesh.order == 5 else 1, dtype=np.int64)
+        cont[np.isin(xu, x[self.mesh.joints])] = 0
+        cont[[0, -1]] = 2
+        return xu, cont
+
+
+class BSplineRailSweep(_CurveSweep):
+    """A rail given as a ``scipy.interpolate.BSpline`` (``c`` of shape ``(n, 3)``), as a
+    :class:`RailSweep`.
+
+    Parameters
+    ----------
+    spline : scipy.interpolate.BSpline
+        Degree >= 2, parameter as :meth:`RailCurve.to_bspline` (the rail's arc length by
+        default, or the station).
+    rail : RailCurve
+    parameter : {"arc_length", "station"}
+
+    Notes
+    -----
+    The same frame rule as :class:`AncfRailSweep`; breakpoints are the distinct knots, with
+    continuity ``degree - multiplicity`` (at most 2).
+
+    Examples
+    --------
+    >>> from track.alignment import Alignment, Arc
+    >>> rail = RailPair(Alignment([Arc(40.0, 1 / 200.0)])).right
+    >>> sweep = BSplineRailSweep(rail.to_bspline(5.0), rail)
+    >>> bool(np.abs(sweep.sweep(7.0).frame - rail.profile_frame(7.0)).max() < 1e-6)
+    True
+    """
+
+    _what = "B-spline"
+
+    def __init__(self, spline: BSpline, rail: RailCurve, parameter: Parameter = "arc_length"):
+        if not isinstance(spline, BSpline):
+            raise GeometryError(f"spline must be a scipy.interpolate.BSpline, got "
+                                f"{type(spline).__name__}")
+        c = np.asarray(spline.c)
+        if c.ndim != 2 or c.shape[1] != 3 or spline.k < 2:
+            raise GeometryError(f"spline must be a space curve (c of shape (n, 3)) of degree "
+                                f">= 2, got c of shape {c.shape} and degree {int(spline.k)}")
+        self.spline = spline
+        t, k = spline.t, spline.k
+        super().__init__(rail, parameter, (float(t[k]), float(t[-k - 1])))
+
+    @classmethod
+    def from_rail(cls, rail: RailCurve, element_length: float, order: int = 3,
+                  c2: bool = True, parameter: Parameter = "arc_length",
+                  tear: Tear = "raise") -> "BSplineRailSweep":
+        """The sweep along ``rail.to_bspline(element_length, order, c2, parameter, tear)``."""
+        return cls(rail.to_bspline(element_length, order, c2, parameter, tear), rail, parameter)
+
+    def _curve(self, x: NDArray, der: int) -> NDArray:
+        if der > self.spline.k:
+            return np.zeros((x.size, 3))
+        return self.spline(x, nu=der)
+
+    def _nodes(self) -> tuple[NDArray, NDArray]:
+        t, k = self.spline.t, self.spline.k
+        inner = t[k : t.size - k]
+        xu, mult = np.unique(inner, return_counts=True)
+        cont = np.minimum(k - mult, 2).astype(np.int64)
+        cont[[0, -1]] = 2
+        return xu, cont
 
 
 def ancf_rail_errors(rails: RailPair, element_lengths: ArrayLike, order: int = 3,

@@ -47,13 +47,45 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import BSpline, make_interp_spline
+from scipy.spatial import cKDTree
 
+import ancf
 from track.alignment import station_array
 from track.errors import GeometryError
 from track.profiles import RailProfile
-from track.rails import RailCurve, RailPair
+from track.rails import RailPair, RailSweep
 
-__all__ = ["BSplineSurface", "RailSurface", "SurfacePoint", "rail_surfaces"]
+
+@dataclass(frozen=True)
+class SurfaceTolerances:
+    """Named tolerances of :mod:`track.surface`."""
+
+    #: station spacing (m) of the centreline samples that seed :meth:`RailSurface.locate`
+    seed_step: float = 0.5
+    #: number of profile samples that seed :meth:`RailSurface.locate`
+    seed_profile: int = 2001
+    #: projections of a point on the rail tangent that refine the seed station
+    seed_projections: int = 2
+    #: Newton iterations of :meth:`RailSurface.locate`
+    newton_iterations: int = 40
+    #: a Newton step shorter than this, relative to max(1 m, |p|), ends the iteration
+    newton_step: float = 1e-15
+    #: tangential offset (relative to max(1 m, |p|)) of a closest point at a parameter bound
+    #: above which the point is off the surface
+    off_surface: float = 1e-11
+    #: distance (m, station) from a kink of the sweep within which :meth:`RailSurface.locate`
+    #: also tries the piece on the other side (the sweep folds there by |z| x kink angle)
+    kink_band: float = 0.01
+    #: relative distance (to max(1 m, |u|)) an interior piece end is kept inside the piece by
+    #: the Newton iteration of :meth:`RailSurface.locate` (the sweep is evaluated from the
+    #: right at a breakpoint)
+    piece_end: float = 1e-12
+
+
+SURFACE_TOL = SurfaceTolerances()
+
+__all__ = ["BSplineSurface", "RailSurface", "SurfacePoint", "rail_surfaces",
+           "SurfaceTolerances", "SURFACE_TOL"]
 
 
 # ------------------------------------------------------------------------------ B-spline
@@ -212,11 +244,14 @@ def _dot(a: NDArray, b: NDArray) -> NDArray:
 
 
 class RailSurface:
-    """The surface of one rail: a profile swept along the rail curve in its profile frame.
+    """The surface of one rail: a profile swept along a rail in its profile frame.
 
     Parameters
     ----------
-    rail : track.rails.RailCurve
+    rail : RailSweep
+        Any object with the public sweep protocol (:class:`track.rails.RailSweep`): the exact
+        :class:`~track.rails.RailCurve`, an :class:`~track.rails.AncfRailSweep` (the rail as
+        an ANCF mesh) or a :class:`~track.rails.BSplineRailSweep`.
     profile : track.profiles.RailProfile
         In the profile frame (``y`` to the field side); include any rail inclination
         (:meth:`RailProfile.inclined`).
@@ -233,14 +268,22 @@ class RailSurface:
     [0.0, 3.333]
     """
 
-    def __init__(self, rail: RailCurve, profile: RailProfile):
-        if not isinstance(rail, RailCurve):
-            raise GeometryError(f"rail must be a RailCurve, got {type(rail).__name__}")
+    def __init__(self, rail: RailSweep, profile: RailProfile):
+        if isinstance(rail, ancf.CableMesh):
+            raise GeometryError("a CableMesh alone has no track frame: wrap it as "
+                                "track.rails.AncfRailSweep(mesh, rail_curve)")
+        if isinstance(rail, BSpline):
+            raise GeometryError("a BSpline alone has no track frame: wrap it as "
+                                "track.rails.BSplineRailSweep(spline, rail_curve)")
+        if not isinstance(rail, RailSweep):
+            raise GeometryError(f"rail must offer the rail sweep protocol (track.rails.RailSweep:"
+                                f" a RailCurve, AncfRailSweep, ...), got {type(rail).__name__}")
         if not isinstance(profile, RailProfile):
             raise GeometryError(f"profile must be a RailProfile, got {type(profile).__name__}")
         self.rail = rail
         self.profile = profile
-        self.sign = rail.sign
+        self.sign = float(rail.sign)
+        self._locate_cache: dict = {}
 
     def __repr__(self) -> str:
         return f"RailSurface({self.rail.side}, {self.profile.name!r})"
@@ -261,15 +304,37 @@ class RailSurface:
     def point(self, u: ArrayLike, s: ArrayLike) -> NDArray[np.float64]:
         """Surface points :math:`S(u, s)`, shape ``(m, 3)`` (``u``, ``s`` broadcast)."""
         uu, ss, shape = self._pairs(u, s)
-        P = self.rail.profile_frame(uu).reshape(-1, 3, 3)
-        r = self.rail.position(uu).reshape(-1, 3)
-        Y, Z = self._profile(ss, 0)
-        out = r + Y[:, None] * P[:, :, 1] + Z[:, None] * P[:, :, 2]
-        return out.reshape(shape + (3,))
+        return self._forms(uu, ss, 0)[0].reshape(shape + (3,))
 
     def normal(self, u: ArrayLike, s: ArrayLike) -> NDArray[np.float64]:
         """Outward unit normals, shape ``(m, 3)``."""
         return self.evaluate(u, s, curvatures=False).normal
+
+    def _forms(self, uu: NDArray, ss: NDArray, order: int) -> tuple[NDArray, ...]:
+        """``S`` and its partial derivatives up to ``order`` (0, 1 or 2) at flat pairs:
+        ``(S,)``, ``(S, S_u, S_s)`` or ``(S, S_u, S_s, S_uu, S_us, S_ss, r_u)``."""
+        smp = self.rail.sweep(uu, order)
+        P0 = smp.frame.reshape(-1, 3, 3)
+        Y0, Z0 = self._profile(ss, 0)
+        j0, k0 = P0[:, :, 1], P0[:, :, 2]
+        S = smp.position.reshape(-1, 3) + Y0[:, None] * j0 + Z0[:, None] * k0
+        if order == 0:
+            return (S,)
+        P1 = smp.frame_u.reshape(-1, 3, 3)
+        r1 = smp.position_u.reshape(-1, 3)
+        Y1, Z1 = self._profile(ss, 1)
+        j1, k1 = P1[:, :, 1], P1[:, :, 2]
+        Su = r1 + Y0[:, None] * j1 + Z0[:, None] * k1
+        Ss = Y1[:, None] * j0 + Z1[:, None] * k0
+        if order == 1:
+            return S, Su, Ss
+        P2 = smp.frame_uu.reshape(-1, 3, 3)
+        Y2, Z2 = self._profile(ss, 2)
+        j2, k2 = P2[:, :, 1], P2[:, :, 2]
+        Suu = smp.position_uu.reshape(-1, 3) + Y0[:, None] * j2 + Z0[:, None] * k2
+        Sus = Y1[:, None] * j1 + Z1[:, None] * k1
+        Sss = Y2[:, None] * j0 + Z2[:, None] * k0
+        return S, Su, Ss, Suu, Sus, Sss, r1
 
     def evaluate(self, u: ArrayLike, s: ArrayLike, curvatures: bool = True) -> SurfacePoint:
         """Point, outward normal, tangents and principal curvatures at ``(u, s)``.
@@ -281,7 +346,7 @@ class RailSurface:
         s : (m,) float
             Profile parameters (chord length of the profile, ``profile.s_of_y(y)``).
         curvatures : bool
-            Compute curvatures and directions (else they are NaN-free zeros of the shape).
+            Compute curvatures and directions (else they are zeros of the shape).
 
         Returns
         -------
@@ -289,16 +354,8 @@ class RailSurface:
             Arrays with the broadcast shape of ``u`` and ``s`` in front.
         """
         uu, ss, shape = self._pairs(u, s)
-        rail = self.rail
-        uu, _ = rail._stations(uu)
-        (r0, r1, r2), (P0, P1, P2) = rail._sweep(uu)
-        Y0, Z0 = self._profile(ss, 0)
-        Y1, Z1 = self._profile(ss, 1)
-        j0, k0 = P0[:, :, 1], P0[:, :, 2]
-        j1, k1 = P1[:, :, 1], P1[:, :, 2]
-        point = r0 + Y0[:, None] * j0 + Z0[:, None] * k0
-        Su = r1 + Y0[:, None] * j1 + Z0[:, None] * k1
-        Ss = Y1[:, None] * j0 + Z1[:, None] * k0
+        f = self._forms(uu, ss, 2 if curvatures else 1)
+        point, Su, Ss = f[:3]
         cr = self.sign * np.cross(Su, Ss)
         area = np.linalg.norm(cr, axis=1)
         if np.any(area == 0.0):
@@ -308,11 +365,7 @@ class RailSurface:
         kap = np.zeros((m, 2))
         dirs = np.zeros((m, 2, 3))
         if curvatures:
-            Y2, Z2 = self._profile(ss, 2)
-            j2, k2 = P2[:, :, 1], P2[:, :, 2]
-            Suu = r2 + Y0[:, None] * j2 + Z0[:, None] * k2
-            Sus = Y1[:, None] * j1 + Z1[:, None] * k1
-            Sss = Y2[:, None] * j0 + Z2[:, None] * k0
+            Suu, Sus, Sss, r1 = f[3:]
             kap, dirs = _principal(Su, Ss, Suu, Sus, Sss, n, r1)
         out = SurfacePoint(point=point, normal=n, s_u=Su, s_s=Ss, curvatures=kap,
                            directions=dirs)
@@ -325,6 +378,206 @@ class RailSurface:
         inside ``profile.graph_range``)."""
         return self.evaluate(u, self.profile.s_of_y(y), curvatures)
 
+    # -------------------------------------------------------------- inverse
+    def _seeds(self) -> tuple:
+        """Centreline samples and profile samples (with KD-trees) for :meth:`locate`."""
+        if not self._locate_cache:
+            lo, hi = self.rail.station_range
+            bp = np.asarray(self.rail.breakpoints, dtype=np.float64)
+            parts = [np.linspace(a, b, max(2, int(np.ceil((b - a) / SURFACE_TOL.seed_step)) + 1))
+                     for a, b in zip(bp[:-1], bp[1:]) if b > a]
+            ug = np.unique(np.clip(np.concatenate(parts), lo, hi))
+            rg = self.rail.sweep(ug, 0).position.reshape(-1, 3)
+            sg = np.linspace(0.0, self.profile.length, SURFACE_TOL.seed_profile)
+            pg = self.profile.evaluate(sg) * np.array([self.sign, 1.0])
+            self._locate_cache.update(u=ug, tree_u=cKDTree(rg), s=sg, tree_s=cKDTree(pg))
+        c = self._locate_cache
+        return c["u"], c["tree_u"], c["s"], c["tree_s"]
+
+    def _newton(self, p: NDArray, u: NDArray, s: NDArray, k: NDArray, bp: NDArray,
+                scale: float, switch: bool) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+        """Closest-point Newton iteration of :meth:`locate` inside the sweep's smooth pieces.
+
+        Each point iterates inside its piece ``[bp[k], bp[k + 1])`` (the sweep takes the right
+        limit at a breakpoint, so an interior right end is kept ``SURFACE_TOL.piece_end``
+        inside); with ``switch`` a point whose iterate stops at a piece end moving outwards
+        continues in the neighbouring piece, unless it came from there (its closest point is
+        on the crease between the two).  Returns ``u, s, k`` and a convergence mask;
+        non-converged points raise with ``switch``.
+        """
+        tol = SURFACE_TOL
+        L = self.profile.length
+        npc = bp.size - 1
+        m = p.shape[0]
+        prev = np.full(m, -1)
+        done = np.zeros(m, dtype=bool)
+        for _ in range(tol.newton_iterations):
+            act = np.flatnonzero(~done)
+            if act.size == 0:
+                break
+            ua, sa, pa, ka = u[act], s[act], p[act], k[act]
+            S, Su, Ss, Suu, Sus, Sss, _r1 = self._forms(ua, sa, 2)
+            d = S - pa
+            g0, g1 = _dot(Su, d), _dot(Ss, d)
+            E, F, G = _dot(Su, Su), _dot(Su, Ss), _dot(Ss, Ss)
+            h11, h12, h22 = E + _dot(Suu, d), F + _dot(Sus, d), G + _dot(Sss, d)
+            det = h11 * h22 - h12 * h12
+            gn = (det <= 1e-3 * (E * G - F * F)) | (h11 <= 0) | (h22 <= 0)
+            h11, h12, h22 = np.where(gn, E, h11), np.where(gn, F, h12), np.where(gn, G, h22)
+            det = h11 * h22 - h12 * h12
+            du = -(h22 * g0 - h12 * g1) / det
+            ds = -(h11 * g1 - h12 * g0) / det
+            a_k, b_k = bp[ka], bp[ka + 1]
+            b_k = np.where(ka < npc - 1, b_k - tol.piece_end * np.maximum(1.0, np.abs(b_k)), b_k)
+            un = np.clip(ua + du, a_k, b_k)
+            sn = np.clip(sa + ds, 0.0, L)
+            moved = np.abs(un - ua) * np.sqrt(E) + np.abs(sn - sa) * np.sqrt(G)
+            conv = moved <= tol.newton_step * scale
+            step = np.zeros(act.size, dtype=np.int64)
+            if switch:
+                step[conv & (un <= a_k) & (du < 0) & (ka > 0)] = -1
+                step[conv & (un >= b_k) & (du > 0) & (ka < npc - 1)] = 1
+                step[(step != 0) & (ka + step == prev[act])] = 0
+                prev[act] = np.where(step != 0, ka, prev[act])
+            k[act] = ka + step
+            u[act], s[act] = un, sn
+            done[act] = conv & (step == 0)
+        else:
+            act = np.flatnonzero(~done)
+            if act.size and switch:
+                raise GeometryError(f"locate did not converge for point {int(act[0])} "
+                                    f"{p[act[0]].tolist()} after {tol.newton_iterations} "
+                                    "Newton iterations")
+        return u, s, k, done
+
+    def locate(self, points: ArrayLike, max_distance: float | None = None
+               ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        r"""Surface parameters ``(u, s)`` of the closest surface point to each point (*contract*).
+
+        The inverse of :meth:`point` for points on the surface, the orthogonal projection for
+        points near it.
+
+        Parameters
+        ----------
+        points : (m, 3) float or (3,) float
+            Points in m.
+        max_distance : float, optional
+            Largest accepted distance (m) of a point from the surface.
+
+        Returns
+        -------
+        u : (m,) float
+            Stations in m (shape of the leading axes of ``points``).
+        s : (m,) float
+            Profile parameters.
+
+        Raises
+        ------
+        GeometryError
+            A point whose closest point lies beyond the station range or the profile's ends
+            (off the surface), farther than ``max_distance``, non-finite points, or no
+            convergence.
+
+        Notes
+        -----
+        Seeds: the station of the nearest centreline sample (spacing
+        ``SURFACE_TOL.seed_step``), refined by projecting on the rail's tangent, and the
+        nearest profile sample to the point's ``(y, z)`` in that station's profile frame.
+        Then Newton's method on the closest-point conditions
+        :math:`S_u\cdot(S - p) = S_s\cdot(S - p) = 0` with the Hessian
+        :math:`[[S_u\cdot S_u + S_{uu}\cdot d, S_u\cdot S_s + S_{us}\cdot d],
+        [\cdot, S_s\cdot S_s + S_{ss}\cdot d]]`, :math:`d = S - p` (Gauss-Newton where it is
+        not positive definite), steps kept inside the parameter box, all points at once
+        (Piegl & Tiller, *The NURBS Book*, 2nd ed., §6.1, point inversion).
+
+        Examples
+        --------
+        >>> from track.alignment import Alignment, Arc
+        >>> from track.rails import RailPair
+        >>> from track.profiles import RailProfile
+        >>> surf = RailSurface(RailPair(Alignment([Arc(30.0, 1 / 300)])).right,
+        ...                    RailProfile.uic60())
+        >>> u, s = surf.locate(surf.point([3.0, 17.5], [0.01, 0.05]))
+        >>> u.round(12).tolist(), s.round(12).tolist()
+        ([3.0, 17.5], [0.01, 0.05])
+        """
+        try:
+            p = np.array(points, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise GeometryError(f"points {points!r:.80}: expected an (m, 3) array of floats"
+                                ) from None
+        if p.ndim == 0 or p.shape[-1] != 3:
+            raise GeometryError(f"points must have shape (m, 3), got {p.shape}")
+        shape = p.shape[:-1]
+        p = p.reshape(-1, 3)
+        if not np.all(np.isfinite(p)):
+            bad = int(np.argwhere(~np.isfinite(p))[0, 0])
+            raise GeometryError(f"point {bad} is not finite: {p[bad].tolist()}")
+        if max_distance is not None:
+            max_distance = float(max_distance)
+            if not max_distance > 0.0:
+                raise GeometryError(f"max_distance {max_distance}: expected a positive length")
+        m = p.shape[0]
+        lo, hi = self.rail.station_range
+        L = self.profile.length
+        tol = SURFACE_TOL
+        ug, tree_u, sg, tree_s = self._seeds()
+        u = ug[tree_u.query(p)[1]] if m else np.zeros(0)
+        for _ in range(tol.seed_projections):  # project on the rail curve
+            smp = self.rail.sweep(u, 1)
+            r1 = smp.position_u
+            u = np.clip(u + _dot(p - smp.position, r1) / _dot(r1, r1), lo, hi)
+        smp = self.rail.sweep(u, 0)
+        d = p - smp.position
+        yz = np.stack([_dot(d, smp.frame[:, :, 1]), _dot(d, smp.frame[:, :, 2])], axis=1)
+        s = sg[tree_s.query(yz)[1]] if m else np.zeros(0)
+
+        scale = max(1.0, float(np.abs(p).max()) if m else 1.0)
+        bp = np.asarray(self.rail.breakpoints, dtype=np.float64)
+        k = np.clip(np.searchsorted(bp, u, side="right") - 1, 0, bp.size - 2)
+        u, s, k, _ = self._newton(p, u, s, k, bp, scale, switch=True)
+        # at a kink the sweep folds: the pieces on both sides overlap by |z| times the kink
+        # angle, so a point there may lie on either; keep the closer of the two solutions
+        kinks = bp[1:-1][np.asarray(self.rail.breakpoint_continuity)[1:-1] <= 0]
+        if kinks.size and m:
+            near = np.abs(u[:, None] - kinks[None, :]).min(axis=1) <= tol.kink_band
+            i = np.flatnonzero(near)
+            if i.size:
+                kj = kinks[np.abs(u[i, None] - kinks[None, :]).argmin(axis=1)]
+                k2 = np.where(u[i] < kj, k[i] + 1, k[i] - 1)
+                k2 = np.clip(k2, 0, bp.size - 2)
+                u2 = np.clip(u[i], bp[k2], bp[k2 + 1])
+                u2, s2, k2, ok = self._newton(p[i], u2, s[i].copy(), k2, bp, scale,
+                                              switch=False)
+                d1 = np.linalg.norm(self._forms(u[i], s[i], 0)[0] - p[i], axis=1)
+                d2 = np.linalg.norm(self._forms(u2, s2, 0)[0] - p[i], axis=1)
+                better = ok & (d2 < d1)
+                u[i[better]], s[i[better]] = u2[better], s2[better]
+        if m == 0:
+            return u.reshape(shape), s.reshape(shape)
+        S, Su, Ss = self._forms(u, s, 1)
+        d = S - p
+        dist = np.linalg.norm(d, axis=1)
+        # at an end of the parameter box the closest-point condition fails: off the surface
+        gu = np.abs(_dot(Su, d)) / np.linalg.norm(Su, axis=1)
+        gs = np.abs(_dot(Ss, d)) / np.linalg.norm(Ss, axis=1)
+        lim = tol.off_surface * scale
+        off_u = (gu > lim) & ((u <= lo) | (u >= hi))
+        off_s = (gs > lim) & ((s <= 0.0) | (s >= L))
+        if np.any(off_u | off_s):
+            i = int(np.flatnonzero(off_u | off_s)[0])
+            where = (f"station {float(u[i])} m at the end of the range [{lo}, {hi}] m"
+                     if off_u[i] else f"profile end s = {float(s[i])} m of [0, {L}] m")
+            raise GeometryError(
+                f"point {i} {p[i].tolist()} is off the {self.rail.side} rail surface: its "
+                f"closest surface point lies beyond the {where} ({float(max(gu[i], gs[i]))} m "
+                "tangential offset)")
+        if max_distance is not None and np.any(dist > max_distance):
+            i = int(np.argmax(dist > max_distance))
+            raise GeometryError(f"point {i} {p[i].tolist()} is {float(dist[i])} m from the "
+                                f"surface, more than max_distance {max_distance} m")
+        return u.reshape(shape), s.reshape(shape)
+
     # -------------------------------------------------------------- representations
     def to_bspline(self, element_length: float = 5.0) -> BSplineSurface:
         """A cubic tensor-product B-spline surface of the rail surface.
@@ -332,8 +585,9 @@ class RailSurface:
         Parameters
         ----------
         element_length : float
-            Node spacing along the rail (station, m); every joint of the rail
-            (:attr:`RailCurve.joints`) is a node and a C0 break of the surface.
+            Node spacing along the rail (station, m); every breakpoint of the sweep
+            (:attr:`RailSweep.breakpoints`: design joints of an exact rail, nodes of a mesh)
+            is a node and a C0 break of the surface.
 
         Returns
         -------
@@ -348,7 +602,7 @@ class RailSurface:
         prof = self.profile._spline
         cy = self.sign * prof.c[:, 0]
         cz = prof.c[:, 1]
-        joints = self.rail.joints
+        joints = np.asarray(self.rail.breakpoints, dtype=np.float64)
         t_parts: list[NDArray] = []
         c_parts: list[NDArray] = []
         for a, b in zip(joints[:-1], joints[1:]):
@@ -359,7 +613,8 @@ class RailSurface:
             inner = b < joints[-1]
             d = 1e-6 * (b - a)
             ue = np.concatenate([un[:-1], [b - d, b - 2 * d]]) if inner else un
-            (r, r1, _), (P, P1, _) = self.rail._sweep(ue)
+            smp = self.rail.sweep(ue, 1)
+            r, r1, P, P1 = smp.position, smp.position_u, smp.frame, smp.frame_u
             if inner:
                 r, r1, P, P1 = (np.concatenate([x[:-2], 2 * x[-2:-1] - x[-1:]])
                                 for x in (r, r1, P, P1))

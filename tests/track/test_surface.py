@@ -317,3 +317,98 @@ def test_rail_surfaces_mirror_on_straight_track(uic60, rng):
     assert_allclose(right.curvatures, left.curvatures, atol=1e-12)
     with pytest.raises(GeometryError):
         rail_surfaces("rails", uic60)
+
+
+# ------------------------------------------------------------------ locate
+def _tracks():
+    straight = Alignment([Line(40.0)], start=(100.0, -20.0, 5.0), heading=0.3)
+    curved = Alignment([Arc(60.0, 1 / 150.0)], cant=[Cant.superelevation(60.0, 0.15, 0.15,
+                                                                           side="right")])
+    spiral = Alignment(
+        [Line(20.0), Spiral(60.0, 0.0, 1 / 200.0), Arc(20.0, 1 / 200.0)],
+        vertical=[Grade(100.0, 0.012)],
+        cant=[Cant(20.0, 0, 0, 0, 0), Cant.superelevation(60.0, 0.0, 0.15, side="right"),
+              Cant.superelevation(20.0, 0.15, 0.15, side="right")],
+        start=(2e3, 1e3, 50.0))
+    return {"straight": straight, "curved": curved, "spiral": spiral}
+
+
+TRACKS = _tracks()
+
+
+def _sweep(rail, kind):
+    from track.rails import AncfRailSweep, BSplineRailSweep
+
+    return {"exact": lambda: rail,
+            "ancf3": lambda: AncfRailSweep.from_rail(rail, 4.0),
+            "ancf5": lambda: AncfRailSweep.from_rail(rail, 4.0, order=5),
+            "bspline": lambda: BSplineRailSweep.from_rail(rail, 4.0)}[kind]()
+
+
+@pytest.mark.parametrize("track", list(TRACKS))
+@pytest.mark.parametrize("kind", ["exact", "ancf3", "ancf5", "bspline"])
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_locate_inverts_evaluate(uic60, track, kind, side, rng):
+    al = TRACKS[track]
+    rail = RailPair(al).rail(side)
+    surf = RailSurface(_sweep(rail, kind), uic60)
+    n = 300
+    u = np.r_[rng.uniform(0.0, al.length, n), rail.breakpoints]
+    s = np.r_[rng.uniform(0.0, uic60.length, n), rng.uniform(0, uic60.length, rail.breakpoints.size)]
+    # the profile ends and the station ends themselves
+    u = np.r_[u, 0.0, al.length, 0.3 * al.length, 0.6 * al.length]
+    s = np.r_[s, 0.5 * uic60.length, 0.2 * uic60.length, 0.0, uic60.length]
+    p = surf.point(u, s)
+    ul, sl = surf.locate(p)
+    assert_allclose(surf.point(ul, sl), p, rtol=0, atol=1e-10)
+    # the parameters themselves, away from the kinks (where the C0 sweep folds and a point
+    # lies on both pieces)
+    kinks = surf.rail.breakpoints[surf.rail.breakpoint_continuity <= 0]
+    far = np.all(np.abs(u[:, None] - kinks[None, :]) > 1e-3, axis=1) if kinks.size else u == u
+    assert_allclose(ul[far], u[far], rtol=0, atol=1e-10)
+    assert_allclose(sl[far], s[far], rtol=0, atol=1e-10)
+
+
+@pytest.mark.parametrize("kind", ["exact", "ancf3"])
+def test_locate_projects_points_off_the_surface_along_the_normal(uic60, kind, rng):
+    # a point at distance d along the outward normal (d below the radii of curvature) has
+    # its foot at the original parameters
+    rail = RailPair(TRACKS["spiral"]).left
+    surf = RailSurface(_sweep(rail, kind), uic60)
+    u = rng.uniform(1.0, 99.0, 200)
+    knots = uic60.s_nodes
+    s = rng.uniform(knots[2], knots[-3], 200)
+    ev = surf.evaluate(u, s)
+    radius = 1.0 / np.maximum(np.abs(ev.curvatures).max(axis=1), 1e-9)
+    d = rng.uniform(-0.3, 0.3, 200) * np.minimum(radius, 0.01)
+    ul, sl = surf.locate(ev.point + d[:, None] * ev.normal)
+    assert_allclose(ul, u, atol=1e-9)
+    assert_allclose(sl, s, atol=1e-9)
+
+
+def test_locate_shapes_and_bad_input(uic60):
+    rail = RailPair(TRACKS["curved"]).right
+    surf = RailSurface(rail, uic60)
+    p = surf.point(np.full((2, 3), 10.0), np.full((2, 3), 0.02))
+    u, s = surf.locate(p)
+    assert u.shape == (2, 3) and s.shape == (2, 3)
+    u1, s1 = surf.locate(p[0, 0])
+    assert u1.shape == () and float(u1) == pytest.approx(10.0, abs=1e-10)
+    ev = surf.evaluate(0.0, 0.05)
+    t = rail.tangent(0.0)
+    with pytest.raises(GeometryError, match=r"off the right rail surface.*station 0\.0"):
+        surf.locate(ev.point - 0.5 * t)  # before the start of the track
+    end = surf.evaluate(rail.alignment.length, 0.05)
+    with pytest.raises(GeometryError, match="beyond the station"):
+        surf.locate(end.point + 0.5 * rail.tangent(rail.alignment.length))
+    foot = surf.evaluate(30.0, uic60.length)  # beyond the profile's end
+    with pytest.raises(GeometryError, match="profile end"):
+        surf.locate(foot.point + 0.01 * foot.s_s / np.linalg.norm(foot.s_s))
+    with pytest.raises(GeometryError, match="max_distance"):
+        surf.locate(surf.point(30.0, 0.05) + 0.01 * surf.normal(30.0, 0.05), max_distance=1e-3)
+    with pytest.raises(GeometryError, match="not finite"):
+        surf.locate([[0.0, np.nan, 0.0]])
+    with pytest.raises(GeometryError, match="shape"):
+        surf.locate([1.0, 2.0])
+    with pytest.raises(GeometryError):
+        surf.locate("points")
