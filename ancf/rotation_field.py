@@ -30,6 +30,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ancf._interpolate import interpolate
 from ancf.errors import MeshError, ParameterError
 from ancf.mesh import CableMesh
 from ancf.so3 import (
@@ -493,7 +494,7 @@ class RotationField:
 
     def _hermite_mesh(self) -> CableMesh:
         if not hasattr(self, "_hmesh"):
-            self._hmesh = CableMesh(self._x, self._r, self._R[:, :, 0])
+            self._hmesh = interpolate(self._x, self._r, self._R[:, :, 0])
         return self._hmesh
 
     def closure_gaps(self, quadrature: int = 20) -> NDArray[np.float64]:

@@ -12,12 +12,11 @@ Romero 2004, Comput. Mech. 34:121-133). The study and its results: ``docs/rotati
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ancf.errors import AncfError, ParameterError
+from ancf._interpolate import interpolate
+from ancf.errors import ParameterError
 from ancf.geometry import fit
 from ancf.mesh import CableMesh
 from ancf.reference_curves import FramedCurve
@@ -28,21 +27,6 @@ __all__ = ["ANCF_METHODS", "ancf_mesh", "interpolation_errors", "objectivity"]
 
 #: Displacement (ANCF) interpolations accepted by :func:`interpolation_errors`.
 ANCF_METHODS = ("ancf3", "ancf3_c2", "ancf5")
-
-def _nodal_curve(x: NDArray, values: list[NDArray]) -> Callable:
-    """A callable ``curve(s, nu)`` that returns given nodal data at exactly the nodes."""
-
-    def curve(s, nu):
-        s = np.asarray(s, dtype=float)
-        i = np.clip(np.searchsorted(x, s), 0, x.size - 1)
-        if not np.array_equal(x[i], s):
-            raise AncfError("nodal data are defined at the node parameters only")
-        if nu >= len(values):
-            raise AncfError(f"no nodal derivative of order {nu}")
-        return values[nu][i]
-
-    return curve
-
 
 def ancf_mesh(
     x: ArrayLike,
@@ -55,7 +39,7 @@ def ancf_mesh(
 
     ``"ancf3"``: ``Cable3`` with slopes :math:`r'_k = R_k e_1` (unit, the directors);
     ``"ancf3_c2"``: the same nodes with the interior slopes solved for C2
-    (:func:`ancf.fit` with ``c2=True``; end slopes are the directors); ``"ancf5"``:
+    (:func:`ancf.interpolate` with ``c2=True``; end slopes are the directors); ``"ancf5"``:
     ``Cable5`` with :math:`r''_k = R_k(\omega_k \times e_1)`, the curvature vector of a
     unit-speed curve whose frame has body curvature :math:`\omega_k` (needs ``omega``).
 
@@ -91,15 +75,13 @@ def ancf_mesh(
     F = as_frames(frames)
     if F.shape[0] != n:
         raise ParameterError(f"frames must have {n} entries (one per node), got {F.shape[0]}")
-    vals = [rr, F[:, :, 0].copy()]
+    r_xx = None
     if method == "ancf5":
         if omega is None:
             raise ParameterError("method 'ancf5' needs the nodal curvature vectors omega")
         om = _as_points("omega", omega, n)
-        vals.append(np.einsum("nij,nj->ni", F, np.cross(om, E1)))
-    return fit(
-        _nodal_curve(xa, vals), xa, order=5 if method == "ancf5" else 3, c2=(method == "ancf3_c2")
-    )
+        r_xx = np.einsum("nij,nj->ni", F, np.cross(om, E1))
+    return interpolate(xa, rr, F[:, :, 0], r_xx, c2=(method == "ancf3_c2"))
 
 
 def interpolation_errors(
