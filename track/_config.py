@@ -51,3 +51,50 @@ class Tolerances:
 
 
 TOL = Tolerances()
+
+
+@dataclass
+class Limits:
+    """Size limits checked before :mod:`track` allocates a table derived from user numbers.
+
+    Adjust with :func:`set_limits`; exceeding one raises :class:`~track.errors.LimitError`
+    naming the value and the limit.
+    """
+
+    #: most entries of one internal table of an :class:`~track.alignment.Alignment`: the
+    #: Gauss-Legendre panels of one spiral (about ``L max|kappa| / panel_angle``) and the
+    #: arc-length panels of the alignment (about ``length / 100 m``). 10**6 is 100,000 km of
+    #: track, or a spiral turning 250,000 rad.
+    max_table: int = 1_000_000
+
+
+LIMITS = Limits()
+
+
+def set_limits(**limits: int) -> dict[str, int]:
+    """Change size limits of :data:`LIMITS`; returns the previous values (to restore them).
+
+    Parameters
+    ----------
+    **limits : int
+        ``max_table=...`` (positive integer).
+
+    Examples
+    --------
+    >>> from track._config import set_limits
+    >>> old = set_limits(max_table=2_000_000)
+    >>> set_limits(**old)
+    {'max_table': 2000000}
+    """
+    from track.errors import TrackError
+
+    old = {}
+    for name, value in limits.items():
+        if not hasattr(LIMITS, name):
+            raise TrackError(f"unknown limit {name!r}; known: {sorted(vars(LIMITS))}")
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise TrackError(f"limit {name} must be a positive integer, got {value!r}")
+        old[name] = getattr(LIMITS, name)
+    for name, value in limits.items():
+        setattr(LIMITS, name, int(value))
+    return old

@@ -74,8 +74,8 @@ from scipy.special import fresnel
 
 from track import _kernels as K
 from track import transitions
-from track._config import TOL
-from track.errors import CantError, ContinuityError, SegmentError, StationError
+from track._config import LIMITS, TOL
+from track.errors import CantError, ContinuityError, LimitError, SegmentError, StationError, plain
 from track.segments import (  # noqa: F401  (re-exported: importable from track.alignment)
     HORIZONTAL_SPIRAL_LAWS,
     Arc,
@@ -240,6 +240,12 @@ class Alignment:
         Warn (:class:`CurvatureJumpWarning`) at every horizontal joint where the curvature
         jumps; ``False`` keeps them silent (they are still reported by
         :meth:`joint_continuity`).
+    headings : sequence of (float or None), optional
+        One per horizontal segment: its start heading (rad) where given, else (``None``, the
+        default for all) it continues the chain. A given heading that differs from the chain's
+        is a kink, warned as a :class:`ContinuityWarning` naming the joint and the angle (what a
+        file reader does where a file states a direction that its previous element does not
+        reach). Positions always chain (no gaps).
 
     Raises
     ------
@@ -249,6 +255,10 @@ class Alignment:
         A cant with :math:`|D_L - D_R| \ge b`.
     ContinuityError
         A rail head elevation jump between cant segments.
+    LimitError
+        A quadrature or arc-length table would exceed ``track._config.LIMITS.max_table``
+        entries (a spiral of huge length times curvature, an alignment of more than about
+        10**8 m); checked before allocation.
 
     Examples
     --------
@@ -269,6 +279,7 @@ class Alignment:
         heading: float = 0.0,
         rail_head_distance: float = 1.5,
         check_curvature: bool = True,
+        headings: Sequence[float | None] | None = None,
     ) -> None:
         horizontal = _segment_list("horizontal", horizontal)
         vertical = _segment_list("vertical", vertical)
@@ -284,16 +295,18 @@ class Alignment:
         for i, s in enumerate(cant):
             if not isinstance(s, Cant):
                 raise _type_error("cant", i, s, "Cant")
-        try:
-            start_arr = np.asarray(start, dtype=np.float64)
-        except (TypeError, ValueError):
-            start_arr = np.full(1, np.nan)
-        if start_arr.shape != (3,) or not np.all(np.isfinite(start_arr)):
-            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {start!r}")
+        start_arr = self._start_point(start)
         self._heading0 = _finite("heading", heading, "Alignment")
         self._b = _positive("rail_head_distance", rail_head_distance, "Alignment")
         self._start = start_arr
+        if not isinstance(check_curvature, (bool, np.bool_)):
+            raise SegmentError(f"Alignment: check_curvature must be True or False, got"
+                               f" {plain(check_curvature)}")
         self._check_curvature = bool(check_curvature)
+        self._headings = self._heading_list(headings, len(horizontal))
+        total = float(sum(s.length for s in horizontal))
+        if not math.isfinite(total):
+            raise SegmentError(f"Alignment: the horizontal lengths add up to {total!r} m")
         self._h_segments = tuple(horizontal)
         self._v_segments = tuple(vertical)
         self._c_segments = tuple(cant)
@@ -308,6 +321,36 @@ class Alignment:
         self._check_joints()
 
     # ------------------------------------------------------------------ construction
+
+    @staticmethod
+    def _start_point(start: object) -> NDArray[np.float64]:
+        if isinstance(start, (str, bytes)) or start is None:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {plain(start)}")
+        try:
+            vals = [_finite(f"start[{i}]", v, "Alignment") for i, v in enumerate(start)]
+        except TypeError:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got"
+                               f" {plain(start)}") from None
+        if len(vals) != 3:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {plain(start)}")
+        return np.array(vals, dtype=np.float64)
+
+    @staticmethod
+    def _heading_list(headings: object, n: int) -> tuple[float | None, ...] | None:
+        if headings is None:
+            return None
+        if isinstance(headings, (str, bytes)):
+            raise SegmentError(f"Alignment: headings must be a sequence, got {plain(headings)}")
+        try:
+            items = list(headings)  # type: ignore[call-overload]
+        except TypeError:
+            raise SegmentError(f"Alignment: headings must be a sequence of floats or None, got"
+                               f" {plain(headings)}") from None
+        if len(items) != n:
+            raise SegmentError(f"Alignment: headings has {len(items)} entries for {n}"
+                               " horizontal segments")
+        return tuple(None if h is None else _finite(f"headings[{i}]", h, "Alignment")
+                     for i, h in enumerate(items))
 
     def _build_horizontal(self) -> None:
         segs = self._h_segments
@@ -334,7 +377,11 @@ class Alignment:
         ftab[:, 0] = 1.0
         self._fresnel_table = ftab
         x, y, psi = float(self._start[0]), float(self._start[1]), self._heading0
+        self._h_chain_psi = np.zeros(n)
         for g, s in enumerate(segs):
+            self._h_chain_psi[g] = psi
+            if self._headings is not None and self._headings[g] is not None:
+                psi = self._headings[g]
             x0[g], y0[g], psi0[g] = x, y, psi
             pan_ptr[g] = len(pan_x)
             if isinstance(s, Line):
@@ -374,6 +421,7 @@ class Alignment:
                         dx, dy = float(dx[0]), float(dy[0])
                     else:
                         types[g] = K._T_QUAD
+                        self._check_panels(g, s)
                         px, py, dx, dy = self._panels_local(s, law[g])
                         pan_n[g] = px.size
                         c, sn = math.cos(psi), math.sin(psi)
@@ -432,6 +480,22 @@ class Alignment:
         S, C = fresnel(a * (t + shift))
         dC, dS = C - C0, S - S0
         return (cp * dC - sgn * sp * dS) / a, (sp * dC + sgn * cp * dS) / a
+
+    @staticmethod
+    def _panel_count(s: Spiral) -> float:
+        turn = s.length * max(abs(s.k_start), abs(s.k_end))  # may overflow to inf: refused
+        return max(float(TOL.panel_min), turn / TOL.panel_angle) + _panel_multiple(s.law)
+
+    def _check_panels(self, g: int, s: Spiral) -> None:
+        n = self._panel_count(s)
+        if n > LIMITS.max_table:
+            raise LimitError(
+                f"horizontal segment {g} (Spiral, law {s.law!r}, length {s.length!r} m, "
+                f"curvatures {s.k_start!r} -> {s.k_end!r} 1/m) turns by about "
+                f"{s.length * max(abs(s.k_start), abs(s.k_end)):.6g} rad and needs {n:.6g} "
+                f"quadrature panels, above the limit {LIMITS.max_table} "
+                "(track.set_limits(max_table=...) raises it)"
+            )
 
     @staticmethod
     def _panels_local(s: Spiral, code: int) -> tuple[NDArray, NDArray, float, float]:
@@ -520,6 +584,14 @@ class Alignment:
                 )
 
     def _build_arc_length(self) -> None:
+        nbrk = self._v_start.size + self._c_start.size + 2 * len(self._c_list) + 1
+        need = self._length / _ARC_PANEL + nbrk
+        if need > LIMITS.max_table:
+            raise LimitError(
+                f"an alignment of length {self._length!r} m needs about {need:.6g} arc-length "
+                f"panels of {_ARC_PANEL:g} m, above the limit {LIMITS.max_table} "
+                "(track.set_limits(max_table=...) raises it)"
+            )
         brk = [self._v_start, self._c_start, [self._length]]
         for u0, s in zip(self._c_start, self._c_list):
             brk.append([u0 + xi * s.length for xi in transitions.KINKS.get(s.law, ())])
@@ -620,6 +692,13 @@ class Alignment:
         segs = self._h_segments
         for i in range(1, len(segs)):
             u = float(self._h_start[i])
+            kink = float(self._h_arrays["psi0"][i] - self._h_chain_psi[i])
+            if kink != 0.0:
+                warnings.warn(
+                    f"horizontal joint {i} at station {u!r}: the given start heading of "
+                    f"{type(segs[i]).__name__} {i} kinks the alignment by {kink:+.6g} rad",
+                    ContinuityWarning, stacklevel=3,
+                )
             k_left = self._curv_end(i - 1)
             k_right = segs[i].k_start
             tol = TOL.curvature_abs + TOL.curvature_rel * max(abs(k_left), abs(k_right))

@@ -18,11 +18,14 @@ Examples
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 from typing import Union
 
+import numpy as np
+
 from track import transitions
-from track.errors import CantError, SegmentError
+from track.errors import CantError, SegmentError, plain
 
 __all__ = [
     "Line",
@@ -43,20 +46,33 @@ HORIZONTAL_SPIRAL_LAWS: tuple[str, ...] = transitions.HORIZONTAL_LAWS + ("cubic_
 # --------------------------------------------------------------------------- validation
 
 
-def _finite(name: str, value: object, where: str) -> float:
+def real_number(name: str, value: object, where: str, error: type = SegmentError) -> float:
+    """``value`` as a float if it is a real number (int, float, numpy integer or floating
+    scalar, 0-d real array); ``bool``, ``None``, strings (numeric ones too) and complex numbers
+    raise ``error`` naming ``name`` and the value (the type rule of :mod:`track.errors`)."""
+    ok = isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+    if not ok and isinstance(value, np.ndarray) and value.ndim == 0:
+        ok = value.dtype.kind in "iuf"
+    if not ok:
+        raise error(f"{where}: {name} must be a real number, got {type(value).__name__}"
+                    f" {plain(value)}")
     try:
-        v = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise SegmentError(f"{where}: {name} must be a real number, got {value!r}") from None
+        return float(value)  # type: ignore[arg-type]
+    except OverflowError:
+        raise error(f"{where}: {name} = {plain(value)} is too large for a float") from None
+
+
+def _finite(name: str, value: object, where: str) -> float:
+    v = real_number(name, value, where)
     if not math.isfinite(v):
-        raise SegmentError(f"{where}: {name} must be finite, got {value!r}")
+        raise SegmentError(f"{where}: {name} must be finite, got {v!r}")
     return v
 
 
 def _positive(name: str, value: object, where: str) -> float:
     v = _finite(name, value, where)
     if v <= 0.0:
-        raise SegmentError(f"{where}: {name} must be > 0, got {value!r}")
+        raise SegmentError(f"{where}: {name} must be > 0, got {v!r}")
     return v
 
 
@@ -327,7 +343,7 @@ class Cant:
         if h0 < 0 or h1 < 0:
             raise CantError(
                 f"Cant.superelevation: superelevation must be >= 0 (give the raised rail by "
-                f"'side'), got h_start={h_start!r}, h_end={h_end!r}"
+                f"'side'), got h_start={h0!r}, h_end={h1!r}"
             )
         if side not in ("left", "right"):
             raise CantError(f"Cant.superelevation: side must be 'left' or 'right', got {side!r}")

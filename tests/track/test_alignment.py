@@ -693,7 +693,7 @@ def test_bad_station_values_are_station_errors(u, match):
      (dict(horizontal=Line(5.0)), "single Line"),
      (dict(horizontal=[Line(5.0)], vertical=None), "vertical must be a sequence"),
      (dict(horizontal=[Line(5.0)], cant=3), "cant must be a sequence.*3"),
-     (dict(horizontal=[Line(5.0)], start=("a", 0, 0)), r"start.*\('a', 0, 0\)"),
+     (dict(horizontal=[Line(5.0)], start=("a", 0, 0)), r"start\[0\].*str 'a'"),
      (dict(horizontal=[Line(5.0)], start=(0, 0)), "start")],
 )
 def test_bad_alignment_arguments_are_segment_errors(kwargs, match):

@@ -154,6 +154,26 @@ def test_landxml_chain_follows_the_file_up_to_the_biquadratic_spirals(big):
     assert_allclose(a.position(0.0), [2501278.511, 6664178.112, 0.0], atol=1e-9)
 
 
+def test_landxml_alignment_stays_on_the_stated_end_points(big):
+    """The read alignment passes every element's stated <End> (computed here from the XML
+    text, independently of the reader) within the file's accumulated mm rounding, to the
+    last element (3.47 m before the elements were checked against their own ends); the
+    biquadratic spirals whose formula the file does not state are warned with their miss."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        a = read_landxml(BIG)
+    misfit = [str(w.message) for w in caught if w.category.__name__ == "MisfitWarning"]
+    assert any("Q142" in m and "0.10" in m for m in misfit)
+    assert all("helmert" in m for m in misfit)
+    ends = np.array([_ne(el, "End") for el in _xml_elements(BIG)])
+    lengths = [float(el.get("length")) for el in _xml_elements(BIG)]
+    u_end = np.cumsum(lengths)
+    assert_allclose(a.length, u_end[-1], rtol=1e-15)  # stations are the file's
+    miss = np.hypot(*(a.position(u_end)[:, :2] - ends).T)
+    assert miss.max() < 6e-3
+    assert miss[-1] < 6e-3
+
+
 def _schramm_quad(rec, s):
     """Independent quadrature of Schramm's biquadratic parabola (two quadratic halves)."""
 
@@ -296,7 +316,7 @@ def test_landxml_units_feet_and_degrees(tmp_path):
          '<End>1 1</End></Curve>', r"<Curve> #0.*rot"),
         ('<Line length="10"><Start>0 0</Start><End>10 0</End></Line>'
          '<Line length="10"><Start>10.5 0</Start><End>20 0</End></Line>',
-         r"<Line> #1.*0\.5000 m from the previous"),
+         r"<Line> #1.*0\.5 m from the previous"),
         ('<Line length="10"><Start>0 x</Start><End>10 0</End></Line>', r"<Line> #0.*Start"),
         ('<Line length="10"><Start>0 0</Start></Line>', r"<Line> #0.*missing <End>"),
         ('<IrregularLine><Start>0 0</Start><End>1 1</End></IrregularLine>',

@@ -8,6 +8,7 @@ Conventions, the spiral laws and what is checked: ``docs/track_io.md``.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import xml.etree.ElementTree as ET
@@ -16,8 +17,11 @@ from typing import Sequence
 import numpy as np
 
 from track.errors import FormatError, SegmentError, UnitError
+from track.errors import plain
 from track.io.records import (
+    anchor_to_file,
     build_alignment,
+    check_tolerance,
     AlignmentRecord,
     HorizontalRecord,
     VerticalRecord,
@@ -25,6 +29,7 @@ from track.io.records import (
     cant_pieces_to_records,
     length_factor,
 )
+from track.segments import real_number
 from track.transitions import canonical_law
 
 __all__ = ["read_landxml", "landxml_records", "SPIRAL_TYPES", "ROTATION_POINTS"]
@@ -49,6 +54,11 @@ ROTATION_POINTS: dict[str, str] = {
     "right": "right",
 }
 
+#: coarsest rounding assumed for points and lengths (m) and for directions (rad, about
+#: 1 mgon) when the tolerances are derived from how the file writes its numbers.
+MAX_QUANTUM_LENGTH = 1e-3
+MAX_QUANTUM_ANGLE = 2e-5
+
 #: rail head distance minus gauge (UIC: 1.500 m for 1.435 m gauge).
 HEAD_MINUS_GAUGE = 0.065
 
@@ -67,18 +77,27 @@ def _child(el: ET.Element, tag: str) -> ET.Element | None:
 
 
 class _Units:
+    """The file's ``<Units>``: required (LandXML 1.2 schema), with a ``<Metric>`` or
+    ``<Imperial>`` child whose ``linearUnit`` is required; ``angularUnit`` and
+    ``directionUnit`` default to radians as in the schema."""
+
     def __init__(self, root: ET.Element):
-        linear, angular, direction = "meter", "radians", None
         units = _child(root, "Units")
-        if units is not None:
-            sub = _child(units, "Metric")
-            if sub is None:
-                sub = _child(units, "Imperial")
-            if sub is not None:
-                linear = sub.get("linearUnit", linear)
-                angular = sub.get("angularUnit", angular)
-                direction = sub.get("directionUnit")
-        direction = direction or angular
+        if units is None:
+            raise FormatError("the file has no <Units> (required by LandXML 1.2): lengths and"
+                              " angles cannot be read without them; add e.g. <Units><Metric"
+                              ' linearUnit="meter" angularUnit="grads" directionUnit="grads"/>'
+                              "</Units>")
+        sub = _child(units, "Metric")
+        if sub is None:
+            sub = _child(units, "Imperial")
+        if sub is None:
+            raise FormatError("<Units> has neither <Metric> nor <Imperial>")
+        linear = sub.get("linearUnit")
+        if linear is None:
+            raise FormatError(f"<Units><{_tag(sub)}> has no linearUnit (required by LandXML 1.2)")
+        angular = sub.get("angularUnit", "radians")
+        direction = sub.get("directionUnit", "radians")
         try:
             self.length = length_factor(linear)
             self._angle = self._angle_converter(angular)
@@ -398,9 +417,85 @@ def _cant(align: ET.Element, units: _Units, sta0: float, length: float, aname: s
     return cant_pieces_to_records(pieces, pivot, length), b
 
 
+def _decimals(token: str) -> int | None:
+    """Decimal places of a number as written (trailing zeros dropped; exponent counted)."""
+    t = token.strip().lower()
+    mant, _, exp = t.partition("e")
+    try:
+        e = int(exp) if exp else 0
+        float(mant)
+    except ValueError:
+        return None
+    frac = mant.partition(".")[2].rstrip("0")
+    return len(frac) - e
+
+
+def _quantum(values: list[str]) -> float:
+    """10**-d for the most common number of decimals d among ``values`` (1 if none)."""
+    counts: dict[int, int] = {}
+    for v in values:
+        for tok in v.split():
+            d = _decimals(tok)
+            if d is not None:
+                counts[d] = counts.get(d, 0) + 1
+    if not counts:
+        return 1.0
+    d = max(counts, key=lambda k: (counts[k], -k))
+    return 10.0 ** (-d)
+
+
+class _Precision:
+    """The file's rounding, from how its numbers are written (the most common number of
+    decimals of points, lengths and directions; robust to a few odd values). Radii are design
+    values (a stated R = 802 m is exact), so they add nothing."""
+
+    def __init__(self, cg_list: list[ET.Element], units: _Units):
+        pts, lens, dirs = [], [], []
+        for cg in cg_list:
+            for el in cg:
+                if not isinstance(el.tag, str):
+                    continue
+                pts += [c.text or "" for c in el if isinstance(c.tag, str)
+                        and _tag(c) in ("Start", "End", "Center", "PI")]
+                lens += [el.get("length")] if el.get("length") else []
+                dirs += [el.get(a) for a in ("dir", "dirStart", "dirEnd") if el.get(a)]
+        ls = units.length
+        # a file writing whole metres or degrees is taken to be exact to the caps (a coarser
+        # rounding is not plausible for alignment data; hand-written files do this)
+        self.xy = min(_quantum(pts) * ls, MAX_QUANTUM_LENGTH)
+        self.length = min(_quantum(lens) * ls, MAX_QUANTUM_LENGTH)
+        self.direction = min(abs(units.direction(_quantum(dirs))) if dirs else 0.0,
+                             MAX_QUANTUM_ANGLE)
+
+    def tolerances(self, rec: HorizontalRecord) -> tuple[float, float]:
+        """(position, heading) tolerance of one element: the end point of an element built
+        from a rounded start, direction and length, against a rounded end (twice the
+        half-quantum bounds); directions implied by rounded points add their angle."""
+        L = rec.length
+        kmax = max(abs(rec.k_start), abs(rec.k_end))
+        pos = 2.0 * math.sqrt(2.0) * self.xy + self.length + L * self.direction
+        scale = min(L, 1.0 / kmax) if kmax > 0 else L
+        head = 2.0 * self.direction + 2.0 * math.sqrt(2.0) * self.xy / scale
+        return pos, head
+
+
 def read_records(path: str | os.PathLike, name: str | None = None, *, direction="azimuth",
-                 rail_head_distance=None, check_tol=1e-3) -> list[AlignmentRecord]:
-    """Parse a LandXML file into :class:`~track.io.records.AlignmentRecord` objects."""
+                 rail_head_distance=None, check_tol=None) -> list[AlignmentRecord]:
+    """Parse a LandXML file into :class:`~track.io.records.AlignmentRecord` objects (the
+    file's statements, with each element's tolerances from the file's precision)."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise FormatError(f"path must be a file path, got {type(path).__name__} {plain(path)}")
+    if name is not None and not isinstance(name, str):
+        raise FormatError(f"name must be a string or None, got {plain(name)}")
+    if not isinstance(direction, str):
+        raise FormatError(f"direction must be 'azimuth' or 'math', got {plain(direction)}")
+    check_tol = check_tolerance(check_tol)
+    if rail_head_distance is not None:
+        rail_head_distance = real_number("rail_head_distance", rail_head_distance,
+                                         "read_landxml", FormatError)
+        if not (math.isfinite(rail_head_distance) and rail_head_distance > 0):
+            raise FormatError(f"rail_head_distance must be > 0 and finite, got"
+                              f" {rail_head_distance!r}")
     try:
         tree = ET.parse(os.fspath(path))
     except ET.ParseError as exc:
@@ -412,6 +507,9 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
         raise FormatError(f"{os.fspath(path)!r}: root element is <{_tag(root)}>, not <LandXML>")
     units = _Units(root)
     parser = _Parser(units, direction)
+    precision = _Precision([cg for grp in _children(root, "Alignments")
+                            for a in _children(grp, "Alignment")
+                            for cg in _children(a, "CoordGeom")], units)
     out = []
     all_names = []
     for group in _children(root, "Alignments"):
@@ -436,12 +534,16 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
                 rec = parser.element(el, src)
                 if not (rec.length > 0 and math.isfinite(rec.length)):
                     raise FormatError(f"{src}: length {rec.length!r} must be positive")
+                tol, htol = precision.tolerances(rec)
+                rec = dataclasses.replace(rec, tol=tol, heading_tol=htol)
                 if horizontal:
                     prev = horizontal[-1]
                     gap = math.hypot(rec.start[0] - prev.end[0], rec.start[1] - prev.end[1])
-                    if gap > check_tol:
-                        raise FormatError(f"{src}: <Start> is {gap:.4f} m from the previous"
-                                          f" element's <End> (tolerance {check_tol} m)")
+                    gap_tol = check_tol if check_tol is not None else 2.0 * math.sqrt(2.0) * (
+                        precision.xy)
+                    if gap > gap_tol:
+                        raise FormatError(f"{src}: <Start> is {gap:.6g} m from the previous"
+                                          f" element's <End> (tolerance {gap_tol:.3g} m)")
                 horizontal.append(rec)
             if not horizontal:
                 raise FormatError(f"{asrc}: <CoordGeom> holds no elements")
@@ -475,7 +577,7 @@ def landxml_records(
     *,
     direction: str = "azimuth",
     rail_head_distance: float | None = None,
-    check_tol: float = 1e-3,
+    check_tol: float | None = None,
 ) -> list[AlignmentRecord]:
     """The :class:`AlignmentRecord` of every ``<Alignment>`` in a LandXML file.
 
@@ -492,9 +594,9 @@ def read_landxml(
     *,
     direction: str = "azimuth",
     rail_head_distance: float | None = None,
-    check_tol: float = 1e-3,
+    check_tol: float | None = None,
 ):
-    """Read LandXML 1.2 alignments (horizontal, profile, cant).
+    r"""Read LandXML 1.2 alignments (horizontal, profile, cant), checked against the file.
 
     Parameters
     ----------
@@ -508,22 +610,50 @@ def read_landxml(
         counter-clockwise from east.
     rail_head_distance : float, optional
         b (m); default ``gauge + 0.065`` from the ``<Cant>`` element, else 1.5.
-    check_tol : float
-        Largest gap (m) allowed between an element's ``<Start>`` and the previous ``<End>``.
+    check_tol : float, optional
+        One tolerance (m, and rad for directions) for all checks. Default: per element from
+        the file's precision (the usual number of decimals of its points, lengths, radii and
+        directions): an element built from its stated start and direction may miss its stated
+        end by what the rounding of those numbers allows (0.4 to 3.9 mm for the mm-rounded
+        geoviite sample), an element's ``<Start>`` the previous ``<End>`` by
+        :math:`2\sqrt2` coordinate quanta.
 
     Returns
     -------
     track.alignment.Alignment or list of them
+        Every element passes its stated end point (:func:`track.io.records.anchor_to_file`).
 
     Raises
     ------
     FormatError
-        Malformed file; the message names the element (tag, name, index).
+        Malformed file; a line, arc or clothoid that misses its own stated end (or end
+        direction); no ``<Units>``; the message names the element (tag, name, index) and the
+        miss.
+    LimitError
+        An element too long to tabulate (:class:`~track.errors.LimitError`).
+
+    Warns
+    -----
+    MisfitWarning
+        A spiral of a law whose formula the file does not state (e.g. ``biquadraticParabola``)
+        misses its stated end; it is anchored to the stated points.
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> import warnings
+    >>> import track
+    >>> path = Path(track.__file__).parents[1] / "tests" / "data" / "testfile_simple.xml"
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore")
+    ...     a = read_landxml(path, name="T1")
+    >>> round(a.length, 3) > 0
+    True
     """
     recs = landxml_records(
         path, name, direction=direction, rail_head_distance=rail_head_distance, check_tol=check_tol
     )
-    alignments = [build_alignment(r) for r in recs]
+    alignments = [build_alignment(anchor_to_file(r, check_tol)) for r in recs]
     if name is not None or len(alignments) == 1:
         return alignments[0]
     return alignments
