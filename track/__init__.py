@@ -58,10 +58,11 @@ Units (:mod:`track.units`)
 convert, degree_of_curve_to_radius, radius_to_degree_of_curve, degree_of_curve_to_curvature,
 curvature_to_degree_of_curve, bank_angle, equilibrium_cant, cant_deficiency, max_speed, ...
 
-Errors (:mod:`track.errors`)
-----------------------------
+Errors and limits (:mod:`track.errors`, :mod:`track._config`)
+--------------------------------------------------------------
 TrackError and its subclasses SegmentError, ContinuityError, StationError, CantError,
-UnitError, FormatError, ProfileFormatError, GeometryError.
+UnitError, FormatError, ProfileFormatError, GeometryError, LimitError; set_limits -- the
+size limits checked before tables are allocated.
 """
 
 from track.alignment import (
@@ -82,6 +83,7 @@ from track.errors import (
     ContinuityError,
     FormatError,
     GeometryError,
+    LimitError,
     ProfileFormatError,
     SegmentError,
     StationError,
@@ -94,6 +96,7 @@ from track.surface import BSplineSurface, RailSurface, rail_surfaces
 from track.io import design_table_from_rows, read_design_table, read_ifc, read_landxml
 from track.transitions import LAWS, blend, blend_integral, canonical_law
 from track.units import convert
+from track._config import set_limits
 
 __all__ = [
     # alignment
@@ -138,4 +141,6 @@ __all__ = [
     "FormatError",
     "ProfileFormatError",
     "GeometryError",
+    "LimitError",
+    "set_limits",
 ]

@@ -75,7 +75,14 @@ from scipy.special import fresnel
 from track import _kernels as K
 from track import transitions
 from track._config import LIMITS, TOL
-from track.errors import CantError, ContinuityError, LimitError, SegmentError, StationError, plain
+from track.errors import (
+    CantError,
+    ContinuityError,
+    LimitError,
+    SegmentError,
+    StationError,
+    plain,
+)
 from track.segments import (  # noqa: F401  (re-exported: importable from track.alignment)
     HORIZONTAL_SPIRAL_LAWS,
     Arc,
@@ -199,11 +206,11 @@ class JointContinuity:
 def _segment_list(kind: str, segs: object) -> list:
     if isinstance(segs, (Line, Arc, Spiral, Grade, VerticalCurve, Cant)):
         raise SegmentError(
-            f"Alignment: {kind} must be a sequence of segments, got a single {segs!r} (wrap it "
+            f"Alignment: {kind} must be a sequence of segments, got a single {plain(segs)} (wrap it "
             "in a list)"
         )
     if segs is None or isinstance(segs, (str, bytes)):
-        raise SegmentError(f"Alignment: {kind} must be a sequence of segments, got {segs!r}")
+        raise SegmentError(f"Alignment: {kind} must be a sequence of segments, got {plain(segs)}")
     try:
         return list(segs)  # type: ignore[call-overload]
     except TypeError:
@@ -306,7 +313,7 @@ class Alignment:
         self._headings = self._heading_list(headings, len(horizontal))
         total = float(sum(s.length for s in horizontal))
         if not math.isfinite(total):
-            raise SegmentError(f"Alignment: the horizontal lengths add up to {total!r} m")
+            raise SegmentError(f"Alignment: the horizontal lengths add up to {plain(total)} m")
         self._h_segments = tuple(horizontal)
         self._v_segments = tuple(vertical)
         self._c_segments = tuple(cant)
@@ -490,8 +497,8 @@ class Alignment:
         n = self._panel_count(s)
         if n > LIMITS.max_table:
             raise LimitError(
-                f"horizontal segment {g} (Spiral, law {s.law!r}, length {s.length!r} m, "
-                f"curvatures {s.k_start!r} -> {s.k_end!r} 1/m) turns by about "
+                f"horizontal segment {g} (Spiral, law {plain(s.law)}, length {plain(s.length)} m, "
+                f"curvatures {plain(s.k_start)} -> {plain(s.k_end)} 1/m) turns by about "
                 f"{s.length * max(abs(s.k_start), abs(s.k_end)):.6g} rad and needs {n:.6g} "
                 f"quadrature panels, above the limit {LIMITS.max_table} "
                 "(track.set_limits(max_table=...) raises it)"
@@ -522,8 +529,8 @@ class Alignment:
         total = float(sum(s.length for s in segs))
         if total > self._length * (1.0 + TOL.layout_length_rel):
             raise SegmentError(
-                f"{kind} layout is {total!r} m long, longer than the horizontal layout "
-                f"({self._length!r} m)"
+                f"{kind} layout is {plain(total)} m long, longer than the horizontal layout "
+                f"({plain(self._length)} m)"
             )
         return total
 
@@ -558,9 +565,9 @@ class Alignment:
                 dl, dr = getattr(s, "left_" + end), getattr(s, "right_" + end)
                 if abs(dl - dr) >= b:
                     raise CantError(
-                        f"cant segment {i}: rail head elevations left {dl!r} m, right {dr!r} m "
-                        f"at its {end} differ by {abs(dl - dr)!r} m, not below the rail head "
-                        f"distance {b!r} m"
+                        f"cant segment {i}: rail head elevations left {plain(dl)} m, right {plain(dr)} m "
+                        f"at its {end} differ by {plain(abs(dl - dr))} m, not below the rail head "
+                        f"distance {plain(b)} m"
                     )
         L = np.array([s.length for s in segs])
         self._c_list = tuple(segs)
@@ -575,8 +582,8 @@ class Alignment:
             jump = np.abs(self._c["d0"][i] - self._c["d1"][i - 1])
             if np.max(jump) > TOL.cant_abs:
                 raise ContinuityError(
-                    f"rail head elevation jumps by {float(np.max(jump))!r} m at station "
-                    f"{float(self._c_start[i])!r} (cant segment {i - 1} ends at left/right "
+                    f"rail head elevation jumps by {plain(float(np.max(jump)))} m at station "
+                    f"{plain(float(self._c_start[i]))} (cant segment {i - 1} ends at left/right "
                     f"{self._c['d1'][i - 1].tolist()}, segment {i} starts at "
                     f"{self._c['d0'][i].tolist()}"
                     + ("; the cant list ends there and the rest has no cant)"
@@ -588,7 +595,7 @@ class Alignment:
         need = self._length / _ARC_PANEL + nbrk
         if need > LIMITS.max_table:
             raise LimitError(
-                f"an alignment of length {self._length!r} m needs about {need:.6g} arc-length "
+                f"an alignment of length {plain(self._length)} m needs about {need:.6g} arc-length "
                 f"panels of {_ARC_PANEL:g} m, above the limit {LIMITS.max_table} "
                 "(track.set_limits(max_table=...) raises it)"
             )
@@ -695,7 +702,7 @@ class Alignment:
             kink = float(self._h_arrays["psi0"][i] - self._h_chain_psi[i])
             if kink != 0.0:
                 warnings.warn(
-                    f"horizontal joint {i} at station {u!r}: the given start heading of "
+                    f"horizontal joint {i} at station {plain(u)}: the given start heading of "
                     f"{type(segs[i]).__name__} {i} kinks the alignment by {kink:+.6g} rad",
                     ContinuityWarning, stacklevel=3,
                 )
@@ -708,10 +715,10 @@ class Alignment:
             note = ""
             if isinstance(left, Spiral) and left.law == "cubic_parabola":
                 note = (f"; the cubic parabola's end curvature is not its nominal k_end "
-                        f"{left.k_end!r} 1/m")
+                        f"{plain(left.k_end)} 1/m")
             warnings.warn(
-                f"horizontal joint {i} at station {u!r}: curvature jumps from {k_left!r} 1/m "
-                f"(end of {type(left).__name__} {i - 1}) to {k_right!r} 1/m (start of "
+                f"horizontal joint {i} at station {plain(u)}: curvature jumps from {plain(k_left)} 1/m "
+                f"(end of {type(left).__name__} {i - 1}) to {plain(k_right)} 1/m (start of "
                 f"{type(right).__name__} {i}), by {k_right - k_left:+.6g} 1/m{note}",
                 CurvatureJumpWarning, stacklevel=3,
             )
@@ -727,17 +734,17 @@ class Alignment:
             if gap > TOL.cant_abs:
                 d = self._cant(np.array([u]))[0]
                 warnings.warn(
-                    f"vertical joint {i} at station {u!r}: grade jumps from {g_left!r} to "
-                    f"{g_right!r} under cant (rail heads left {float(d[0])!r} m, right "
-                    f"{float(d[1])!r} m): the track frame turns about a banked lateral axis and "
+                    f"vertical joint {i} at station {plain(u)}: grade jumps from {plain(g_left)} to "
+                    f"{plain(g_right)} under cant (rail heads left {plain(float(d[0]))} m, right "
+                    f"{plain(float(d[1]))} m): the track frame turns about a banked lateral axis and "
                     f"each rail is torn apart by a gap of {gap:.6g} m along the track{ends}; "
                     "give a vertical curve there (rails cannot be meshed across the gap)",
                     RailGapWarning, stacklevel=3,
                 )
             else:
                 warnings.warn(
-                    f"vertical joint {i} at station {u!r}: grade jumps from {g_left!r} to "
-                    f"{g_right!r} (a kink in the profile{ends})",
+                    f"vertical joint {i} at station {plain(u)}: grade jumps from {plain(g_left)} to "
+                    f"{plain(g_right)} (a kink in the profile{ends})",
                     ContinuityWarning, stacklevel=3,
                 )
 
@@ -772,8 +779,8 @@ class Alignment:
         out = (flat < -tol) | (flat > self._length + tol)
         if np.any(out):
             raise StationError(
-                f"station {float(flat[out][0])!r} m is outside the alignment "
-                f"[0, {self._length!r}] m"
+                f"station {plain(float(flat[out][0]))} m is outside the alignment "
+                f"[0, {plain(self._length)}] m"
             )
         return np.clip(flat, 0.0, self._length), shape
 
@@ -937,7 +944,7 @@ class Alignment:
         \bar D''')` (parabolic vertical curves have :math:`g'' = 0`).
         """
         if der not in (0, 1, 2, 3):
-            raise StationError(f"position derivative order must be 0..3, got {der!r}")
+            raise StationError(f"position derivative order must be 0..3, got {plain(der)}")
         uu, shape = self._stations(u)
         out = np.empty((uu.size, 3))
         if der == 0:
@@ -980,7 +987,7 @@ class Alignment:
         :math:`\phi'' = \Delta''/\sqrt{b^2-\Delta^2} + \Delta\Delta'^2/(b^2-\Delta^2)^{3/2}`.
         """
         if der not in (0, 1, 2):
-            raise StationError(f"euler derivative order must be 0..2, got {der!r}")
+            raise StationError(f"euler derivative order must be 0..2, got {plain(der)}")
         uu, shape = self._stations(u)
         _, _, psi, k, dk = self._horizontal(uu)
         _, g, dg = self._vertical(uu)
@@ -1045,7 +1052,7 @@ class Alignment:
         r"""Signed horizontal curvature :math:`\kappa = d\psi/du` (der 0) or
         :math:`d\kappa/du` (der 1), positive to the left; shape of ``u``."""
         if der not in (0, 1):
-            raise StationError(f"curvature derivative order must be 0 or 1, got {der!r}")
+            raise StationError(f"curvature derivative order must be 0 or 1, got {plain(der)}")
         uu, shape = self._stations(u)
         _, _, _, k, dk = self._horizontal(uu)
         return (k if der == 0 else dk).reshape(shape)
@@ -1075,7 +1082,7 @@ class Alignment:
         (m, 2) float or (2,) float
         """
         if der not in (0, 1, 2, 3):
-            raise StationError(f"cant derivative order must be 0..3, got {der!r}")
+            raise StationError(f"cant derivative order must be 0..3, got {plain(der)}")
         uu, shape = self._stations(u)
         return self._shape(self._cant(uu, der), shape, (2,))
 
@@ -1111,7 +1118,7 @@ class Alignment:
         bad = ~((flat >= -tol) & (flat <= self._arc_total + tol))
         if np.any(bad):
             raise StationError(
-                f"arc length {float(flat[bad][0])!r} m is outside [0, {self._arc_total!r}] m"
+                f"arc length {plain(float(flat[bad][0]))} m is outside [0, {plain(self._arc_total)}] m"
             )
         target = np.clip(flat, 0.0, self._arc_total)
         u = target * (self._length / self._arc_total)
@@ -1152,7 +1159,7 @@ class Alignment:
         )
         if abs(self._joints[i] - u) > tol:
             raise StationError(
-                f"station {u_joint!r} m is not a joint; joints are {self._joints.tolist()}"
+                f"station {plain(u_joint)} m is not a joint; joints are {self._joints.tolist()}"
             )
         uj = np.array([self._joints[i]] * 2)
         sides = []
@@ -1206,9 +1213,9 @@ class Alignment:
 
     def __repr__(self) -> str:
         return (
-            f"Alignment(length={self._length!r}, horizontal={len(self._h_segments)} segments, "
+            f"Alignment(length={plain(self._length)}, horizontal={len(self._h_segments)} segments, "
             f"vertical={len(self._v_segments)}, cant={len(self._c_segments)}, "
-            f"rail_head_distance={self._b!r})"
+            f"rail_head_distance={plain(self._b)})"
         )
 
 
@@ -1219,7 +1226,7 @@ def _panel_multiple(law: str) -> int:
     for xi in transitions.KINKS.get(law, ()):
         den = Fraction(xi).limit_denominator(1000)
         if abs(float(den) - xi) > 1e-15:
-            raise SegmentError(f"kink {xi!r} of law {law!r} is not a simple fraction")
+            raise SegmentError(f"kink {plain(xi)} of law {plain(law)} is not a simple fraction")
         m = math.lcm(m, den.denominator)
     return m
 
@@ -1276,7 +1283,7 @@ def station_array(u: object, what: str = "station") -> tuple[NDArray[np.float64]
         if found or kind != "O":
             kind_name = type(bad).__name__
             raise StationError(
-                f"{what} must be a real number, got {kind_name} {bad!r}"
+                f"{what} must be a real number, got {kind_name} {plain(bad)}"
                 + (f" in {_describe(u)}" if raw.ndim else "")
             )
         arr = raw.astype(np.float64)
@@ -1285,7 +1292,7 @@ def station_array(u: object, what: str = "station") -> tuple[NDArray[np.float64]
     if not np.all(finite):
         i = int(np.flatnonzero(~finite)[0])
         where = f" (index {i})" if arr.ndim else ""
-        raise StationError(f"{what} must be finite, got {float(flat[i])!r}{where}")
+        raise StationError(f"{what} must be finite, got {plain(float(flat[i]))}{where}")
     return flat, arr.shape
 
 
@@ -1293,7 +1300,7 @@ def _finite_station(u: object) -> float:
     try:
         v = float(u)  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise StationError(f"station must be a real number, got {u!r}") from None
+        raise StationError(f"station must be a real number, got {plain(u)}") from None
     if not math.isfinite(v):
-        raise StationError(f"station must be finite, got {u!r}")
+        raise StationError(f"station must be finite, got {plain(u)}")
     return v

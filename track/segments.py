@@ -65,14 +65,14 @@ def real_number(name: str, value: object, where: str, error: type = SegmentError
 def _finite(name: str, value: object, where: str) -> float:
     v = real_number(name, value, where)
     if not math.isfinite(v):
-        raise SegmentError(f"{where}: {name} must be finite, got {v!r}")
+        raise SegmentError(f"{where}: {name} must be finite, got {plain(v)}")
     return v
 
 
 def _positive(name: str, value: object, where: str) -> float:
     v = _finite(name, value, where)
     if v <= 0.0:
-        raise SegmentError(f"{where}: {name} must be > 0, got {v!r}")
+        raise SegmentError(f"{where}: {name} must be > 0, got {plain(v)}")
     return v
 
 
@@ -181,7 +181,7 @@ class Spiral:
                 raise SegmentError(
                     "Spiral(law='cubic_parabola') needs exactly one of k_start, k_end to be 0 "
                     "(it starts or ends on tangent track), got "
-                    f"k_start={self.k_start!r}, k_end={self.k_end!r}"
+                    f"k_start={plain(self.k_start)}, k_end={plain(self.k_end)}"
                 )
             object.__setattr__(self, "law", "cubic_parabola")
             return
@@ -302,8 +302,8 @@ class Cant:
         ):
             raise SegmentError(
                 "Cant(law='constant') needs equal start and end elevations, got left "
-                f"{self.left_start!r}->{self.left_end!r}, right {self.right_start!r}->"
-                f"{self.right_end!r}"
+                f"{plain(self.left_start)}->{plain(self.left_end)}, right {plain(self.right_start)}->"
+                f"{plain(self.right_end)}"
             )
         object.__setattr__(self, "law", law)
 
@@ -343,17 +343,17 @@ class Cant:
         if h0 < 0 or h1 < 0:
             raise CantError(
                 f"Cant.superelevation: superelevation must be >= 0 (give the raised rail by "
-                f"'side'), got h_start={h0!r}, h_end={h1!r}"
+                f"'side'), got h_start={plain(h0)}, h_end={plain(h1)}"
             )
         if side not in ("left", "right"):
-            raise CantError(f"Cant.superelevation: side must be 'left' or 'right', got {side!r}")
+            raise CantError(f"Cant.superelevation: side must be 'left' or 'right', got {plain(side)}")
         if pivot in ("centre", "center"):
             outer, inner = (h0 / 2, h1 / 2), (-h0 / 2, -h1 / 2)
         elif pivot in ("inner", "inside", "inside_rail", "insideRail"):
             outer, inner = (h0, h1), (0.0, 0.0)
         else:
             raise CantError(
-                f"Cant.superelevation: pivot must be 'centre' or 'inner', got {pivot!r}"
+                f"Cant.superelevation: pivot must be 'centre' or 'inner', got {plain(pivot)}"
             )
         left, right = (outer, inner) if side == "left" else (inner, outer)
         return cls(length, left[0], left[1], right[0], right[1], law=law)

@@ -46,7 +46,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from track.errors import SegmentError, StationError
+from track.errors import SegmentError, StationError, plain
 
 __all__ = [
     "LAWS",
@@ -111,12 +111,12 @@ def canonical_law(name: str, allowed: tuple[str, ...] = LAWS) -> str:
         If the name is not a known law, or not one of ``allowed``.
     """
     if not isinstance(name, str):
-        raise SegmentError(f"transition law must be a string, got {name!r}")
+        raise SegmentError(f"transition law must be a string, got {plain(name)}")
     key = name.strip().lower().replace("_", "").replace("-", "").replace(" ", "")
     key = ALIASES.get(key, key)
     if key not in allowed:
         raise SegmentError(
-            f"unknown transition law {name!r}; expected one of {sorted(allowed)}"
+            f"unknown transition law {plain(name)}; expected one of {sorted(allowed)}"
             f" or an alias {sorted(a for a, c in ALIASES.items() if c in allowed)}"
         )
     return key
@@ -132,7 +132,7 @@ def _check_t(t: ArrayLike) -> NDArray[np.float64]:
     bad = ~((t >= 0.0) & (t <= 1.0))
     if np.any(bad):
         raise StationError(
-            f"normalised parameter must lie in [0, 1], got {t[bad].ravel()[0]!r}"
+            f"normalised parameter must lie in [0, 1], got {plain(t[bad].ravel()[0])}"
         )
     return t
 
@@ -171,7 +171,7 @@ def blend(law: str, t: ArrayLike, der: int = 0) -> NDArray[np.float64]:
     """
     name = canonical_law(law)
     if der not in (-1, 0, 1, 2, 3):
-        raise SegmentError(f"blend derivative order must be -1..3, got {der!r}")
+        raise SegmentError(f"blend derivative order must be -1..3, got {plain(der)}")
     x = _check_t(t)
     zero = np.zeros_like(x)
     pi = np.pi

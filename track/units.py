@@ -36,7 +36,7 @@ import re
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from track.errors import CantError, UnitError
+from track.errors import CantError, UnitError, plain
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -112,7 +112,7 @@ UNITS: dict[str, tuple[str, float]] = {
 
 def _unit(name: str) -> tuple[str, float]:
     if not isinstance(name, str) or name.strip() not in UNITS:
-        raise UnitError(f"unknown unit {name!r}; known units are {sorted(UNITS)}")
+        raise UnitError(f"unknown unit {plain(name)}; known units are {sorted(UNITS)}")
     return UNITS[name.strip()]
 
 
@@ -126,9 +126,9 @@ def _array(name: str, value: ArrayLike) -> NDArray[np.float64]:
     try:
         a = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError):
-        raise UnitError(f"{name} must be numeric, got {value!r}") from None
+        raise UnitError(f"{name} must be numeric, got {plain(value)}") from None
     if np.any(np.isnan(a)):
-        raise UnitError(f"{name} must not be NaN, got {value!r}")
+        raise UnitError(f"{name} must not be NaN, got {plain(value)}")
     return a
 
 
@@ -168,14 +168,14 @@ def convert(value: ArrayLike, from_unit: str, to_unit: str) -> NDArray[np.float6
     d_to, f_to = _unit(to_unit)
     if d_from != d_to:
         raise UnitError(
-            f"cannot convert {from_unit!r} ({d_from}) to {to_unit!r} ({d_to})"
+            f"cannot convert {plain(from_unit)} ({d_from}) to {plain(to_unit)} ({d_to})"
         )
     return _out(_array("value", value) * (f_from / f_to))
 
 
 def _definition(definition: str) -> str:
     if definition not in ("chord", "arc"):
-        raise UnitError(f"degree-of-curve definition must be 'chord' or 'arc', got {definition!r}")
+        raise UnitError(f"degree-of-curve definition must be 'chord' or 'arc', got {plain(definition)}")
     return definition
 
 
@@ -214,7 +214,7 @@ def degree_of_curve_to_radius(
     if np.any(~((d > 0) & (d < lim))):
         raise UnitError(
             f"degree of curve must lie in (0, {lim}) degrees for the {definition} definition,"
-            f" got {d[~((d > 0) & (d < lim))].ravel()[0]!r}"
+            f" got {plain(d[~((d > 0) & (d < lim))].ravel()[0])}"
         )
     r = np.radians(d)
     if definition == "chord":
@@ -233,7 +233,7 @@ def radius_to_degree_of_curve(
     if np.any(~(rr > lim)):
         raise UnitError(
             f"radius must be > {lim} m for the {definition} definition, got "
-            f"{rr[~(rr > lim)].ravel()[0]!r}"
+            f"{plain(rr[~(rr > lim)].ravel()[0])}"
         )
     if definition == "chord":
         return _out(np.degrees(2.0 * np.arcsin(0.5 * station / rr)))
@@ -278,14 +278,14 @@ def angle_to_grade(angle: ArrayLike) -> NDArray[np.float64] | float:
     r"""Grade :math:`g = \tan\theta` of an inclination in rad, :math:`|\theta| < \pi/2`."""
     a = _array("angle", angle)
     if np.any(np.abs(a) >= 0.5 * math.pi):
-        raise UnitError(f"inclination must be below pi/2 in magnitude, got {angle!r}")
+        raise UnitError(f"inclination must be below pi/2 in magnitude, got {plain(angle)}")
     return _out(np.tan(a))
 
 
 def _positive(name: str, value: float) -> float:
     v = float(value)
     if not (math.isfinite(v) and v > 0):
-        raise UnitError(f"{name} must be finite and > 0, got {value!r}")
+        raise UnitError(f"{name} must be finite and > 0, got {plain(value)}")
     return v
 
 
@@ -303,8 +303,8 @@ def bank_angle(
     h = _array("superelevation", superelevation)
     if np.any(np.abs(h) >= b):
         raise CantError(
-            f"superelevation {h[np.abs(h) >= b].ravel()[0]!r} m is not below the rail head "
-            f"distance {b!r} m"
+            f"superelevation {plain(h[np.abs(h) >= b].ravel()[0])} m is not below the rail head "
+            f"distance {plain(b)} m"
         )
     return _out(np.arcsin(h / b))
 
@@ -346,7 +346,7 @@ def equilibrium_cant(
     v = _array("speed", speed)
     r = _array("radius", radius)
     if np.any(~(r > 0)):
-        raise UnitError(f"radius must be > 0, got {radius!r}")
+        raise UnitError(f"radius must be > 0, got {plain(radius)}")
     a = v * v / (g * r)
     return _out(b * a / np.sqrt(1.0 + a * a) if exact else b * a)
 
@@ -396,8 +396,8 @@ def max_speed(
     r = _array("radius", radius)
     if np.any(total < 0) or np.any(~(r > 0)):
         raise UnitError(
-            f"need radius > 0 and applied cant + deficiency >= 0, got radius {radius!r}, "
-            f"total {total!r}"
+            f"need radius > 0 and applied cant + deficiency >= 0, got radius {plain(radius)}, "
+            f"total {plain(total)}"
         )
     return _out(np.sqrt(g * r * total / b))
 
@@ -432,7 +432,7 @@ def inclination_angle(denominator: ArrayLike) -> NDArray[np.float64] | float:
     """Angle in rad of a rail inclination 1:n (``inclination_angle(20)`` for 1:20)."""
     n = _array("inclination denominator", denominator)
     if np.any(~(n > 0)):
-        raise UnitError(f"inclination 1:n needs n > 0, got {denominator!r}")
+        raise UnitError(f"inclination 1:n needs n > 0, got {plain(denominator)}")
     return _out(np.arctan(1.0 / n))
 
 
@@ -444,7 +444,7 @@ def format_station(station: float, unit: str = "m", decimals: int = 3) -> str:
     (unit ``"ft"``: 100 ft stations + ft) of a station given in m."""
     s = float(station)
     if not math.isfinite(s):
-        raise UnitError(f"station must be finite, got {station!r}")
+        raise UnitError(f"station must be finite, got {plain(station)}")
     if unit == "m":
         big, width = 1000.0, 3
         val = s
@@ -452,7 +452,7 @@ def format_station(station: float, unit: str = "m", decimals: int = 3) -> str:
         big, width = 100.0, 2
         val = s / _FT
     else:
-        raise UnitError(f"station unit must be 'm' or 'ft', got {unit!r}")
+        raise UnitError(f"station unit must be 'm' or 'ft', got {plain(unit)}")
     sign = "-" if val < 0 else ""
     val = round(abs(val), decimals)
     whole = int(val // big)
@@ -466,15 +466,15 @@ def parse_station(text: str, unit: str = "m") -> float:
     (unit ``"ft"``); :class:`~track.errors.UnitError` if malformed."""
     mt = _STATION_RE.match(text) if isinstance(text, str) else None
     if mt is None:
-        raise UnitError(f"malformed station {text!r}; expected e.g. '12+345.678'")
+        raise UnitError(f"malformed station {plain(text)}; expected e.g. '12+345.678'")
     sign = -1.0 if mt.group(1) == "-" else 1.0
     whole, rest = float(mt.group(2)), float(mt.group(3))
     if unit == "m":
         if rest >= 1000.0:
-            raise UnitError(f"station {text!r}: metres part must be below 1000")
+            raise UnitError(f"station {plain(text)}: metres part must be below 1000")
         return sign * (whole * 1000.0 + rest)
     if unit == "ft":
         if rest >= 100.0:
-            raise UnitError(f"station {text!r}: feet part must be below 100")
+            raise UnitError(f"station {plain(text)}: feet part must be below 100")
         return sign * (whole * 100.0 + rest) * _FT
-    raise UnitError(f"station unit must be 'm' or 'ft', got {unit!r}")
+    raise UnitError(f"station unit must be 'm' or 'ft', got {plain(unit)}")

@@ -14,9 +14,10 @@ from typing import Sequence
 
 import numpy as np
 
-from track.errors import FormatError, TrackError
+from track.errors import FormatError, TrackError, plain
 from track.io.records import (
     build_alignment,
+    check_tolerance,
     AlignmentRecord,
     CantRecord,
     HorizontalRecord,
@@ -49,6 +50,17 @@ CANT_TYPES: dict[str, str] = {
     "VIENNESEBEND": "viennese",
 }
 LAYOUTS = ("horizontal", "vertical", "cant")
+#: default check tolerance (m, rad): IFC files store full doubles, so this allows for the
+#: generators' own evaluation (ifcopenshell 0.9 drifts by up to 6.5e-7 m in spirals); a
+#: larger ``Precision`` of the file's representation context is used instead.
+DEFAULT_TOL = 1e-3
+
+
+def _iterable(value, what: str) -> list:
+    try:
+        return list(value)
+    except TypeError:
+        raise FormatError(f"{what} must be a sequence, got {plain(value)}") from None
 
 __all__ = ["read_ifc", "ifc_records", "open_file", "HORIZONTAL_TYPES", "VERTICAL_TYPES",
            "CANT_TYPES"]
@@ -77,7 +89,7 @@ def _num(v, what: str, src: str, default=None) -> float:
         return default
     x = float(getattr(v, "wrappedValue", v))
     if not math.isfinite(x):
-        raise FormatError(f"{src}: {what} = {x!r} is not finite")
+        raise FormatError(f"{src}: {what} = {plain(x)} is not finite")
     return x
 
 
@@ -108,9 +120,9 @@ def _segments(layout, ios, ls: float, length_attr: str, types, what: str):
         if L == 0.0:
             continue
         if L < 0.0:
-            raise FormatError(f"{src}: {length_attr} {L!r} is negative")
+            raise FormatError(f"{src}: {length_attr} {plain(L)} is negative")
         if dp.PredefinedType not in types:
-            raise FormatError(f"{src}: {what} segment type {dp.PredefinedType!r} is not supported;"
+            raise FormatError(f"{src}: {what} segment type {plain(dp.PredefinedType)} is not supported;"
                               f" supported: {sorted(types)}")
         yield dp, src, L, dp.PredefinedType
 
@@ -119,7 +131,7 @@ def _check_start(dp, src: str, ls: float, cursor: float, tol: float, what: str) 
     """A vertical or cant segment must start where the previous one ended."""
     a = _num(dp.StartDistAlong, "StartDistAlong", src) * ls
     if abs(a - cursor) > tol:
-        raise FormatError(f"{src}: StartDistAlong {a!r} m, expected {cursor!r} m (the {what}"
+        raise FormatError(f"{src}: StartDistAlong {plain(a)} m, expected {plain(cursor)} m (the {what}"
                           " layout must be contiguous from 0)")
 
 
@@ -137,7 +149,7 @@ def _horizontal(layout, ls: float, angs: float, ios):
         elif kind == "arc":
             if r0 == 0.0 or (r1 != 0.0 and abs(r1 - r0) > 1e-9 * abs(r0)):
                 raise FormatError(f"{src}: a circular arc needs equal non-zero radii, got"
-                                  f" {r0!r}, {r1!r}")
+                                  f" {plain(r0)}, {plain(r1)}")
             k1 = k0
         pt = dp.StartPoint
         if pt is None:
@@ -164,12 +176,12 @@ def _vertical(layout, ls: float, length: float, tol: float, ios):
         if z is None:
             z0 = z = zs
         elif abs(zs - z) > tol:
-            raise FormatError(f"{src}: StartHeight {zs!r} m, but the segments before end at"
-                              f" {z!r} m (tolerance {tol} m)")
+            raise FormatError(f"{src}: StartHeight {plain(zs)} m, but the segments before end at"
+                              f" {plain(z)} m (tolerance {tol} m)")
         kind = VERTICAL_TYPES[typ]
         if kind == "grade" and abs(g1 - g0) > 1e-12:
-            raise FormatError(f"{src}: CONSTANTGRADIENT with StartGradient {g0!r} and"
-                              f" EndGradient {g1!r}")
+            raise FormatError(f"{src}: CONSTANTGRADIENT with StartGradient {plain(g0)} and"
+                              f" EndGradient {plain(g1)}")
         if cursor + L > length + tol:
             L2 = length - cursor
             if L2 <= 1e-9:
@@ -194,7 +206,7 @@ def _cant(layout, ls: float, length: float, tol: float, ios):
         law = CANT_TYPES[typ]
         if law == "constant" and (le0 != ls0 or re0 != rs0):
             raise FormatError(f"{src}: CONSTANTCANT segment with different start and end cant"
-                              f" (left {ls0!r} -> {le0!r}, right {rs0!r} -> {re0!r} m)")
+                              f" (left {plain(ls0)} -> {plain(le0)}, right {plain(rs0)} -> {plain(re0)} m)")
         if cursor + L > length + tol:
             L2 = length - cursor
             if L2 <= 1e-9:
@@ -211,6 +223,44 @@ def _cant(layout, ls: float, length: float, tol: float, ios):
 
 
 _SCHEMA_4X3 = re.compile(rb"FILE_SCHEMA\s*\(\s*\(\s*'IFC4X3'\s*\)\s*\)", re.IGNORECASE)
+
+
+_ENTITY = re.compile(rb"^\s*#(\d+)\s*=", re.MULTILINE)
+_REFERENCE = re.compile(rb"#(\d+)")
+_STRING = re.compile(rb"'(?:[^']|'')*'")
+
+
+def check_complete(data: bytes, where: str = "IFC file") -> None:
+    """Refuse a STEP file (ISO 10303-21) that is cut short or refers to missing entities.
+
+    A file must end with ``END-ISO-10303-21;`` after its ``DATA`` section's ``ENDSEC;``
+    (ISO 10303-21 §5), and every ``#id`` it refers to must be defined: a file truncated before
+    a referenced cant layout would otherwise be read without it.
+
+    Raises
+    ------
+    FormatError
+        Naming the missing terminator, or the first missing entity and the one referring to it.
+    """
+    body = data.rstrip()
+    if not body.lstrip(b"\xef\xbb\xbf \t\r\n").startswith(b"ISO-10303-21;"):
+        head = body[:40].decode("utf-8", "replace")
+        raise FormatError(f"{where} is not a readable IFC file: a STEP file starts with"
+                          f" ISO-10303-21;, this one with {plain(head)}")
+    if not body.endswith(b"END-ISO-10303-21;"):
+        tail = body[-60:].decode("utf-8", "replace")
+        raise FormatError(f"{where}: the file is truncated (it does not end with"
+                          f" END-ISO-10303-21;, it ends with {plain(tail)})")
+    data = _STRING.sub(b"''", data)  # text may hold '#' and ';'
+    defined = {int(m.group(1)) for m in _ENTITY.finditer(data)}
+    for line in data.split(b";"):
+        m = _ENTITY.match(line)
+        if not m:
+            continue
+        for ref in _REFERENCE.findall(line[m.end():]):
+            if int(ref) not in defined:
+                raise FormatError(f"{where}: #{m.group(1).decode()} refers to #{ref.decode()},"
+                                  " which the file does not define (a truncated or edited file)")
 
 
 def open_file(p: str, ios=None):
@@ -234,21 +284,22 @@ def open_file(p: str, ios=None):
     if ios is None:
         ios = _ifcopenshell()
     try:
-        return ios.open(p)
-    except Exception as exc:  # ifcopenshell raises its own error types
-        first = exc
-    try:
         with open(p, "rb") as fh:
             data = fh.read()
     except OSError as exc:
-        raise FormatError(f"cannot read {p!r}: {exc}") from exc
+        raise FormatError(f"cannot read {plain(p)}: {exc}") from exc
+    check_complete(data, p)
+    try:
+        return ios.open(p)
+    except Exception as exc:  # ifcopenshell raises its own error types
+        first = exc
     if _SCHEMA_4X3.search(data):
         fixed = _SCHEMA_4X3.sub(b"FILE_SCHEMA(('IFC4X3_ADD2'))", data, count=1)
         try:
             return ios.file.from_string(fixed.decode("utf-8", errors="strict"))
         except Exception as exc:
-            raise FormatError(f"{p!r} is not a readable IFC file: {exc}") from exc
-    raise FormatError(f"{p!r} is not a readable IFC file: {first}") from first
+            raise FormatError(f"{plain(p)} is not a readable IFC file: {exc}") from exc
+    raise FormatError(f"{plain(p)} is not a readable IFC file: {first}") from first
 
 
 def _blend(law: str, t: float) -> float:
@@ -292,25 +343,48 @@ def _check_horizontal(recs: list[HorizontalRecord], tol: float) -> None:
                               f" {tol})")
 
 
-def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=1e-3):
+def _precision(f, ls: float) -> float:
+    """The largest ``Precision`` (m) of the file's geometric representation contexts, 0 if
+    none is stated (IFC 4.3 ``IfcGeometricRepresentationContext.Precision``)."""
+    best = 0.0
+    for ctx in f.by_type("IfcGeometricRepresentationContext"):
+        v = getattr(ctx, "Precision", None)
+        if isinstance(v, (int, float)) and math.isfinite(v) and v > 0:
+            best = max(best, float(v) * ls)
+    return best
+
+
+def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=None):
     """Parse the IfcAlignments of an IFC 4.3 file into :class:`~track.io.records.AlignmentRecord`."""
     ios = _ifcopenshell()
+    if name is not None and not isinstance(name, str):
+        raise FormatError(f"name must be a string or None, got {plain(name)}")
+    if isinstance(layouts, (str, bytes)) or not all(isinstance(x, str) for x in
+                                                     _iterable(layouts, "layouts")):
+        raise FormatError(f"layouts must be a sequence of layout names among {LAYOUTS}, got"
+                          f" {plain(layouts)}")
     bad = set(layouts) - set(LAYOUTS)
     if bad or "horizontal" not in layouts:
         raise FormatError(f"layouts must include 'horizontal' and be among {LAYOUTS}, got"
-                          f" {layouts!r}")
+                          f" {plain(layouts)}")
+    check_tol = check_tolerance(check_tol)
     if isinstance(path_or_file, (str, os.PathLike)):
         p = os.fspath(path_or_file)
         if not os.path.isfile(p):
-            raise FormatError(f"no such IFC file {p!r}")
+            raise FormatError(f"no such IFC file {plain(p)}")
         f = open_file(p, ios)
-    else:
+    elif isinstance(path_or_file, ios.file):
         f = path_or_file
+    else:
+        raise FormatError(f"expected a path or an ifcopenshell.file, got"
+                          f" {type(path_or_file).__name__} {plain(path_or_file)}")
     try:
         ls = float(ios.util.unit.calculate_unit_scale(f))
     except Exception as exc:
         raise FormatError(f"cannot read the length unit: {exc}") from exc
     angs = _angle_scale(f, ios)
+    if check_tol is None:
+        check_tol = max(DEFAULT_TOL, _precision(f, ls))
     api = ios.api.alignment
     out, names = [], []
     for align in f.by_type("IfcAlignment"):
@@ -323,7 +397,7 @@ def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=1e-3):
             continue
         hrecs = _horizontal(h, ls, angs, ios)
         if not hrecs:
-            raise FormatError(f"{_src(align)} {aname!r}: the horizontal layout has no segments")
+            raise FormatError(f"{_src(align)} {plain(aname)}: the horizontal layout has no segments")
         horizontal = [r for r, _ in hrecs]
         _check_horizontal(horizontal, check_tol)
         length = float(sum(r.length for r in horizontal))
@@ -342,7 +416,7 @@ def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=1e-3):
                 da = abs(_cant_alpha(cant, u + r.length) - _cant_alpha(cant, u))
                 if da > 0.0:
                     raise FormatError(f"{r.source}: a Viennese bend with GravityCenterLineHeight"
-                                      f" {hcg!r} m over a cant change has IFC's cant-coupled"
+                                      f" {plain(hcg)} m over a cant change has IFC's cant-coupled"
                                       " term, which is not supported")
             u += r.length
         first = horizontal[0]
@@ -358,7 +432,7 @@ def read_records(path_or_file, name=None, *, layouts=LAYOUTS, check_tol=1e-3):
         ))
     if not out:
         if name is not None:
-            raise FormatError(f"no IfcAlignment named {name!r} with a horizontal layout;"
+            raise FormatError(f"no IfcAlignment named {plain(name)} with a horizontal layout;"
                               f" found {names}")
         raise FormatError("no IfcAlignment with a horizontal layout in the file")
     return out
@@ -369,7 +443,7 @@ def ifc_records(
     name: str | None = None,
     *,
     layouts: Sequence[str] = ("horizontal", "vertical", "cant"),
-    check_tol: float = 1e-3,
+    check_tol: float | None = None,
 ) -> list[AlignmentRecord]:
     """The :class:`AlignmentRecord` of every ``IfcAlignment`` (see :func:`read_ifc`)."""
     return read_records(path_or_file, name, layouts=tuple(layouts), check_tol=check_tol)
@@ -380,7 +454,7 @@ def read_ifc(
     name: str | None = None,
     *,
     layouts: Sequence[str] = ("horizontal", "vertical", "cant"),
-    check_tol: float = 1e-3,
+    check_tol: float | None = None,
 ):
     """Read IFC 4.3 alignments through ifcopenshell (optional extra ``ifc``).
 
@@ -392,9 +466,10 @@ def read_ifc(
         several a list.
     layouts : sequence of {"horizontal", "vertical", "cant"}
         Layouts to read (the horizontal one always); e.g. leave out a faulty cant layout.
-    check_tol : float
+    check_tol : float, optional
         Largest mismatch (m, and rad for directions) between a segment's stated start and the
-        geometry of the segments before it.
+        geometry of the segments before it (every IFC 4.3 segment type has a stated formula,
+        so a mismatch is refused). Default: 1 mm, or the file's ``Precision`` if larger.
 
     Returns
     -------
@@ -404,6 +479,8 @@ def read_ifc(
     ------
     FormatError
         Unsupported or inconsistent segments; the message names the entity (``#id``, type).
+        A file cut short (no ``END-ISO-10303-21;``) or referring to an entity it does not
+        define (e.g. a cant layout lost by truncation).
     TrackError
         If ifcopenshell is not installed.
     """

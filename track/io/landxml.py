@@ -142,7 +142,7 @@ def _float(el: ET.Element, attr: str, src: str, default=None) -> float | None:
     try:
         v = float(raw)
     except ValueError:
-        raise FormatError(f"{src}: attribute {attr}={raw!r} is not a number") from None
+        raise FormatError(f"{src}: attribute {attr}={plain(raw)} is not a number") from None
     if math.isnan(v):
         raise FormatError(f"{src}: attribute {attr} is NaN")
     return v
@@ -151,7 +151,7 @@ def _float(el: ET.Element, attr: str, src: str, default=None) -> float | None:
 def _required(el: ET.Element, attr: str, src: str) -> float:
     v = _float(el, attr, src)
     if v is None:
-        raise FormatError(f"{src}: missing attribute {attr!r}")
+        raise FormatError(f"{src}: missing attribute {plain(attr)}")
     return v
 
 
@@ -159,9 +159,9 @@ def _numbers(text: str | None, src: str, what: str) -> list[float]:
     try:
         vals = [float(t) for t in (text or "").split()]
     except ValueError:
-        raise FormatError(f"{src}: <{what}> text {text!r} is not a list of numbers") from None
+        raise FormatError(f"{src}: <{what}> text {plain(text)} is not a list of numbers") from None
     if any(not math.isfinite(v) for v in vals):
-        raise FormatError(f"{src}: <{what}> has a non-finite value: {text!r}")
+        raise FormatError(f"{src}: <{what}> has a non-finite value: {plain(text)}")
     return vals
 
 
@@ -173,7 +173,7 @@ def _point(el: ET.Element, tag: str, src: str, scale: float, required=True):
         return None
     vals = _numbers(sub.text, src, tag)
     if len(vals) < 2:
-        raise FormatError(f"{src}: <{tag}> needs 'northing easting', got {sub.text!r}")
+        raise FormatError(f"{src}: <{tag}> needs 'northing easting', got {plain(sub.text)}")
     north, east = vals[0] * scale, vals[1] * scale
     return (east, north)
 
@@ -189,7 +189,7 @@ def _wrap(a: float) -> float:
 class _Parser:
     def __init__(self, units: _Units, direction: str):
         if direction not in ("azimuth", "math"):
-            raise FormatError(f"direction must be 'azimuth' or 'math', got {direction!r}")
+            raise FormatError(f"direction must be 'azimuth' or 'math', got {plain(direction)}")
         self.u = units
         self.direction = direction
 
@@ -203,7 +203,7 @@ class _Parser:
     def rot(self, el: ET.Element, src: str) -> float:
         rot = (el.get("rot") or "").strip().lower()
         if rot not in ("cw", "ccw"):
-            raise FormatError(f"{src}: attribute rot={el.get('rot')!r}; expected 'cw' or 'ccw'")
+            raise FormatError(f"{src}: attribute rot={plain(el.get('rot'))}; expected 'cw' or 'ccw'")
         return -1.0 if rot == "cw" else 1.0
 
     def element(self, el: ET.Element, src: str) -> HorizontalRecord:
@@ -226,7 +226,7 @@ class _Parser:
             sign = self.rot(el, src)
             radius = _required(el, "radius", src) * ls
             if not 0.0 < radius < math.inf:
-                raise FormatError(f"{src}: radius {radius!r} must be positive and finite")
+                raise FormatError(f"{src}: radius {plain(radius)} must be positive and finite")
             k = sign / radius
             center = _point(el, "Center", src, ls, required=False)
             if center is not None:
@@ -252,12 +252,12 @@ class _Parser:
             law = SPIRAL_TYPES.get(spi.lower())
             if law is None:
                 raise FormatError(
-                    f"{src}: spiType {spi!r} is not supported; supported: {sorted(SPIRAL_TYPES)}"
+                    f"{src}: spiType {plain(spi)} is not supported; supported: {sorted(SPIRAL_TYPES)}"
                 )
             r0 = _required(el, "radiusStart", src)
             r1 = _required(el, "radiusEnd", src)
             if r0 <= 0 or r1 <= 0:
-                raise FormatError(f"{src}: radii must be positive or INF, got {r0!r}, {r1!r}")
+                raise FormatError(f"{src}: radii must be positive or INF, got {plain(r0)}, {plain(r1)}")
             k0 = 0.0 if math.isinf(r0) else sign / (r0 * ls)
             k1 = 0.0 if math.isinf(r1) else sign / (r1 * ls)
             if length is None:
@@ -289,29 +289,29 @@ def _profile(align: ET.Element, units: _Units, sta0: float, length: float, aname
     for i, el in enumerate(c for c in pa if _tag(c) in ("PVI", "ParaCurve", "UnsymParaCurve",
                                                           "CircCurve")):
         tag = _tag(el)
-        src = f"<{tag}> #{i} desc={el.get('desc')!r} of <ProfAlign {pa.get('name')!r}> ({aname})"
+        src = f"<{tag}> #{i} desc={plain(el.get('desc'))} of <ProfAlign {plain(pa.get('name'))}> ({aname})"
         vals = _numbers(el.text, src, tag)
         if len(vals) < 2:
-            raise FormatError(f"{src}: needs 'station elevation', got {el.text!r}")
+            raise FormatError(f"{src}: needs 'station elevation', got {plain(el.text)}")
         u, z = vals[0] * ls - sta0, vals[1] * ls
         if tag == "PVI":
             params = ()
         elif tag in ("ParaCurve", "CircCurve"):
             L = _required(el, "length", src) * ls
             if not L > 0:
-                raise FormatError(f"{src}: length {L!r} must be positive")
+                raise FormatError(f"{src}: length {plain(L)} must be positive")
             params = (L / 2.0, L / 2.0)
         else:
             params = (_required(el, "lengthIn", src) * ls, _required(el, "lengthOut", src) * ls)
             if not (params[0] > 0 and params[1] > 0):
-                raise FormatError(f"{src}: lengthIn/lengthOut {params!r} must be positive")
+                raise FormatError(f"{src}: lengthIn/lengthOut {plain(params)} must be positive")
         if pts and not u > pts[-1][0]:
             raise FormatError(
-                f"{src}: station {vals[0]!r} does not increase (previous {pts[-1][0] + sta0!r})"
+                f"{src}: station {plain(vals[0])} does not increase (previous {plain(pts[-1][0] + sta0)})"
             )
         pts.append((u, z, tag, params, src))
     if len(pts) < 2:
-        raise FormatError(f"<ProfAlign {pa.get('name')!r}> ({aname}) needs at least two PVIs")
+        raise FormatError(f"<ProfAlign {plain(pa.get('name'))}> ({aname}) needs at least two PVIs")
     if pts[0][3] or pts[-1][3]:
         raise FormatError(f"{pts[0][4] if pts[0][3] else pts[-1][4]}: a vertical curve cannot"
                           " sit on the first or last PVI")
@@ -372,7 +372,7 @@ def _cant(align: ET.Element, units: _Units, sta0: float, length: float, aname: s
     cant = _child(align, "Cant")
     if cant is None:
         return (), (rail_head_distance or 1.5)
-    csrc = f"<Cant {cant.get('name')!r}> ({aname})"
+    csrc = f"<Cant {plain(cant.get('name'))}> ({aname})"
     ls = units.length
     gauge = _float(cant, "gauge", csrc)
     b = rail_head_distance
@@ -380,18 +380,18 @@ def _cant(align: ET.Element, units: _Units, sta0: float, length: float, aname: s
         b = gauge * ls + HEAD_MINUS_GAUGE if gauge is not None else 1.5
     rp = (cant.get("rotationPoint") or "center").strip().lower()
     if rp not in ROTATION_POINTS:
-        raise FormatError(f"{csrc}: rotationPoint {cant.get('rotationPoint')!r}; expected one of"
+        raise FormatError(f"{csrc}: rotationPoint {plain(cant.get('rotationPoint'))}; expected one of"
                           f" insideRail, center, left, right")
     pivot = ROTATION_POINTS[rp]
     stations = []  # (u, c, law_from_here, src)
     for i, el in enumerate(_children(cant, "CantStation")):
-        src = f"<CantStation> #{i} station={el.get('station')!r} of {csrc}"
+        src = f"<CantStation> #{i} station={plain(el.get('station'))} of {csrc}"
         u = _required(el, "station", src) * ls - sta0
         h = _required(el, "appliedCant", src) * ls
         curv = (el.get("curvature") or "").strip().lower()
         if curv not in ("cw", "ccw"):
             if h != 0.0:
-                raise FormatError(f"{src}: curvature={el.get('curvature')!r}; expected cw/ccw")
+                raise FormatError(f"{src}: curvature={plain(el.get('curvature'))}; expected cw/ccw")
             curv = "ccw"
         c = h if curv == "cw" else -h
         tt = el.get("transitionType")
@@ -495,16 +495,16 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
                                          "read_landxml", FormatError)
         if not (math.isfinite(rail_head_distance) and rail_head_distance > 0):
             raise FormatError(f"rail_head_distance must be > 0 and finite, got"
-                              f" {rail_head_distance!r}")
+                              f" {plain(rail_head_distance)}")
     try:
         tree = ET.parse(os.fspath(path))
     except ET.ParseError as exc:
-        raise FormatError(f"{os.fspath(path)!r} is not well-formed XML: {exc}") from exc
+        raise FormatError(f"{plain(os.fspath(path))} is not well-formed XML: {exc}") from exc
     except OSError as exc:
-        raise FormatError(f"cannot read LandXML file {os.fspath(path)!r}: {exc}") from exc
+        raise FormatError(f"cannot read LandXML file {plain(os.fspath(path))}: {exc}") from exc
     root = tree.getroot()
     if _tag(root) != "LandXML":
-        raise FormatError(f"{os.fspath(path)!r}: root element is <{_tag(root)}>, not <LandXML>")
+        raise FormatError(f"{plain(os.fspath(path))}: root element is <{_tag(root)}>, not <LandXML>")
     units = _Units(root)
     parser = _Parser(units, direction)
     precision = _Precision([cg for grp in _children(root, "Alignments")
@@ -518,7 +518,7 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
             all_names.append(aname)
             if name is not None and aname != name.strip():
                 continue
-            asrc = f"<Alignment {aname!r}>"
+            asrc = f"<Alignment {plain(aname)}>"
             sta0 = (_float(align, "staStart", asrc) or 0.0) * units.length
             cg = _child(align, "CoordGeom")
             if cg is None:
@@ -530,10 +530,10 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
                 tag = _tag(el)
                 if tag == "Feature":
                     continue
-                src = f"<{tag}> #{i} name={el.get('name')!r} ({asrc})"
+                src = f"<{tag}> #{i} name={plain(el.get('name'))} ({asrc})"
                 rec = parser.element(el, src)
                 if not (rec.length > 0 and math.isfinite(rec.length)):
-                    raise FormatError(f"{src}: length {rec.length!r} must be positive")
+                    raise FormatError(f"{src}: length {plain(rec.length)} must be positive")
                 tol, htol = precision.tolerances(rec)
                 rec = dataclasses.replace(rec, tol=tol, heading_tol=htol)
                 if horizontal:
@@ -565,9 +565,9 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
             ))
     if not out:
         if name is not None:
-            raise FormatError(f"{os.fspath(path)!r}: no <Alignment> named {name!r};"
+            raise FormatError(f"{plain(os.fspath(path))}: no <Alignment> named {plain(name)};"
                               f" found {all_names}")
-        raise FormatError(f"{os.fspath(path)!r}: no <Alignment> element")
+        raise FormatError(f"{plain(os.fspath(path))}: no <Alignment> element")
     return out
 
 

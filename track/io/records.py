@@ -175,7 +175,7 @@ def build_segment(rec: HorizontalRecord):
         raise LimitError(f"{rec.source}: {exc}") from exc
     except TrackError as exc:
         raise FormatError(f"{rec.source}: {exc}") from exc
-    raise FormatError(f"{rec.source}: unknown horizontal kind {rec.kind!r}")
+    raise FormatError(f"{rec.source}: unknown horizontal kind {plain(rec.kind)}")
 
 
 def build_alignment(record: AlignmentRecord):
@@ -224,9 +224,9 @@ def build_alignment(record: AlignmentRecord):
             headings=None if all(h is None for h in headings) else headings,
         )
     except LimitError as exc:
-        raise LimitError(f"alignment {record.name!r}: {exc}") from exc
+        raise LimitError(f"alignment {plain(record.name)}: {exc}") from exc
     except TrackError as exc:
-        raise FormatError(f"alignment {record.name!r}: {exc}") from exc
+        raise FormatError(f"alignment {plain(record.name)}: {exc}") from exc
 
 
 def element_misfits(record: AlignmentRecord) -> list[dict[str, Any]]:
@@ -298,7 +298,7 @@ def check_tolerance(value: object, name: str = "check_tol") -> float | None:
     v = real_number(name, value, "reader", FormatError)
     if not (math.isfinite(v) and v >= 0.0):
         raise FormatError(f"{name} must be a finite number >= 0 (or None: from the file's"
-                          f" precision), got {v!r}")
+                          f" precision), got {plain(v)}")
     return v
 
 
@@ -483,13 +483,13 @@ UNIT_ALIASES: dict[str, str] = {
 
 def _si_factor(unit: str, dimension: str) -> float:
     if not isinstance(unit, str):
-        raise UnitError(f"unknown {dimension} unit {unit!r}")
+        raise UnitError(f"unknown {dimension} unit {plain(unit)}")
     key = unit.strip()
     key = UNIT_ALIASES.get(key.lower(), key)
     si = {"length": "m", "angle": "rad", "grade": "ratio", "curvature": "1/m"}[dimension]
     if units.UNITS.get(key, ("",))[0] != dimension:
         known = sorted(n for n, (d, _) in units.UNITS.items() if d == dimension)
-        raise UnitError(f"unknown {dimension} unit {unit!r}; expected one of {known}")
+        raise UnitError(f"unknown {dimension} unit {plain(unit)}; expected one of {known}")
     return float(units.convert(1.0, key, si))
 
 
@@ -531,7 +531,7 @@ def replace(record, **changes):
 def _finite(value: float, what: str) -> float:
     v = float(value)
     if not np.isfinite(v):
-        raise FormatError(f"{what} is not finite: {value!r}")
+        raise FormatError(f"{what} is not finite: {plain(value)}")
     return v
 
 
@@ -549,7 +549,7 @@ def cant_elevations(c: float, pivot: str) -> tuple[float, float]:
         return 0.0, -c + 0.0
     if pivot == "right":
         return c, 0.0
-    raise FormatError(f"unknown cant pivot {pivot!r}; expected 'centre', 'inner', 'left', 'right'")
+    raise FormatError(f"unknown cant pivot {plain(pivot)}; expected 'centre', 'inner', 'left', 'right'")
 
 
 def cant_pieces_to_records(

@@ -13,7 +13,7 @@ import os
 import re
 from typing import Any, Sequence
 
-from track.errors import FormatError, SegmentError, UnitError
+from track.errors import FormatError, SegmentError, UnitError, plain
 from track import units
 from track.io.records import (
     build_alignment,
@@ -27,6 +27,7 @@ from track.io.records import (
     grade_factor,
     length_factor,
 )
+from track.segments import real_number
 from track.transitions import HORIZONTAL_LAWS, canonical_law
 
 __all__ = ["read_design_table", "design_table_from_rows", "COLUMNS"]
@@ -56,11 +57,11 @@ _HEADER = re.compile(r"^\s*([A-Za-z_ ]+?)\s*(?:\[\s*([^\]]*?)\s*\])?\s*$")
 def _split_header(key: str, where: str) -> tuple[str, str | None]:
     m = _HEADER.match(str(key))
     if not m:
-        raise FormatError(f"{where}: cannot read column name {key!r} (use name or name[unit])")
+        raise FormatError(f"{where}: cannot read column name {plain(key)} (use name or name[unit])")
     name = m.group(1).strip().lower().replace(" ", "_")
     name = ALIASES.get(name, name)
     if name not in COLUMNS:
-        raise FormatError(f"{where}: unknown column {key!r}; expected one of {sorted(COLUMNS)}")
+        raise FormatError(f"{where}: unknown column {plain(key)}; expected one of {sorted(COLUMNS)}")
     return name, m.group(2)
 
 
@@ -77,10 +78,10 @@ def _factor(col: str, unit: str, where: str) -> float | str:
             u = unit.strip().lower()
             u = {"chord": "deg_chord", "arc": "deg_arc"}.get(u, u)
             if u not in ("deg_chord", "deg_arc"):
-                raise UnitError(f"degree-of-curve unit {unit!r}; expected deg_chord or deg_arc")
+                raise UnitError(f"degree-of-curve unit {plain(unit)}; expected deg_chord or deg_arc")
             return u
     except UnitError as exc:
-        raise FormatError(f"{where}, column {col!r}: {exc}") from exc
+        raise FormatError(f"{where}, column {plain(col)}: {exc}") from exc
     return 1.0
 
 
@@ -90,7 +91,7 @@ def _empty(v: Any) -> bool:
 
 def _number(v: Any, where: str, col: str) -> float:
     if isinstance(v, bool):
-        raise FormatError(f"{where}, column {col!r}: {v!r} is not a number")
+        raise FormatError(f"{where}, column {plain(col)}: {plain(v)} is not a number")
     if isinstance(v, (int, float)):
         x = float(v)
     else:
@@ -101,9 +102,9 @@ def _number(v: Any, where: str, col: str) -> float:
             try:
                 x = float(text)
             except ValueError:
-                raise FormatError(f"{where}, column {col!r}: {v!r} is not a number") from None
+                raise FormatError(f"{where}, column {plain(col)}: {plain(v)} is not a number") from None
     if math.isnan(x):
-        raise FormatError(f"{where}, column {col!r}: NaN")
+        raise FormatError(f"{where}, column {plain(col)}: NaN")
     return x
 
 
@@ -111,7 +112,7 @@ def _station(v: Any, factor: float, unit: str, where: str) -> float:
     if isinstance(v, str) and "+" in v.strip()[1:]:
         key = UNIT_ALIASES.get(unit.strip().lower(), unit.strip())
         if key not in ("m", "ft"):
-            raise FormatError(f"{where}, column 'station': chainage {v!r} needs station unit"
+            raise FormatError(f"{where}, column 'station': chainage {plain(v)} needs station unit"
                               " m (km+m) or ft (100-ft stations)")
         try:
             return units.parse_station(v, key)
@@ -119,7 +120,7 @@ def _station(v: Any, factor: float, unit: str, where: str) -> float:
             raise FormatError(f"{where}, column 'station': {exc}") from exc
     x = _number(v, where, "station")
     if not math.isfinite(x):
-        raise FormatError(f"{where}, column 'station': {v!r} is not finite")
+        raise FormatError(f"{where}, column 'station': {plain(v)} is not finite")
     return x * factor
 
 
@@ -141,8 +142,27 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
                     start: Sequence[float], heading: float, rail_head_distance: float,
                     pivot: str, where=lambda i: f"row {i + 1}") -> AlignmentRecord:
     """Turn design-table rows (dicts) into an :class:`~track.io.records.AlignmentRecord`."""
-    if pivot not in ("centre", "center", "inner"):
-        raise FormatError(f"pivot must be 'centre' or 'inner', got {pivot!r}")
+    if isinstance(rows, (str, bytes, dict)) or not hasattr(rows, "__len__"):
+        raise FormatError(f"rows must be a list of dicts, got {type(rows).__name__}"
+                          f" {plain(rows)}")
+    if not isinstance(name, str):
+        raise FormatError(f"name must be a string, got {plain(name)}")
+    heading = real_number("heading", heading, "design table", FormatError)
+    rail_head_distance = real_number("rail_head_distance", rail_head_distance, "design table",
+                                     FormatError)
+    if not math.isfinite(heading):
+        raise FormatError(f"heading must be finite, got {plain(heading)}")
+    if not (math.isfinite(rail_head_distance) and rail_head_distance > 0):
+        raise FormatError(f"rail_head_distance must be > 0 and finite, got"
+                          f" {plain(rail_head_distance)}")
+    if isinstance(start, (str, bytes)) or not hasattr(start, "__len__") or len(start) != 3:
+        raise FormatError(f"start must be 3 finite numbers (x, y, z), got {plain(start)}")
+    start = tuple(real_number(f"start[{i}]", v, "design table", FormatError)
+                  for i, v in enumerate(start))
+    if not isinstance(units, dict):
+        raise FormatError(f"units must be a dict of column -> unit, got {plain(units)}")
+    if not isinstance(pivot, str) or pivot not in ("centre", "center", "inner"):
+        raise FormatError(f"pivot must be 'centre' or 'inner', got {plain(pivot)}")
     pivot = "centre" if pivot == "center" else pivot
     if len(rows) < 2:
         raise FormatError(
@@ -158,13 +178,13 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
     for i, row in enumerate(rows):
         w = where(i)
         if not isinstance(row, dict):
-            raise FormatError(f"{w}: expected a table of column values, got {row!r}")
+            raise FormatError(f"{w}: expected a table of column values, got {plain(row)}")
         vals: dict[str, Any] = {}
         for key, raw in row.items():
             col, hunit = _split_header(key, w)
             unit = hunit if hunit is not None else unit_of.get(col, COLUMNS[col][1])
             if col in vals:
-                raise FormatError(f"{w}: column {col!r} given twice")
+                raise FormatError(f"{w}: column {plain(col)} given twice")
             if _empty(raw):
                 continue
             if col in ("curvature", "radius", "degree"):
@@ -183,7 +203,7 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
             elif col == "curvature":
                 k = _number(raw, w, col)
                 if not math.isfinite(k):
-                    raise FormatError(f"{w}, column 'curvature': {raw!r} is not finite")
+                    raise FormatError(f"{w}, column 'curvature': {plain(raw)} is not finite")
                 vals["k"] = k * fac
             elif col == "degree":
                 d = _number(raw, w, col)
@@ -194,9 +214,9 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
             else:
                 x = _number(raw, w, col)
                 if not math.isfinite(x):
-                    raise FormatError(f"{w}, column {col!r}: {raw!r} is not finite")
+                    raise FormatError(f"{w}, column {plain(col)}: {plain(raw)} is not finite")
                 if col in ("transition_length", "vertical_curve_length") and x < 0:
-                    raise FormatError(f"{w}, column {col!r}: {raw!r} is negative")
+                    raise FormatError(f"{w}, column {plain(col)}: {plain(raw)} is negative")
                 vals[col] = x * fac
         if "station" not in vals:
             raise FormatError(f"{w}, column 'station': missing")
@@ -204,14 +224,17 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
     if len(curvature_cols) > 1:
         raise FormatError(f"give one of the columns curvature, radius, degree; got"
                           f" {sorted(curvature_cols)}")
+    if not curvature_cols:
+        raise FormatError("the table has no curvature, radius or degree values (exactly one of"
+                          " these columns is required; write radius 'inf' for a straight)")
     # fill defaults and carry values forward
     k, h, g = 0.0, 0.0, 0.0
     st = []
     for i, vals in enumerate(parsed):
         w = where(i)
         if i > 0 and not vals["station"] > st[-1]["s"]:
-            raise FormatError(f"{w}, column 'station': {vals['station']!r} m does not increase"
-                              f" (previous row {st[-1]['s']!r} m)")
+            raise FormatError(f"{w}, column 'station': {plain(vals['station'])} m does not increase"
+                              f" (previous row {plain(st[-1]['s'])} m)")
         k = vals.get("k", k)
         h = vals.get("superelevation", h)
         g = vals.get("grade", g)
@@ -243,7 +266,7 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
         prv = [q["k"] for q in st[:i] if q["k"] != 0.0]
         ref = nxt[0] if nxt else (prv[-1] if prv else 0.0)
         if ref == 0.0:
-            raise FormatError(f"{r['w']}, column 'superelevation': {r['h']!r} m on a straight"
+            raise FormatError(f"{r['w']}, column 'superelevation': {plain(r['h'])} m on a straight"
                               " with no curve in the table to give its sense")
         r["c"] = -math.copysign(1.0, ref) * r["h"]
     horizontal, cant_pieces = [], []
@@ -254,13 +277,13 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
         if i > 0:
             p = st[i - 1]
             if a + T > b + 1e-9:
-                raise FormatError(f"{r['w']}, column 'transition_length': {T!r} m runs past the"
-                                  f" next row's station ({nxt['s']!r} m)")
+                raise FormatError(f"{r['w']}, column 'transition_length': {plain(T)} m runs past the"
+                                  f" next row's station ({plain(nxt['s'])} m)")
             if T == 0 and r["c"] != p["c"]:
                 raise FormatError(f"{r['w']}, column 'superelevation': the cant changes from"
                                   f" {p['c']:+.4f} to {r['c']:+.4f} m with transition_length 0")
             if T > 0:
-                src = f"{r['w']} (transition at station {r['s']!r} m)"
+                src = f"{r['w']} (transition at station {plain(r['s'])} m)"
                 if r["k"] != p["k"]:
                     if r["law"] == "cubic_parabola" and p["k"] != 0.0:
                         raise FormatError(f"{r['w']}, column 'transition': a cubic parabola"
@@ -274,7 +297,7 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
                 cant_pieces.append((a, a + T, p["c"], r["c"], law, src))
                 a += T
         if b - a > 1e-9:
-            src = f"{r['w']} (station {r['s']!r} m)"
+            src = f"{r['w']} (station {plain(r['s'])} m)"
             horizontal.append(HorizontalRecord("line" if r["k"] == 0 else "arc", b - a,
                                                r["k"], r["k"], source=src))
             cant_pieces.append((a, b, r["c"], r["c"], "constant", src))
@@ -291,7 +314,7 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
             continue
         a = r["s"] - s0
         if a < cursor - 1e-9:
-            raise FormatError(f"{r['w']}, column 'grade': the grade changes at {r['s']!r} m,"
+            raise FormatError(f"{r['w']}, column 'grade': the grade changes at {plain(r['s'])} m,"
                               " inside the previous vertical curve")
         if a - cursor > 1e-9:
             vertical.append(VerticalRecord("grade", a - cursor, grade, grade, z,
@@ -299,7 +322,7 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
             z += (a - cursor) * grade
         if r["V"] > 0:
             if a + r["V"] > length + 1e-9:
-                raise FormatError(f"{r['w']}, column 'vertical_curve_length': {r['V']!r} m runs"
+                raise FormatError(f"{r['w']}, column 'vertical_curve_length': {plain(r['V'])} m runs"
                                   " past the end of the table")
             vertical.append(VerticalRecord("curve", r["V"], grade, r["g"], z,
                                            f"{r['w']} (vertical curve)"))
@@ -313,7 +336,7 @@ def rows_to_records(rows: Sequence[dict[str, Any]], *, units: dict[str, str], na
                                        f"{end['w']} (last grade line)"))
     start3 = tuple(float(v) for v in start)
     if len(start3) != 3 or not all(math.isfinite(v) for v in start3):
-        raise FormatError(f"start must be 3 finite numbers (x, y, z), got {start!r}")
+        raise FormatError(f"start must be 3 finite numbers (x, y, z), got {plain(start)}")
     return AlignmentRecord(name=name, horizontal=tuple(horizontal), vertical=tuple(vertical),
                            cant=cant, start=start3, heading=float(heading),
                            rail_head_distance=float(rail_head_distance), start_station=s0)
@@ -324,7 +347,7 @@ def _settings(raw: dict[str, Any], where: str) -> dict[str, Any]:
     for key, v in raw.items():
         k = key.strip().lower()
         if k not in SETTINGS:
-            raise FormatError(f"{where}: unknown setting {key!r}; expected one of {list(SETTINGS)}")
+            raise FormatError(f"{where}: unknown setting {plain(key)}; expected one of {list(SETTINGS)}")
         try:
             if k == "start":
                 vals = v if isinstance(v, (list, tuple)) else str(v).split(",")
@@ -340,7 +363,7 @@ def _settings(raw: dict[str, Any], where: str) -> dict[str, Any]:
             else:
                 out[k] = str(v).strip().strip('"')
         except (TypeError, ValueError):
-            raise FormatError(f"{where}: setting {key!r} = {v!r} cannot be read") from None
+            raise FormatError(f"{where}: setting {plain(key)} = {plain(v)} cannot be read") from None
     return out
 
 
@@ -410,6 +433,9 @@ def read_table_records(path, *, name=None, start=None, heading=None, rail_head_d
     :class:`~track.io.records.AlignmentRecord`."""
     over = dict(name=name, start=start, heading=heading, rail_head_distance=rail_head_distance,
                 pivot=pivot)
+    if not isinstance(path, (str, os.PathLike, dict)):
+        raise FormatError(f"a design table is a path or a TOML-shaped dict, got"
+                          f" {type(path).__name__} {plain(path)}")
     if isinstance(path, dict):
         settings, units, rows, w = _document(path, "design table")
         return rows_to_records(rows, units=units, where=w,
@@ -421,7 +447,7 @@ def read_table_records(path, *, name=None, start=None, heading=None, rail_head_d
         with open(p, "rb") as fh:
             data = fh.read()
     except OSError as exc:
-        raise FormatError(f"cannot read design table {p!r}: {exc}") from exc
+        raise FormatError(f"cannot read design table {plain(p)}: {exc}") from exc
     if p.lower().endswith(".toml"):
         import tomllib
 
