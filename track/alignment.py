@@ -85,6 +85,7 @@ from track.errors import (
 )
 from track.segments import (  # noqa: F401  (re-exported: importable from track.alignment)
     HORIZONTAL_SPIRAL_LAWS,
+    MIN_LENGTH,
     Arc,
     Cant,
     Grade,
@@ -305,6 +306,9 @@ class Alignment:
         start_arr = self._start_point(start)
         self._heading0 = _finite("heading", heading, "Alignment")
         self._b = _positive("rail_head_distance", rail_head_distance, "Alignment")
+        if not 1e-3 <= self._b <= 1e3:
+            raise SegmentError(f"Alignment: rail_head_distance {self._b!r} m is outside"
+                               " [0.001, 1000] m")
         self._start = start_arr
         if not isinstance(check_curvature, (bool, np.bool_)):
             raise SegmentError(f"Alignment: check_curvature must be True or False, got"
@@ -539,7 +543,7 @@ class Alignment:
         total = self._layout_total("vertical", segs)
         rest = self._length - total
         self._v_user = len(segs)
-        if rest > TOL.layout_length_rel * self._length:
+        if rest > max(TOL.layout_length_rel * self._length, MIN_LENGTH):
             segs.append(Grade(rest, 0.0))
         L = np.array([s.length for s in segs])
         g0 = np.array([s.grade_start for s in segs])
@@ -557,7 +561,7 @@ class Alignment:
         total = self._layout_total("cant", segs)
         rest = self._length - total
         self._c_user = len(segs)
-        if rest > TOL.layout_length_rel * self._length or not segs:
+        if rest > max(TOL.layout_length_rel * self._length, MIN_LENGTH) or not segs:
             segs.append(Cant(rest if segs else self._length, 0, 0, 0, 0, "constant"))
         b = self._b
         for i, s in enumerate(segs):

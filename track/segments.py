@@ -28,6 +28,8 @@ from track import transitions
 from track.errors import CantError, SegmentError, plain
 
 __all__ = [
+    "real_number",
+    "real_array",
     "Line",
     "Arc",
     "Spiral",
@@ -62,6 +64,43 @@ def real_number(name: str, value: object, where: str, error: type = SegmentError
         raise error(f"{where}: {name} = {plain(value)} is too large for a float") from None
 
 
+def real_array(name: str, value: object, error: type = SegmentError,
+               finite: bool = True) -> np.ndarray:
+    """``value`` as a float64 array if it is a real number or a regular array of them; the
+    type rule of :func:`real_number` per entry (``bool``, ``None``, strings, complex numbers,
+    ragged lists refused), NaN always refused, infinities unless ``finite=False``; the error
+    names ``name``, the first offending value and its index."""
+    if value is None or isinstance(value, (str, bytes)):
+        raise error(f"{name} must be a real number or an array of them, got"
+                    f" {type(value).__name__} {plain(value)}")
+    try:
+        raw = np.asarray(value)
+    except (TypeError, ValueError) as exc:  # ragged sequences
+        raise error(f"{name} must be a real number or a regular array of them, got"
+                    f" {plain(value)} ({exc})") from None
+    if raw.dtype.kind not in "iuf":
+        bad = next((v for v in raw.flat if isinstance(v, (bool, np.bool_, str, bytes, complex,
+                                                           np.complexfloating))
+                    or v is None or not isinstance(v, numbers.Real)), None)
+        if bad is not None or raw.dtype.kind != "O":
+            if bad is None and raw.size:
+                bad = raw.flat[0]
+            raise error(f"{name} must be real numbers, got {type(bad).__name__} {plain(bad)}"
+                        + (f" in {plain(value)}" if raw.ndim else ""))
+    try:
+        arr = raw.astype(np.float64)
+    except OverflowError:
+        raise error(f"{name}: {plain(value)} is too large for a float") from None
+    flat = arr.reshape(-1)
+    bad = np.isnan(flat) if not finite else ~np.isfinite(flat)
+    if np.any(bad):
+        i = int(np.flatnonzero(bad)[0])
+        where = f" (index {i})" if arr.ndim else ""
+        raise error(f"{name} must be {'finite' if finite else 'a number, not NaN'}, got"
+                    f" {float(flat[i])!r}{where}")
+    return arr
+
+
 def _finite(name: str, value: object, where: str) -> float:
     v = real_number(name, value, where)
     if not math.isfinite(v):
@@ -73,6 +112,28 @@ def _positive(name: str, value: object, where: str) -> float:
     v = _finite(name, value, where)
     if v <= 0.0:
         raise SegmentError(f"{where}: {name} must be > 0, got {plain(v)}")
+    return v
+
+
+#: shortest segment (m): shorter ones (subnormal lengths included) would overflow the
+#: per-length rates of change (grade rate, cant rate, curvature rate).
+MIN_LENGTH = 1e-9
+#: steepest grade (rise over run, about 84 degrees) a vertical segment may state.
+MAX_GRADE = 10.0
+
+
+def _length(value: object, where: str) -> float:
+    v = _positive("length", value, where)
+    if v < MIN_LENGTH:
+        raise SegmentError(f"{where}: length {v!r} m is shorter than {MIN_LENGTH:g} m")
+    return v
+
+
+def _grade(name: str, value: object, where: str) -> float:
+    v = _finite(name, value, where)
+    if abs(v) > MAX_GRADE:
+        raise SegmentError(f"{where}: {name} {v!r} is steeper than {MAX_GRADE:g} (rise over"
+                           " run)")
     return v
 
 
@@ -92,7 +153,7 @@ class Line:
     length: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Line"))
+        object.__setattr__(self, "length", _length(self.length, "Line"))
 
     @property
     def k_start(self) -> float:
@@ -121,7 +182,7 @@ class Arc:
     curvature: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Arc"))
+        object.__setattr__(self, "length", _length(self.length, "Arc"))
         k = _finite("curvature", self.curvature, "Arc")
         if k == 0.0:
             raise SegmentError("Arc: curvature must be != 0 (use Line for tangent track), got 0")
@@ -170,7 +231,7 @@ class Spiral:
     law: str = "clothoid"
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Spiral"))
+        object.__setattr__(self, "length", _length(self.length, "Spiral"))
         object.__setattr__(self, "k_start", _finite("k_start", self.k_start, "Spiral"))
         object.__setattr__(self, "k_end", _finite("k_end", self.k_end, "Spiral"))
         name = self.law
@@ -212,8 +273,8 @@ class Grade:
     grade: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Grade"))
-        object.__setattr__(self, "grade", _finite("grade", self.grade, "Grade"))
+        object.__setattr__(self, "length", _length(self.length, "Grade"))
+        object.__setattr__(self, "grade", _grade("grade", self.grade, "Grade"))
 
     @property
     def grade_start(self) -> float:
@@ -247,9 +308,9 @@ class VerticalCurve:
 
     def __post_init__(self) -> None:
         w = "VerticalCurve"
-        object.__setattr__(self, "length", _positive("length", self.length, w))
-        object.__setattr__(self, "grade_start", _finite("grade_start", self.grade_start, w))
-        object.__setattr__(self, "grade_end", _finite("grade_end", self.grade_end, w))
+        object.__setattr__(self, "length", _length(self.length, w))
+        object.__setattr__(self, "grade_start", _grade("grade_start", self.grade_start, w))
+        object.__setattr__(self, "grade_end", _grade("grade_end", self.grade_end, w))
 
 
 Vertical = Union[Grade, VerticalCurve]
@@ -293,7 +354,7 @@ class Cant:
 
     def __post_init__(self) -> None:
         w = "Cant"
-        object.__setattr__(self, "length", _positive("length", self.length, w))
+        object.__setattr__(self, "length", _length(self.length, w))
         for name in ("left_start", "left_end", "right_start", "right_end"):
             object.__setattr__(self, name, _finite(name, getattr(self, name), w))
         law = transitions.canonical_law(self.law, transitions.CANT_LAWS)

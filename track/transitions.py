@@ -128,7 +128,9 @@ def law_code(name: str, allowed: tuple[str, ...] = LAWS) -> int:
 
 
 def _check_t(t: ArrayLike) -> NDArray[np.float64]:
-    t = np.asarray(t, dtype=np.float64)
+    from track.segments import real_array
+
+    t = real_array("normalised parameter", t, StationError)
     bad = ~((t >= 0.0) & (t <= 1.0))
     if np.any(bad):
         raise StationError(

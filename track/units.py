@@ -37,6 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from track.errors import CantError, UnitError, plain
+from track.segments import real_array, real_number
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -123,16 +124,19 @@ def unit_dimension(name: str) -> str:
 
 
 def _array(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    try:
-        a = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise UnitError(f"{name} must be numeric, got {plain(value)}") from None
-    if np.any(np.isnan(a)):
-        raise UnitError(f"{name} must not be NaN, got {plain(value)}")
-    return a
+    return real_array(name, value, UnitError, finite=False)
 
 
-def _out(a: NDArray[np.float64]) -> NDArray[np.float64] | float:
+def _out(a: NDArray[np.float64], source: NDArray[np.float64] | None = None,
+         what: str = "result") -> NDArray[np.float64] | float:
+    """``a`` as a float (0-d) or array; with ``source`` given, a non-finite entry of ``a``
+    from a finite entry of ``source`` (an overflow) raises :class:`UnitError`."""
+    if source is not None:
+        over = ~np.isfinite(a) & np.isfinite(np.broadcast_to(source, a.shape))
+        if np.any(over):
+            i = int(np.flatnonzero(over.ravel())[0])
+            raise UnitError(f"{what} of {float(np.broadcast_to(source, a.shape).ravel()[i])!r}"
+                            " overflows the float range")
     return float(a) if a.ndim == 0 else a
 
 
@@ -170,7 +174,8 @@ def convert(value: ArrayLike, from_unit: str, to_unit: str) -> NDArray[np.float6
         raise UnitError(
             f"cannot convert {plain(from_unit)} ({d_from}) to {plain(to_unit)} ({d_to})"
         )
-    return _out(_array("value", value) * (f_from / f_to))
+    a = _array("value", value)
+    return _out(a * (f_from / f_to), a, f"{from_unit} -> {to_unit} of")
 
 
 def _definition(definition: str) -> str:
@@ -216,10 +221,11 @@ def degree_of_curve_to_radius(
             f"degree of curve must lie in (0, {lim}) degrees for the {definition} definition,"
             f" got {plain(d[~((d > 0) & (d < lim))].ravel()[0])}"
         )
+    station = _positive("station", station)
     r = np.radians(d)
     if definition == "chord":
-        return _out(0.5 * station / np.sin(0.5 * r))
-    return _out(station / r)
+        return _out(0.5 * station / np.sin(0.5 * r), d, "the radius of degree of curve")
+    return _out(station / r, d, "the radius of degree of curve")
 
 
 def radius_to_degree_of_curve(
@@ -229,6 +235,7 @@ def radius_to_degree_of_curve(
     :func:`degree_of_curve_to_radius`); the chord definition needs :math:`R > S/2`."""
     _definition(definition)
     rr = _array("radius", radius)
+    station = _positive("station", station)
     lim = 0.5 * station if definition == "chord" else 0.0
     if np.any(~(rr > lim)):
         raise UnitError(
@@ -236,8 +243,8 @@ def radius_to_degree_of_curve(
             f"{plain(rr[~(rr > lim)].ravel()[0])}"
         )
     if definition == "chord":
-        return _out(np.degrees(2.0 * np.arcsin(0.5 * station / rr)))
-    return _out(np.degrees(station / rr))
+        return _out(np.degrees(2.0 * np.arcsin(0.5 * station / rr)), rr, "the degree of radius")
+    return _out(np.degrees(station / rr), rr, "the degree of radius")
 
 
 def degree_of_curve_to_curvature(
@@ -283,9 +290,9 @@ def angle_to_grade(angle: ArrayLike) -> NDArray[np.float64] | float:
 
 
 def _positive(name: str, value: float) -> float:
-    v = float(value)
+    v = real_number(name, value, "track.units", UnitError)
     if not (math.isfinite(v) and v > 0):
-        raise UnitError(f"{name} must be finite and > 0, got {plain(value)}")
+        raise UnitError(f"{name} must be finite and > 0, got {v!r}")
     return v
 
 
@@ -442,7 +449,7 @@ _STATION_RE = re.compile(r"^\s*([+-]?)(\d+)\+(\d+(?:\.\d*)?)\s*$")
 def format_station(station: float, unit: str = "m", decimals: int = 3) -> str:
     """Chainage text: ``12+345.678`` (unit ``"m"``: km + m) or ``123+45.67``
     (unit ``"ft"``: 100 ft stations + ft) of a station given in m."""
-    s = float(station)
+    s = real_number("station", station, "format_station", UnitError)
     if not math.isfinite(s):
         raise UnitError(f"station must be finite, got {plain(station)}")
     if unit == "m":
