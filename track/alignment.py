@@ -390,6 +390,7 @@ class Alignment:
         x, y, psi = float(self._start[0]), float(self._start[1]), self._heading0
         self._h_chain_psi = np.zeros(n)
         for g, s in enumerate(segs):
+            self._check_turn(g, s)
             self._h_chain_psi[g] = psi
             if self._headings is not None and self._headings[g] is not None:
                 psi = self._headings[g]
@@ -496,6 +497,21 @@ class Alignment:
     def _panel_count(s: Spiral) -> float:
         turn = s.length * max(abs(s.k_start), abs(s.k_end))  # may overflow to inf: refused
         return max(float(TOL.panel_min), turn / TOL.panel_angle) + _panel_multiple(s.law)
+
+    @staticmethod
+    def _check_turn(g: int, s: Horizontal) -> None:
+        """A segment may turn by at most ``LIMITS.max_table * panel_angle`` rad (250,000 rad by
+        default): beyond, a spiral's quadrature table would be too large, and the sine and
+        cosine of an arc's turn lose their digits (or overflow)."""
+        turn = s.length * max(abs(s.k_start), abs(s.k_end))
+        limit = LIMITS.max_table * TOL.panel_angle
+        if not turn <= limit:
+            raise LimitError(
+                f"horizontal segment {g} ({type(s).__name__}, length {s.length!r} m, "
+                f"curvatures {s.k_start!r} -> {s.k_end!r} 1/m) turns by about {turn:.6g} rad, "
+                f"above the limit {limit:.6g} rad (max_table {LIMITS.max_table} x panel angle "
+                f"{TOL.panel_angle}; track.set_limits(max_table=...) raises it)"
+            )
 
     def _check_panels(self, g: int, s: Spiral) -> None:
         n = self._panel_count(s)

@@ -318,8 +318,14 @@ def end_state(r: HorizontalRecord, start: Sequence[float], heading: float
     -------
     ((x, y), psi)
     """
-    a = al.Alignment([build_segment(r)], start=(float(start[0]), float(start[1]), 0.0),
-                     heading=float(heading))
+    seg = build_segment(r)
+    try:
+        a = al.Alignment([seg], start=(float(start[0]), float(start[1]), 0.0),
+                         heading=float(heading), check_curvature=False)
+    except LimitError as exc:
+        raise LimitError(f"{r.source}: {exc}") from exc
+    except TrackError as exc:
+        raise FormatError(f"{r.source}: {exc}") from exc
     p = a.position(a.length)
     return (float(p[0]), float(p[1])), float(a.euler(a.length)[0])
 
