@@ -74,10 +74,18 @@ from scipy.special import fresnel
 
 from track import _kernels as K
 from track import transitions
-from track._config import TOL
-from track.errors import CantError, ContinuityError, SegmentError, StationError
+from track._config import LIMITS, TOL
+from track.errors import (
+    CantError,
+    ContinuityError,
+    LimitError,
+    SegmentError,
+    StationError,
+    plain,
+)
 from track.segments import (  # noqa: F401  (re-exported: importable from track.alignment)
     HORIZONTAL_SPIRAL_LAWS,
+    MIN_LENGTH,
     Arc,
     Cant,
     Grade,
@@ -199,11 +207,11 @@ class JointContinuity:
 def _segment_list(kind: str, segs: object) -> list:
     if isinstance(segs, (Line, Arc, Spiral, Grade, VerticalCurve, Cant)):
         raise SegmentError(
-            f"Alignment: {kind} must be a sequence of segments, got a single {segs!r} (wrap it "
+            f"Alignment: {kind} must be a sequence of segments, got a single {plain(segs)} (wrap it "
             "in a list)"
         )
     if segs is None or isinstance(segs, (str, bytes)):
-        raise SegmentError(f"Alignment: {kind} must be a sequence of segments, got {segs!r}")
+        raise SegmentError(f"Alignment: {kind} must be a sequence of segments, got {plain(segs)}")
     try:
         return list(segs)  # type: ignore[call-overload]
     except TypeError:
@@ -240,6 +248,12 @@ class Alignment:
         Warn (:class:`CurvatureJumpWarning`) at every horizontal joint where the curvature
         jumps; ``False`` keeps them silent (they are still reported by
         :meth:`joint_continuity`).
+    headings : sequence of (float or None), optional
+        One per horizontal segment: its start heading (rad) where given, else (``None``, the
+        default for all) it continues the chain. A given heading that differs from the chain's
+        is a kink, warned as a :class:`ContinuityWarning` naming the joint and the angle (what a
+        file reader does where a file states a direction that its previous element does not
+        reach). Positions always chain (no gaps).
 
     Raises
     ------
@@ -249,6 +263,10 @@ class Alignment:
         A cant with :math:`|D_L - D_R| \ge b`.
     ContinuityError
         A rail head elevation jump between cant segments.
+    LimitError
+        A quadrature or arc-length table would exceed ``track._config.LIMITS.max_table``
+        entries (a spiral of huge length times curvature, an alignment of more than about
+        10**8 m); checked before allocation.
 
     Examples
     --------
@@ -269,6 +287,7 @@ class Alignment:
         heading: float = 0.0,
         rail_head_distance: float = 1.5,
         check_curvature: bool = True,
+        headings: Sequence[float | None] | None = None,
     ) -> None:
         horizontal = _segment_list("horizontal", horizontal)
         vertical = _segment_list("vertical", vertical)
@@ -284,16 +303,21 @@ class Alignment:
         for i, s in enumerate(cant):
             if not isinstance(s, Cant):
                 raise _type_error("cant", i, s, "Cant")
-        try:
-            start_arr = np.asarray(start, dtype=np.float64)
-        except (TypeError, ValueError):
-            start_arr = np.full(1, np.nan)
-        if start_arr.shape != (3,) or not np.all(np.isfinite(start_arr)):
-            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {start!r}")
+        start_arr = self._start_point(start)
         self._heading0 = _finite("heading", heading, "Alignment")
         self._b = _positive("rail_head_distance", rail_head_distance, "Alignment")
+        if not 1e-3 <= self._b <= 1e3:
+            raise SegmentError(f"Alignment: rail_head_distance {self._b!r} m is outside"
+                               " [0.001, 1000] m")
         self._start = start_arr
+        if not isinstance(check_curvature, (bool, np.bool_)):
+            raise SegmentError(f"Alignment: check_curvature must be True or False, got"
+                               f" {plain(check_curvature)}")
         self._check_curvature = bool(check_curvature)
+        self._headings = self._heading_list(headings, len(horizontal))
+        total = float(sum(s.length for s in horizontal))
+        if not math.isfinite(total):
+            raise SegmentError(f"Alignment: the horizontal lengths add up to {plain(total)} m")
         self._h_segments = tuple(horizontal)
         self._v_segments = tuple(vertical)
         self._c_segments = tuple(cant)
@@ -308,6 +332,36 @@ class Alignment:
         self._check_joints()
 
     # ------------------------------------------------------------------ construction
+
+    @staticmethod
+    def _start_point(start: object) -> NDArray[np.float64]:
+        if isinstance(start, (str, bytes)) or start is None:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {plain(start)}")
+        try:
+            vals = [_finite(f"start[{i}]", v, "Alignment") for i, v in enumerate(start)]
+        except TypeError:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got"
+                               f" {plain(start)}") from None
+        if len(vals) != 3:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {plain(start)}")
+        return np.array(vals, dtype=np.float64)
+
+    @staticmethod
+    def _heading_list(headings: object, n: int) -> tuple[float | None, ...] | None:
+        if headings is None:
+            return None
+        if isinstance(headings, (str, bytes)):
+            raise SegmentError(f"Alignment: headings must be a sequence, got {plain(headings)}")
+        try:
+            items = list(headings)  # type: ignore[call-overload]
+        except TypeError:
+            raise SegmentError(f"Alignment: headings must be a sequence of floats or None, got"
+                               f" {plain(headings)}") from None
+        if len(items) != n:
+            raise SegmentError(f"Alignment: headings has {len(items)} entries for {n}"
+                               " horizontal segments")
+        return tuple(None if h is None else _finite(f"headings[{i}]", h, "Alignment")
+                     for i, h in enumerate(items))
 
     def _build_horizontal(self) -> None:
         segs = self._h_segments
@@ -334,7 +388,12 @@ class Alignment:
         ftab[:, 0] = 1.0
         self._fresnel_table = ftab
         x, y, psi = float(self._start[0]), float(self._start[1]), self._heading0
+        self._h_chain_psi = np.zeros(n)
         for g, s in enumerate(segs):
+            self._check_turn(g, s)
+            self._h_chain_psi[g] = psi
+            if self._headings is not None and self._headings[g] is not None:
+                psi = self._headings[g]
             x0[g], y0[g], psi0[g] = x, y, psi
             pan_ptr[g] = len(pan_x)
             if isinstance(s, Line):
@@ -374,6 +433,7 @@ class Alignment:
                         dx, dy = float(dx[0]), float(dy[0])
                     else:
                         types[g] = K._T_QUAD
+                        self._check_panels(g, s)
                         px, py, dx, dy = self._panels_local(s, law[g])
                         pan_n[g] = px.size
                         c, sn = math.cos(psi), math.sin(psi)
@@ -434,6 +494,37 @@ class Alignment:
         return (cp * dC - sgn * sp * dS) / a, (sp * dC + sgn * cp * dS) / a
 
     @staticmethod
+    def _panel_count(s: Spiral) -> float:
+        turn = s.length * max(abs(s.k_start), abs(s.k_end))  # may overflow to inf: refused
+        return max(float(TOL.panel_min), turn / TOL.panel_angle) + _panel_multiple(s.law)
+
+    @staticmethod
+    def _check_turn(g: int, s: Horizontal) -> None:
+        """A segment may turn by at most ``LIMITS.max_table * panel_angle`` rad (250,000 rad by
+        default): beyond, a spiral's quadrature table would be too large, and the sine and
+        cosine of an arc's turn lose their digits (or overflow)."""
+        turn = s.length * max(abs(s.k_start), abs(s.k_end))
+        limit = LIMITS.max_table * TOL.panel_angle
+        if not turn <= limit:
+            raise LimitError(
+                f"horizontal segment {g} ({type(s).__name__}, length {s.length!r} m, "
+                f"curvatures {s.k_start!r} -> {s.k_end!r} 1/m) turns by about {turn:.6g} rad, "
+                f"above the limit {limit:.6g} rad (max_table {LIMITS.max_table} x panel angle "
+                f"{TOL.panel_angle}; track.set_limits(max_table=...) raises it)"
+            )
+
+    def _check_panels(self, g: int, s: Spiral) -> None:
+        n = self._panel_count(s)
+        if n > LIMITS.max_table:
+            raise LimitError(
+                f"horizontal segment {g} (Spiral, law {plain(s.law)}, length {plain(s.length)} m, "
+                f"curvatures {plain(s.k_start)} -> {plain(s.k_end)} 1/m) turns by about "
+                f"{s.length * max(abs(s.k_start), abs(s.k_end)):.6g} rad and needs {n:.6g} "
+                f"quadrature panels, above the limit {LIMITS.max_table} "
+                "(track.set_limits(max_table=...) raises it)"
+            )
+
+    @staticmethod
     def _panels_local(s: Spiral, code: int) -> tuple[NDArray, NDArray, float, float]:
         """Panel start positions (local frame) of a quadrature spiral, and its end point."""
         kmax = max(abs(s.k_start), abs(s.k_end))
@@ -458,8 +549,8 @@ class Alignment:
         total = float(sum(s.length for s in segs))
         if total > self._length * (1.0 + TOL.layout_length_rel):
             raise SegmentError(
-                f"{kind} layout is {total!r} m long, longer than the horizontal layout "
-                f"({self._length!r} m)"
+                f"{kind} layout is {plain(total)} m long, longer than the horizontal layout "
+                f"({plain(self._length)} m)"
             )
         return total
 
@@ -468,7 +559,7 @@ class Alignment:
         total = self._layout_total("vertical", segs)
         rest = self._length - total
         self._v_user = len(segs)
-        if rest > TOL.layout_length_rel * self._length:
+        if rest > max(TOL.layout_length_rel * self._length, MIN_LENGTH):
             segs.append(Grade(rest, 0.0))
         L = np.array([s.length for s in segs])
         g0 = np.array([s.grade_start for s in segs])
@@ -486,7 +577,7 @@ class Alignment:
         total = self._layout_total("cant", segs)
         rest = self._length - total
         self._c_user = len(segs)
-        if rest > TOL.layout_length_rel * self._length or not segs:
+        if rest > max(TOL.layout_length_rel * self._length, MIN_LENGTH) or not segs:
             segs.append(Cant(rest if segs else self._length, 0, 0, 0, 0, "constant"))
         b = self._b
         for i, s in enumerate(segs):
@@ -494,9 +585,9 @@ class Alignment:
                 dl, dr = getattr(s, "left_" + end), getattr(s, "right_" + end)
                 if abs(dl - dr) >= b:
                     raise CantError(
-                        f"cant segment {i}: rail head elevations left {dl!r} m, right {dr!r} m "
-                        f"at its {end} differ by {abs(dl - dr)!r} m, not below the rail head "
-                        f"distance {b!r} m"
+                        f"cant segment {i}: rail head elevations left {plain(dl)} m, right {plain(dr)} m "
+                        f"at its {end} differ by {plain(abs(dl - dr))} m, not below the rail head "
+                        f"distance {plain(b)} m"
                     )
         L = np.array([s.length for s in segs])
         self._c_list = tuple(segs)
@@ -511,8 +602,8 @@ class Alignment:
             jump = np.abs(self._c["d0"][i] - self._c["d1"][i - 1])
             if np.max(jump) > TOL.cant_abs:
                 raise ContinuityError(
-                    f"rail head elevation jumps by {float(np.max(jump))!r} m at station "
-                    f"{float(self._c_start[i])!r} (cant segment {i - 1} ends at left/right "
+                    f"rail head elevation jumps by {plain(float(np.max(jump)))} m at station "
+                    f"{plain(float(self._c_start[i]))} (cant segment {i - 1} ends at left/right "
                     f"{self._c['d1'][i - 1].tolist()}, segment {i} starts at "
                     f"{self._c['d0'][i].tolist()}"
                     + ("; the cant list ends there and the rest has no cant)"
@@ -520,6 +611,14 @@ class Alignment:
                 )
 
     def _build_arc_length(self) -> None:
+        nbrk = self._v_start.size + self._c_start.size + 2 * len(self._c_list) + 1
+        need = self._length / _ARC_PANEL + nbrk
+        if need > LIMITS.max_table:
+            raise LimitError(
+                f"an alignment of length {plain(self._length)} m needs about {need:.6g} arc-length "
+                f"panels of {_ARC_PANEL:g} m, above the limit {LIMITS.max_table} "
+                "(track.set_limits(max_table=...) raises it)"
+            )
         brk = [self._v_start, self._c_start, [self._length]]
         for u0, s in zip(self._c_start, self._c_list):
             brk.append([u0 + xi * s.length for xi in transitions.KINKS.get(s.law, ())])
@@ -620,6 +719,13 @@ class Alignment:
         segs = self._h_segments
         for i in range(1, len(segs)):
             u = float(self._h_start[i])
+            kink = float(self._h_arrays["psi0"][i] - self._h_chain_psi[i])
+            if kink != 0.0:
+                warnings.warn(
+                    f"horizontal joint {i} at station {plain(u)}: the given start heading of "
+                    f"{type(segs[i]).__name__} {i} kinks the alignment by {kink:+.6g} rad",
+                    ContinuityWarning, stacklevel=3,
+                )
             k_left = self._curv_end(i - 1)
             k_right = segs[i].k_start
             tol = TOL.curvature_abs + TOL.curvature_rel * max(abs(k_left), abs(k_right))
@@ -629,10 +735,10 @@ class Alignment:
             note = ""
             if isinstance(left, Spiral) and left.law == "cubic_parabola":
                 note = (f"; the cubic parabola's end curvature is not its nominal k_end "
-                        f"{left.k_end!r} 1/m")
+                        f"{plain(left.k_end)} 1/m")
             warnings.warn(
-                f"horizontal joint {i} at station {u!r}: curvature jumps from {k_left!r} 1/m "
-                f"(end of {type(left).__name__} {i - 1}) to {k_right!r} 1/m (start of "
+                f"horizontal joint {i} at station {plain(u)}: curvature jumps from {plain(k_left)} 1/m "
+                f"(end of {type(left).__name__} {i - 1}) to {plain(k_right)} 1/m (start of "
                 f"{type(right).__name__} {i}), by {k_right - k_left:+.6g} 1/m{note}",
                 CurvatureJumpWarning, stacklevel=3,
             )
@@ -648,17 +754,17 @@ class Alignment:
             if gap > TOL.cant_abs:
                 d = self._cant(np.array([u]))[0]
                 warnings.warn(
-                    f"vertical joint {i} at station {u!r}: grade jumps from {g_left!r} to "
-                    f"{g_right!r} under cant (rail heads left {float(d[0])!r} m, right "
-                    f"{float(d[1])!r} m): the track frame turns about a banked lateral axis and "
+                    f"vertical joint {i} at station {plain(u)}: grade jumps from {plain(g_left)} to "
+                    f"{plain(g_right)} under cant (rail heads left {plain(float(d[0]))} m, right "
+                    f"{plain(float(d[1]))} m): the track frame turns about a banked lateral axis and "
                     f"each rail is torn apart by a gap of {gap:.6g} m along the track{ends}; "
                     "give a vertical curve there (rails cannot be meshed across the gap)",
                     RailGapWarning, stacklevel=3,
                 )
             else:
                 warnings.warn(
-                    f"vertical joint {i} at station {u!r}: grade jumps from {g_left!r} to "
-                    f"{g_right!r} (a kink in the profile{ends})",
+                    f"vertical joint {i} at station {plain(u)}: grade jumps from {plain(g_left)} to "
+                    f"{plain(g_right)} (a kink in the profile{ends})",
                     ContinuityWarning, stacklevel=3,
                 )
 
@@ -693,8 +799,8 @@ class Alignment:
         out = (flat < -tol) | (flat > self._length + tol)
         if np.any(out):
             raise StationError(
-                f"station {float(flat[out][0])!r} m is outside the alignment "
-                f"[0, {self._length!r}] m"
+                f"station {plain(float(flat[out][0]))} m is outside the alignment "
+                f"[0, {plain(self._length)}] m"
             )
         return np.clip(flat, 0.0, self._length), shape
 
@@ -858,7 +964,7 @@ class Alignment:
         \bar D''')` (parabolic vertical curves have :math:`g'' = 0`).
         """
         if der not in (0, 1, 2, 3):
-            raise StationError(f"position derivative order must be 0..3, got {der!r}")
+            raise StationError(f"position derivative order must be 0..3, got {plain(der)}")
         uu, shape = self._stations(u)
         out = np.empty((uu.size, 3))
         if der == 0:
@@ -901,7 +1007,7 @@ class Alignment:
         :math:`\phi'' = \Delta''/\sqrt{b^2-\Delta^2} + \Delta\Delta'^2/(b^2-\Delta^2)^{3/2}`.
         """
         if der not in (0, 1, 2):
-            raise StationError(f"euler derivative order must be 0..2, got {der!r}")
+            raise StationError(f"euler derivative order must be 0..2, got {plain(der)}")
         uu, shape = self._stations(u)
         _, _, psi, k, dk = self._horizontal(uu)
         _, g, dg = self._vertical(uu)
@@ -966,7 +1072,7 @@ class Alignment:
         r"""Signed horizontal curvature :math:`\kappa = d\psi/du` (der 0) or
         :math:`d\kappa/du` (der 1), positive to the left; shape of ``u``."""
         if der not in (0, 1):
-            raise StationError(f"curvature derivative order must be 0 or 1, got {der!r}")
+            raise StationError(f"curvature derivative order must be 0 or 1, got {plain(der)}")
         uu, shape = self._stations(u)
         _, _, _, k, dk = self._horizontal(uu)
         return (k if der == 0 else dk).reshape(shape)
@@ -996,7 +1102,7 @@ class Alignment:
         (m, 2) float or (2,) float
         """
         if der not in (0, 1, 2, 3):
-            raise StationError(f"cant derivative order must be 0..3, got {der!r}")
+            raise StationError(f"cant derivative order must be 0..3, got {plain(der)}")
         uu, shape = self._stations(u)
         return self._shape(self._cant(uu, der), shape, (2,))
 
@@ -1032,7 +1138,7 @@ class Alignment:
         bad = ~((flat >= -tol) & (flat <= self._arc_total + tol))
         if np.any(bad):
             raise StationError(
-                f"arc length {float(flat[bad][0])!r} m is outside [0, {self._arc_total!r}] m"
+                f"arc length {plain(float(flat[bad][0]))} m is outside [0, {plain(self._arc_total)}] m"
             )
         target = np.clip(flat, 0.0, self._arc_total)
         u = target * (self._length / self._arc_total)
@@ -1073,7 +1179,7 @@ class Alignment:
         )
         if abs(self._joints[i] - u) > tol:
             raise StationError(
-                f"station {u_joint!r} m is not a joint; joints are {self._joints.tolist()}"
+                f"station {plain(u_joint)} m is not a joint; joints are {self._joints.tolist()}"
             )
         uj = np.array([self._joints[i]] * 2)
         sides = []
@@ -1127,9 +1233,9 @@ class Alignment:
 
     def __repr__(self) -> str:
         return (
-            f"Alignment(length={self._length!r}, horizontal={len(self._h_segments)} segments, "
+            f"Alignment(length={plain(self._length)}, horizontal={len(self._h_segments)} segments, "
             f"vertical={len(self._v_segments)}, cant={len(self._c_segments)}, "
-            f"rail_head_distance={self._b!r})"
+            f"rail_head_distance={plain(self._b)})"
         )
 
 
@@ -1140,7 +1246,7 @@ def _panel_multiple(law: str) -> int:
     for xi in transitions.KINKS.get(law, ()):
         den = Fraction(xi).limit_denominator(1000)
         if abs(float(den) - xi) > 1e-15:
-            raise SegmentError(f"kink {xi!r} of law {law!r} is not a simple fraction")
+            raise SegmentError(f"kink {plain(xi)} of law {plain(law)} is not a simple fraction")
         m = math.lcm(m, den.denominator)
     return m
 
@@ -1197,7 +1303,7 @@ def station_array(u: object, what: str = "station") -> tuple[NDArray[np.float64]
         if found or kind != "O":
             kind_name = type(bad).__name__
             raise StationError(
-                f"{what} must be a real number, got {kind_name} {bad!r}"
+                f"{what} must be a real number, got {kind_name} {plain(bad)}"
                 + (f" in {_describe(u)}" if raw.ndim else "")
             )
         arr = raw.astype(np.float64)
@@ -1206,7 +1312,7 @@ def station_array(u: object, what: str = "station") -> tuple[NDArray[np.float64]
     if not np.all(finite):
         i = int(np.flatnonzero(~finite)[0])
         where = f" (index {i})" if arr.ndim else ""
-        raise StationError(f"{what} must be finite, got {float(flat[i])!r}{where}")
+        raise StationError(f"{what} must be finite, got {plain(float(flat[i]))}{where}")
     return flat, arr.shape
 
 
@@ -1214,7 +1320,7 @@ def _finite_station(u: object) -> float:
     try:
         v = float(u)  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise StationError(f"station must be a real number, got {u!r}") from None
+        raise StationError(f"station must be a real number, got {plain(u)}") from None
     if not math.isfinite(v):
-        raise StationError(f"station must be finite, got {u!r}")
+        raise StationError(f"station must be finite, got {plain(u)}")
     return v

@@ -18,13 +18,18 @@ Examples
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 from typing import Union
 
+import numpy as np
+
 from track import transitions
-from track.errors import CantError, SegmentError
+from track.errors import CantError, SegmentError, plain
 
 __all__ = [
+    "real_number",
+    "real_array",
     "Line",
     "Arc",
     "Spiral",
@@ -43,20 +48,92 @@ HORIZONTAL_SPIRAL_LAWS: tuple[str, ...] = transitions.HORIZONTAL_LAWS + ("cubic_
 # --------------------------------------------------------------------------- validation
 
 
-def _finite(name: str, value: object, where: str) -> float:
+def real_number(name: str, value: object, where: str, error: type = SegmentError) -> float:
+    """``value`` as a float if it is a real number (int, float, numpy integer or floating
+    scalar, 0-d real array); ``bool``, ``None``, strings (numeric ones too) and complex numbers
+    raise ``error`` naming ``name`` and the value (the type rule of :mod:`track.errors`)."""
+    ok = isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+    if not ok and isinstance(value, np.ndarray) and value.ndim == 0:
+        ok = value.dtype.kind in "iuf"
+    if not ok:
+        raise error(f"{where}: {name} must be a real number, got {type(value).__name__}"
+                    f" {plain(value)}")
     try:
-        v = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise SegmentError(f"{where}: {name} must be a real number, got {value!r}") from None
+        return float(value)  # type: ignore[arg-type]
+    except OverflowError:
+        raise error(f"{where}: {name} = {plain(value)} is too large for a float") from None
+
+
+def real_array(name: str, value: object, error: type = SegmentError,
+               finite: bool = True) -> np.ndarray:
+    """``value`` as a float64 array if it is a real number or a regular array of them; the
+    type rule of :func:`real_number` per entry (``bool``, ``None``, strings, complex numbers,
+    ragged lists refused), NaN always refused, infinities unless ``finite=False``; the error
+    names ``name``, the first offending value and its index."""
+    if value is None or isinstance(value, (str, bytes)):
+        raise error(f"{name} must be a real number or an array of them, got"
+                    f" {type(value).__name__} {plain(value)}")
+    try:
+        raw = np.asarray(value)
+    except (TypeError, ValueError) as exc:  # ragged sequences
+        raise error(f"{name} must be a real number or a regular array of them, got"
+                    f" {plain(value)} ({exc})") from None
+    if raw.dtype.kind not in "iuf":
+        bad = next((v for v in raw.flat if isinstance(v, (bool, np.bool_, str, bytes, complex,
+                                                           np.complexfloating))
+                    or v is None or not isinstance(v, numbers.Real)), None)
+        if bad is not None or raw.dtype.kind != "O":
+            if bad is None and raw.size:
+                bad = raw.flat[0]
+            raise error(f"{name} must be real numbers, got {type(bad).__name__} {plain(bad)}"
+                        + (f" in {plain(value)}" if raw.ndim else ""))
+    try:
+        arr = raw.astype(np.float64)
+    except OverflowError:
+        raise error(f"{name}: {plain(value)} is too large for a float") from None
+    flat = arr.reshape(-1)
+    bad = np.isnan(flat) if not finite else ~np.isfinite(flat)
+    if np.any(bad):
+        i = int(np.flatnonzero(bad)[0])
+        where = f" (index {i})" if arr.ndim else ""
+        raise error(f"{name} must be {'finite' if finite else 'a number, not NaN'}, got"
+                    f" {float(flat[i])!r}{where}")
+    return arr
+
+
+def _finite(name: str, value: object, where: str) -> float:
+    v = real_number(name, value, where)
     if not math.isfinite(v):
-        raise SegmentError(f"{where}: {name} must be finite, got {value!r}")
+        raise SegmentError(f"{where}: {name} must be finite, got {plain(v)}")
     return v
 
 
 def _positive(name: str, value: object, where: str) -> float:
     v = _finite(name, value, where)
     if v <= 0.0:
-        raise SegmentError(f"{where}: {name} must be > 0, got {value!r}")
+        raise SegmentError(f"{where}: {name} must be > 0, got {plain(v)}")
+    return v
+
+
+#: shortest segment (m): shorter ones (subnormal lengths included) would overflow the
+#: per-length rates of change (grade rate, cant rate, curvature rate).
+MIN_LENGTH = 1e-9
+#: steepest grade (rise over run, about 84 degrees) a vertical segment may state.
+MAX_GRADE = 10.0
+
+
+def _length(value: object, where: str) -> float:
+    v = _positive("length", value, where)
+    if v < MIN_LENGTH:
+        raise SegmentError(f"{where}: length {v!r} m is shorter than {MIN_LENGTH:g} m")
+    return v
+
+
+def _grade(name: str, value: object, where: str) -> float:
+    v = _finite(name, value, where)
+    if abs(v) > MAX_GRADE:
+        raise SegmentError(f"{where}: {name} {v!r} is steeper than {MAX_GRADE:g} (rise over"
+                           " run)")
     return v
 
 
@@ -76,7 +153,7 @@ class Line:
     length: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Line"))
+        object.__setattr__(self, "length", _length(self.length, "Line"))
 
     @property
     def k_start(self) -> float:
@@ -105,7 +182,7 @@ class Arc:
     curvature: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Arc"))
+        object.__setattr__(self, "length", _length(self.length, "Arc"))
         k = _finite("curvature", self.curvature, "Arc")
         if k == 0.0:
             raise SegmentError("Arc: curvature must be != 0 (use Line for tangent track), got 0")
@@ -154,7 +231,7 @@ class Spiral:
     law: str = "clothoid"
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Spiral"))
+        object.__setattr__(self, "length", _length(self.length, "Spiral"))
         object.__setattr__(self, "k_start", _finite("k_start", self.k_start, "Spiral"))
         object.__setattr__(self, "k_end", _finite("k_end", self.k_end, "Spiral"))
         name = self.law
@@ -165,7 +242,7 @@ class Spiral:
                 raise SegmentError(
                     "Spiral(law='cubic_parabola') needs exactly one of k_start, k_end to be 0 "
                     "(it starts or ends on tangent track), got "
-                    f"k_start={self.k_start!r}, k_end={self.k_end!r}"
+                    f"k_start={plain(self.k_start)}, k_end={plain(self.k_end)}"
                 )
             object.__setattr__(self, "law", "cubic_parabola")
             return
@@ -196,8 +273,8 @@ class Grade:
     grade: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Grade"))
-        object.__setattr__(self, "grade", _finite("grade", self.grade, "Grade"))
+        object.__setattr__(self, "length", _length(self.length, "Grade"))
+        object.__setattr__(self, "grade", _grade("grade", self.grade, "Grade"))
 
     @property
     def grade_start(self) -> float:
@@ -231,9 +308,9 @@ class VerticalCurve:
 
     def __post_init__(self) -> None:
         w = "VerticalCurve"
-        object.__setattr__(self, "length", _positive("length", self.length, w))
-        object.__setattr__(self, "grade_start", _finite("grade_start", self.grade_start, w))
-        object.__setattr__(self, "grade_end", _finite("grade_end", self.grade_end, w))
+        object.__setattr__(self, "length", _length(self.length, w))
+        object.__setattr__(self, "grade_start", _grade("grade_start", self.grade_start, w))
+        object.__setattr__(self, "grade_end", _grade("grade_end", self.grade_end, w))
 
 
 Vertical = Union[Grade, VerticalCurve]
@@ -277,7 +354,7 @@ class Cant:
 
     def __post_init__(self) -> None:
         w = "Cant"
-        object.__setattr__(self, "length", _positive("length", self.length, w))
+        object.__setattr__(self, "length", _length(self.length, w))
         for name in ("left_start", "left_end", "right_start", "right_end"):
             object.__setattr__(self, name, _finite(name, getattr(self, name), w))
         law = transitions.canonical_law(self.law, transitions.CANT_LAWS)
@@ -286,8 +363,8 @@ class Cant:
         ):
             raise SegmentError(
                 "Cant(law='constant') needs equal start and end elevations, got left "
-                f"{self.left_start!r}->{self.left_end!r}, right {self.right_start!r}->"
-                f"{self.right_end!r}"
+                f"{plain(self.left_start)}->{plain(self.left_end)}, right {plain(self.right_start)}->"
+                f"{plain(self.right_end)}"
             )
         object.__setattr__(self, "law", law)
 
@@ -327,17 +404,17 @@ class Cant:
         if h0 < 0 or h1 < 0:
             raise CantError(
                 f"Cant.superelevation: superelevation must be >= 0 (give the raised rail by "
-                f"'side'), got h_start={h_start!r}, h_end={h_end!r}"
+                f"'side'), got h_start={plain(h0)}, h_end={plain(h1)}"
             )
         if side not in ("left", "right"):
-            raise CantError(f"Cant.superelevation: side must be 'left' or 'right', got {side!r}")
+            raise CantError(f"Cant.superelevation: side must be 'left' or 'right', got {plain(side)}")
         if pivot in ("centre", "center"):
             outer, inner = (h0 / 2, h1 / 2), (-h0 / 2, -h1 / 2)
         elif pivot in ("inner", "inside", "inside_rail", "insideRail"):
             outer, inner = (h0, h1), (0.0, 0.0)
         else:
             raise CantError(
-                f"Cant.superelevation: pivot must be 'centre' or 'inner', got {pivot!r}"
+                f"Cant.superelevation: pivot must be 'centre' or 'inner', got {plain(pivot)}"
             )
         left, right = (outer, inner) if side == "left" else (inner, outer)
         return cls(length, left[0], left[1], right[0], right[1], law=law)
