@@ -31,19 +31,22 @@ def _params(t: NDArray, p: int, per_span: int) -> NDArray[np.float64]:
     return np.append(out, u[-1])
 
 
-def _basis(t: NDArray, p: int, x: NDArray) -> NDArray[np.float64]:
-    n = t.size - p - 1
-    return BSpline(t, np.eye(n), p, extrapolate=False)(np.clip(x, t[p], t[-p - 1]))
+def _basis(t: NDArray, p: int, x: NDArray):
+    """Sparse (m, n) B-spline collocation matrix at ``x`` (inside the domain)."""
+    return BSpline.design_matrix(np.clip(x, t[p], t[-p - 1]), t, p)
 
 
 def surface_grid(s: SurfaceData, u: NDArray, v: NDArray) -> NDArray[np.float64]:
     """Points (mu, mv, 3) of a surface record on the grid ``u x v`` (Piegl & Tiller,
-    *The NURBS Book*, eq. 4.15)."""
+    *The NURBS Book*, eq. 4.15), by two sparse products (cost ~ (mu nv + mu mv) p)."""
     Nu, Nv = _basis(s.knots_u, s.degree_u, u), _basis(s.knots_v, s.degree_v, v)
-    if s.weights is None:
-        return np.einsum("ai,bj,ijk->abk", Nu, Nv, s.points)
-    num = np.einsum("ai,bj,ijk->abk", Nu, Nv, s.points * s.weights[..., None])
-    return num / np.einsum("ai,bj,ij->ab", Nu, Nv, s.weights)[..., None]
+    nu, nv = s.points.shape[:2]
+    w = np.ones((nu, nv)) if s.weights is None else s.weights
+    H = np.concatenate([s.points * w[..., None], w[..., None]], axis=-1)  # homogeneous
+    A = (Nu @ H.reshape(nu, nv * 4)).reshape(u.size, nv, 4)  # (mu, nv, 4)
+    B = (Nv @ A.transpose(1, 0, 2).reshape(nv, u.size * 4)).reshape(v.size, u.size, 4)
+    B = B.transpose(1, 0, 2)
+    return B[..., :3] / B[..., 3:]
 
 
 def _tessellate(s: SurfaceData, per_span: int, flip: bool):

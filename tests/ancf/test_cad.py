@@ -597,3 +597,19 @@ def test_open_surface_normals_follow_su_cross_sv():
     assert not m.is_watertight and m.is_winding_consistent
     assert np.all(np.einsum("ij,ij->i", cad.tessellate(s, flip=True).face_normals[:, :2],
                             radial) < -0.99)
+
+
+# ------------------------------------------------------------------------ example
+def test_example_cad_export(tmp_path):
+    pytest.importorskip("gmsh")
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[2] / "examples" / "cad_export.py"
+    spec = importlib.util.spec_from_file_location("cad_export", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    res = mod.main(tmp_path, units="mm", element_length=20.0, surfaces=False)
+    assert res["files"] == ["rails.igs", "rails.step", "rails.dxf"]
+    # the rails read back by OpenCascade agree with scipy to far below 1e-9 of the 580 m track
+    assert res["iges_deviation"] < 1e-9 * 580.0 and res["step_deviation"] < 1e-9 * 580.0
+    assert res["dxf_audit_errors"] == 0
