@@ -50,9 +50,12 @@ def _occ_deviation(path: Path, curves: dict, surfaces: dict) -> float | None:
     except ImportError:
         print("gmsh is not installed: no OpenCascade read-back (pip install gmsh)")
         return None
-    gmsh.initialize(interruptible=False)
-    gmsh.option.setNumber("General.Terminal", 0)
+    own = not gmsh.isInitialized()  # reuse a session the caller has open
+    if own:
+        gmsh.initialize(interruptible=False)
+        gmsh.option.setNumber("General.Terminal", 0)
     try:
+        gmsh.clear()
         gmsh.model.occ.importShapes(str(path), highestDimOnly=False)
         gmsh.model.occ.synchronize()
         worst = 0.0
@@ -78,7 +81,10 @@ def _occ_deviation(path: Path, curves: dict, surfaces: dict) -> float | None:
             worst = max(worst, best)
         return worst
     finally:
-        gmsh.finalize()
+        if own:
+            gmsh.finalize()
+        else:
+            gmsh.clear()
 
 
 def main(out: str | Path | None = None, units: str = "mm", element_length: float = 5.0,

@@ -34,11 +34,14 @@ def _hollerith(s: str) -> str:
 
 def _pack(tokens: list[str], width: int) -> list[str]:
     """Pack delimited tokens into lines of at most ``width`` characters, never splitting a
-    token (a token longer than a line is refused)."""
+    token except a string longer than a line, which continues on the next lines."""
+    if any(len(t) > width for t in tokens):
+        split: list[str] = []
+        for t in tokens:
+            split.extend([t] if len(t) <= width else
+                         [t[i:i + width] for i in range(0, len(t), width)])
+        tokens = split
     lens = np.fromiter((len(t) for t in tokens), dtype=np.int64, count=len(tokens))
-    if lens.size and lens.max() > width:
-        raise CadError(f"IGES parameter {tokens[int(lens.argmax())][:40]!r}... is longer than "
-                       f"a {width}-column line")
     cum = np.concatenate([[0], np.cumsum(lens)])
     lines = []
     i = 0
@@ -132,13 +135,13 @@ def iges_text(curves: list[CurveData], surfaces: list[SurfaceData], units: str =
 
     # ---------------------------------------------------------------- sections
     start = [f"ancf-rail {__version__}: B-spline curves and surfaces, units {u.key}"]
-    glob = [_hollerith(","), _hollerith(";"), _hollerith(product[:60]),
-            _hollerith(file_name[-60:]), _hollerith("ancf-rail"),
+    glob = [_hollerith(","), _hollerith(";"), _hollerith(product[:200]),
+            _hollerith(file_name[-200:]), _hollerith("ancf-rail"),
             _hollerith(f"ancf-rail {__version__}"), "32", "38", "6", "308", "15",
-            _hollerith(product[:60]), "1.0", str(u.iges_flag), _hollerith(u.iges_name),
+            _hollerith(product[:200]), "1.0", str(u.iges_flag), _hollerith(u.iges_name),
             "1", real_tokens(np.array([1e-3 * u.scale]))[0], _date(now),
             real_tokens(np.array([res]))[0], real_tokens(np.array([maxcoord]))[0],
-            _hollerith(author[:60]), _hollerith(organization[:60]), str(VERSION_FLAG), "0",
+            _hollerith(author[:200]), _hollerith(organization[:200]), str(VERSION_FLAG), "0",
             _date(now)]
     g_lines = _pack(_entity_tokens(glob), 72)
 

@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 from scipy.interpolate import BSpline
 
@@ -613,3 +615,55 @@ def test_example_cad_export(tmp_path):
     # the rails read back by OpenCascade agree with scipy to far below 1e-9 of the 580 m track
     assert res["iges_deviation"] < 1e-9 * 580.0 and res["step_deviation"] < 1e-9 * 580.0
     assert res["dxf_audit_errors"] == 0
+
+
+def test_iges_long_names_and_delimiters_in_names(occ, tmp_path):
+    """A name longer than a parameter line continues on the next line; delimiters inside a
+    Hollerith string are text. Both the checker and OpenCascade read the names back."""
+    long = "a_rather_long_curve_name_" * 6 + "end"
+    given = {long: CURVES["cubic"], "x;y,z": CURVES["arc"]}
+    p = cad.write_iges(tmp_path / "long.igs", given, product="P" * 100)
+    assert list(iges_check.check(p).names().values()) == list(given)
+    read_occ(occ, p)
+    names = [occ.model.getEntityName(1, t) for _, t in occ.model.getEntities(1)]
+    assert sorted(n.split("/", 1)[1] for n in names if n) == sorted(given)
+
+
+# ------------------------------------------------------------------------ random geometry
+@st.composite
+def random_curve(draw):
+    k = draw(st.integers(1, 5))
+    n = draw(st.integers(k + 1, k + 6))
+    seed = draw(st.integers(0, 2**32 - 1))
+    r = np.random.default_rng(seed)
+    a = float(r.uniform(-50, 50))
+    inner = np.sort(r.uniform(0, 1, n - k - 1))
+    # repeat some interior knots (up to the degree) to get lower continuity
+    mult = r.integers(1, k + 1, size=inner.size)
+    inner = np.repeat(inner, mult)[: n - k - 1]
+    L = float(r.uniform(0.5, 100.0))
+    t = np.r_[[a] * (k + 1), a + L * inner, [a + L] * (k + 1)]
+    P = r.normal(scale=r.uniform(0.01, 1000.0), size=(n, 3))
+    if draw(st.booleans()):
+        return ancf.RationalBSpline.from_points(t, P, r.uniform(0.2, 5.0, n), k)
+    return BSpline(t, P, k)
+
+
+@settings(max_examples=25, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(curves=st.lists(random_curve(), min_size=1, max_size=3),
+       units=st.sampled_from(["m", "mm"]), fmt=st.sampled_from(["iges", "step"]))
+def test_random_curves_read_by_occ(occ, tmp_path, curves, units, fmt):
+    named = {f"c{i}": c for i, c in enumerate(curves)}
+    p = getattr(cad, f"write_{fmt}")(tmp_path / f"r.{fmt}", named, units=units)
+    if fmt == "iges":
+        iges_check.check(p)
+    _, _, free = read_occ(occ, p)
+    n = sum(c0_pieces(c) for c in curves) if fmt == "iges" else len(curves)
+    assert len(free) == n
+    used = []
+    for name, c in named.items():
+        tags, err = _curve_pieces(occ, free, c, name)
+        assert err < 1e-9
+        used += tags
+    assert sorted(used) == sorted(free)
