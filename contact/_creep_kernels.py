@@ -1,8 +1,12 @@
 """Numba kernels of the tangential contact modules (:mod:`contact.creep`).
 
 Kernels are named ``_<what>``, take arrays and scalars only and are wrapped by a documented
-public function that validates the input (:func:`contact.creep.fastsim`). They are checked
-against the slow reference ``tests/contact/test_creep.py::naive_fastsim``.
+public function that validates the input: :func:`contact.hertz.ellipse` and
+:func:`contact.hertz.load_from_approach` (``_hertz``, ``_hertz_load``),
+:func:`contact.kalker.coefficients` (``_kalker``), :func:`contact.creep.flexibilities`
+(``_flex``) and :func:`contact.creep.fastsim` (``_fastsim_all``). They are checked against
+slow references in the tests: scipy's ``elliprf``/``elliprd`` and a scalar elliptic-integral
+solve (Hertz), Kalker's table (coefficients) and ``naive_fastsim`` (FASTSIM).
 """
 
 from __future__ import annotations
@@ -82,14 +86,272 @@ def _fastsim_one(a, b, N, mu, xi, eta, phi, L1, L2, L3, nx, ny, elliptic):
     return Fx * dy, Fy * dy, Mz * dy
 
 
+# ------------------------------------------------------------------ Carlson's integrals
 @nb.njit(**JIT)
-def _fastsim(a, b, N, mu, xi, eta, phi, L1, L2, L3, nx, ny, elliptic, out):
-    """FASTSIM for many contacts: 1-D arrays of equal length, ``out`` ``(m, 3)``."""
+def _rf(x, y, z):
+    """Carlson's ``R_F(x, y, z)`` by duplication (Carlson 1995, Numer. Algorithms 10, §2)."""
+    for _ in range(200):
+        A = (x + y + z) / 3.0
+        X = 1.0 - x / A
+        Y = 1.0 - y / A
+        Z = -(X + Y)
+        if max(abs(X), abs(Y), abs(Z)) < 1e-3:
+            break
+        sx, sy, sz = math.sqrt(x), math.sqrt(y), math.sqrt(z)
+        lam = sx * sy + sx * sz + sy * sz
+        x = 0.25 * (x + lam)
+        y = 0.25 * (y + lam)
+        z = 0.25 * (z + lam)
+    A = (x + y + z) / 3.0
+    X = 1.0 - x / A
+    Y = 1.0 - y / A
+    Z = -(X + Y)
+    E2 = X * Y - Z * Z
+    E3 = X * Y * Z
+    return (1.0 - E2 / 10.0 + E3 / 14.0 + E2 * E2 / 24.0 - 3.0 * E2 * E3 / 44.0) / math.sqrt(A)
+
+
+@nb.njit(**JIT)
+def _rd(x, y, z):
+    """Carlson's ``R_D(x, y, z)`` by duplication (Carlson 1995, §2)."""
+    s = 0.0
+    fac = 1.0
+    for _ in range(200):
+        A = (x + y + 3.0 * z) / 5.0
+        X = 1.0 - x / A
+        Y = 1.0 - y / A
+        Z = 1.0 - z / A
+        if max(abs(X), abs(Y), abs(Z)) < 1e-3:
+            break
+        sx, sy, sz = math.sqrt(x), math.sqrt(y), math.sqrt(z)
+        lam = sx * sy + sx * sz + sy * sz
+        s += fac / (sz * (z + lam))
+        fac *= 0.25
+        x = 0.25 * (x + lam)
+        y = 0.25 * (y + lam)
+        z = 0.25 * (z + lam)
+    A = (x + y + 3.0 * z) / 5.0
+    X = 1.0 - x / A
+    Y = 1.0 - y / A
+    Z = -(X + Y) / 3.0
+    XY = X * Y
+    Z2 = Z * Z
+    E2 = XY - 6.0 * Z2
+    E3 = (3.0 * XY - 8.0 * Z2) * Z
+    E4 = 3.0 * (XY - Z2) * Z2
+    E5 = XY * Z2 * Z
+    ser = (1.0 - 3.0 * E2 / 14.0 + E3 / 6.0 + 9.0 * E2 * E2 / 88.0 - 3.0 * E4 / 22.0
+           - 9.0 * E2 * E3 / 52.0 + 3.0 * E5 / 26.0)
+    return 3.0 * s + fac * ser / (A * math.sqrt(A))
+
+
+# ------------------------------------------------------------------ Hertz
+@nb.njit(**JIT)
+def _log_ratio(t):
+    """``log(B1/A1)`` of an ellipse with ``p = (minor/major)^2 = exp(t)``."""
+    p = math.exp(t)
+    rf = _rf(0.0, p, 1.0)
+    rd = _rd(0.0, p, 1.0)
+    return math.log((3.0 * rf - rd) / (p * rd))
+
+
+@nb.njit(**JIT)
+def _hertz_p(ratio):
+    """``p = (minor/major)^2`` of the Hertz ellipse for the curvature ratio ``B1/A1 >= 1``.
+
+    Newton on ``t = log p`` against ``log(B1/A1)``, kept inside a bracket (bisection when a step
+    leaves it); start ``p = ratio^(-4/3)`` (Greenwood 1997).
+    """
+    if ratio <= 1.0:
+        return 1.0
+    target = math.log(ratio)
+    lo = math.log(min(1.0, 1e-3 / (ratio * ratio)))
+    hi = 0.0
+    t = min(max(-4.0 / 3.0 * target, lo), hi)
+    h = 1e-7
+    for _ in range(100):
+        f = _log_ratio(t) - target
+        if f == 0.0:
+            break
+        if f > 0.0:
+            lo = t
+        else:
+            hi = t
+        df = (_log_ratio(t + h) - _log_ratio(t - h)) / (2.0 * h)
+        tn = t - f / df if df != 0.0 else 0.5 * (lo + hi)
+        if not (lo < tn < hi):
+            tn = 0.5 * (lo + hi)
+        if abs(tn - t) <= 1e-14 * max(1.0, abs(t)):
+            t = tn
+            break
+        t = tn
+    return min(math.exp(t), 1.0)
+
+
+@nb.njit(**JIT)
+def _hertz(A, B, N, Es, out):
+    """Hertz ellipses: ``out[k] = (a, b, pmax, approach)`` for 1-D inputs of equal length."""
+    for k in range(A.size):
+        a_major = A[k] <= B[k]
+        A1 = min(A[k], B[k])
+        p = _hertz_p(max(A[k], B[k]) / A1)
+        rf = _rf(0.0, p, 1.0)
+        rd = _rd(0.0, p, 1.0)
+        major = (N[k] * rd / (2.0 * math.pi * Es[k] * A1)) ** (1.0 / 3.0)
+        minor = major * math.sqrt(p)
+        if a_major:
+            out[k, 0] = major
+            out[k, 1] = minor
+        else:
+            out[k, 0] = minor
+            out[k, 1] = major
+        out[k, 2] = 3.0 * N[k] / (2.0 * math.pi * major * minor)
+        out[k, 3] = 3.0 * N[k] * rf / (2.0 * math.pi * major * Es[k])
+    return out
+
+
+@nb.njit(**JIT)
+def _hertz_load(A, B, d, Es, out):
+    """Normal loads ``out[k]`` for the approaches ``d[k]`` (inverse of :func:`_hertz`)."""
+    for k in range(A.size):
+        A1 = min(A[k], B[k])
+        p = _hertz_p(max(A[k], B[k]) / A1)
+        rf = _rf(0.0, p, 1.0)
+        rd = _rd(0.0, p, 1.0)
+        alpha = (rd / (2.0 * math.pi * Es[k] * A1)) ** (1.0 / 3.0)
+        out[k] = (2.0 * math.pi * alpha * Es[k] * d[k] / (3.0 * rf)) ** 1.5
+    return out
+
+
+# ------------------------------------------------------------------ Kalker's coefficients
+@nb.njit(**JIT)
+def _lagrange_inv(c0, c1, c2, nu):
+    """Quadratic Lagrange in ``nu`` through 0, 0.25, 0.5 applied to ``1/C``."""
+    inv = ((nu - 0.25) * (nu - 0.5) * 8.0 / c0 - (nu - 0.5) * nu * 16.0 / c1
+           + nu * (nu - 0.25) * 8.0 / c2)
+    return 1.0 / inv
+
+
+@nb.njit(**JIT)
+def _table_row(table, case, g, nu, j):
+    """Coefficient ``j`` (0..3) from the table at ``g`` in [0.1, 1] (linear), ``nu`` (Lagrange)."""
+    t = min(max(g, 0.1), 1.0) * 10.0 - 1.0
+    i = int(math.floor(t))
+    if i > 8:
+        i = 8
+    if i < 0:
+        i = 0
+    w = t - i
+    c0 = (1.0 - w) * table[case, i, j, 0] + w * table[case, i + 1, j, 0]
+    c1 = (1.0 - w) * table[case, i, j, 1] + w * table[case, i + 1, j, 1]
+    c2 = (1.0 - w) * table[case, i, j, 2] + w * table[case, i + 1, j, 2]
+    return _lagrange_inv(c0, c1, c2, nu)
+
+
+@nb.njit(**JIT)
+def _asymptote(case, g, nu, j):
+    """Kalker's asymptote of coefficient ``j`` for ``g -> 0`` (case 0: a << b, 1: a >> b)."""
+    pi = math.pi
+    if case == 0:
+        if j == 0:
+            return pi * pi / (4.0 * (1.0 - nu))
+        if j == 1:
+            return pi * pi / 4.0
+        if j == 2:
+            return pi * math.sqrt(g) / (3.0 * (1.0 - nu)) * (1.0 + nu * (math.log(16.0 / g) - 5.0))
+        return pi * pi / (16.0 * (1.0 - nu) * g)
+    L = math.log(16.0 / (g * g))
+    q = 3.0 - math.log(4.0)
+    if j == 0:
+        return 2.0 * pi / ((L - 2.0 * nu) * g) * (1.0 + q / (L - 2.0 * nu))
+    if j == 1:
+        d = (1.0 - nu) * L + 2.0 * nu
+        return 2.0 * pi / g * (1.0 + (1.0 - nu) * q / d) / d
+    if j == 2:
+        return 2.0 * pi / (3.0 * g**1.5 * ((1.0 - nu) * L - 2.0 + 4.0 * nu))
+    return 1.0
+
+
+@nb.njit(**JIT)
+def _kalker_one(table, ratio, nu, j):
+    """Kalker's coefficient ``j`` (0: C11, 1: C22, 2: C23, 3: C33) at ``a/b = ratio``."""
+    case = 1 if ratio > 1.0 else 0
+    g = 1.0 / ratio if ratio > 1.0 else ratio
+    if g >= 0.1:
+        return _table_row(table, case, g, nu, j)
+    edge = _table_row(table, case, 0.1, nu, j)
+    if case == 1 and j == 3:
+        # no asymptote available for C33 when a >> b: linear extrapolation of the last rows
+        row2 = _table_row(table, case, 0.2, nu, j)
+        return max(edge + (g - 0.1) * (row2 - edge) / 0.1, 0.25 * edge)
+    w = g / 0.1
+    return _asymptote(case, g, nu, j) * (1.0 + (edge / _asymptote(case, 0.1, nu, j) - 1.0) * w)
+
+
+@nb.njit(**JIT)
+def _kalker(table, ratio, nu, out):
+    """``out[k] = (C11, C22, C23, C33)`` for 1-D ``ratio``, ``nu`` of equal length."""
+    for k in range(ratio.size):
+        for j in range(4):
+            out[k, j] = _kalker_one(table, ratio[k], nu[k], j)
+    return out
+
+
+# ------------------------------------------------------------------ FASTSIM with its inputs
+@nb.njit(**JIT)
+def _flex_one(table, xi, eta, phi, a, b, N, mu, G, nu, kind):
+    """Flexibilities ``(L1, L2, L3)``; ``kind`` 0 three, 1 weighted mean, 2 blended."""
+    c11 = _kalker_one(table, a / b, nu, 0)
+    c22 = _kalker_one(table, a / b, nu, 1)
+    c23 = _kalker_one(table, a / b, nu, 2)
+    L1 = 8.0 * a / (3.0 * c11 * G)
+    L2 = 8.0 * a / (3.0 * c22 * G)
+    L3 = math.pi * a * math.sqrt(a / b) / (4.0 * c23 * G)
+    if kind == 0:
+        return L1, L2, L3
+    c = math.sqrt(a * b)
+    if kind == 1:
+        norm = math.sqrt(xi * xi + eta * eta + (c * phi) ** 2)
+        if norm > 0.0:
+            L = (L1 * abs(xi) + L2 * abs(eta) + L3 * c * abs(phi)) / norm
+        else:
+            L = (L1 + L2 + L3) / 3.0
+        return L, L, L
+    f = (math.pi * a * a / 4.0) / (8.0 * a / 3.0)
+    num = xi * xi + eta * eta + (phi * f) ** 2
+    den = xi * xi / L1 + eta * eta / L2 + (phi * f) ** 2 / L3
+    Lx = num / den if den > 0.0 else L1
+    ch1 = mu * N / (c * c * G * c11)
+    ch2 = mu * N / (c * c * G * c22)
+    ch3 = mu * N / (c * c * c * G * c23) * 1e-3  # spin measured in 1/mm (CONTACT)
+    chn = ch1 * ch1 + ch2 * ch2 + ch3 * ch3
+    w = 0.0
+    if chn > 0.0:
+        w = min(1.0, math.sqrt((xi * xi + eta * eta + (phi * 1e-3) ** 2) / chn) / 3.0)
+    return (1.0 - w) * L1 + w * Lx, (1.0 - w) * L2 + w * Lx, (1.0 - w) * L3 + w * Lx
+
+
+@nb.njit(**JIT)
+def _flex(table, xi, eta, phi, a, b, N, mu, G, nu, kind, out):
+    """``out[k] = (L1, L2, L3)`` for 1-D inputs of equal length."""
     for k in range(a.size):
-        fx, fy, mz = _fastsim_one(a[k], b[k], N[k], mu[k], xi[k], eta[k], phi[k], L1[k],
-                                  L2[k], L3[k], nx, ny, elliptic)
+        L1, L2, L3 = _flex_one(table, xi[k], eta[k], phi[k], a[k], b[k], N[k], mu[k], G[k], nu[k],
+                               kind)
+        out[k, 0] = L1
+        out[k, 1] = L2
+        out[k, 2] = L3
+    return out
+
+
+@nb.njit(**JIT)
+def _fastsim_all(table, xi, eta, phi, a, b, N, mu, G, nu, kind, nx, ny, elliptic, out):
+    """FASTSIM with Kalker's flexibilities for many contacts (1-D inputs), ``out`` ``(m, 3)``."""
+    for k in range(a.size):
+        L1, L2, L3 = _flex_one(table, xi[k], eta[k], phi[k], a[k], b[k], N[k], mu[k], G[k], nu[k],
+                               kind)
+        fx, fy, mz = _fastsim_one(a[k], b[k], N[k], mu[k], xi[k], eta[k], phi[k], L1, L2, L3,
+                                  nx, ny, elliptic)
         out[k, 0] = fx
         out[k, 1] = fy
         out[k, 2] = mz
     return out
-

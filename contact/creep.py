@@ -28,9 +28,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from contact._creep_kernels import _fastsim
+from contact._creep_kernels import _fastsim_all, _flex
 from contact.errors import CreepError, LoadError, NoContactError
-from contact.kalker import coefficients
+from contact.kalker import KALKER_TABLE, coefficients
 
 __all__ = [
     "CreepForces",
@@ -44,7 +44,7 @@ __all__ = [
 ]
 
 _BOUNDS = ("parabolic", "elliptic")
-_FLEX = ("blended", "three", "weighted")
+_FLEX = ("three", "weighted", "blended")  # kernel codes 0, 1, 2
 
 
 @dataclass(frozen=True)
@@ -69,8 +69,13 @@ def _finite(name: str, v: NDArray) -> None:
 
 def _prepare(xi, eta, phi, a, b, N, mu, G, nu):
     """Validate and broadcast the common inputs of the creep force laws."""
-    xi, eta, phi, a, b, N, mu, G, nu = (np.asarray(v, dtype=np.float64)
-                                        for v in (xi, eta, phi, a, b, N, mu, G, nu))
+    arrs = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64)
+                                 for v in (xi, eta, phi, a, b, N, mu, G, nu)))
+    S = np.stack([v.ravel() for v in arrs])
+    if (np.isfinite(S).all() and (S[3:6] > 0.0).all() and (S[6] >= 0.0).all()
+            and (S[7] > 0.0).all() and (S[8] >= 0.0).all() and (S[8] <= 0.5).all()):
+        return arrs
+    xi, eta, phi, a, b, N, mu, G, nu = arrs
     _finite("creepage xi", xi)
     _finite("creepage eta", eta)
     _finite("spin creepage phi", phi)
@@ -89,7 +94,8 @@ def _prepare(xi, eta, phi, a, b, N, mu, G, nu):
     bad = ~(G > 0.0) | ~np.isfinite(G)
     if np.any(bad):
         raise CreepError(f"shear modulus G must be finite and > 0, got {float(G[bad].ravel()[0])}")
-    return np.broadcast_arrays(xi, eta, phi, a, b, N, mu, G, nu)
+    coefficients(a / b, nu)  # raises MaterialError for nu outside [0, 0.5]
+    return arrs
 
 
 def flexibilities(
@@ -130,35 +136,11 @@ def flexibilities(
     """
     if kind not in _FLEX:
         raise CreepError(f"unknown flexibility kind {kind!r}; expected one of {_FLEX}")
-    a, b, G, nu = (np.asarray(v, dtype=np.float64) for v in (a, b, G, nu))
-    k = coefficients(a / b, nu)
-    L1 = 8.0 * a / (3.0 * k.C11 * G)
-    L2 = 8.0 * a / (3.0 * k.C22 * G)
-    L3 = np.pi * a * np.sqrt(a / b) / (4.0 * k.C23 * G)
-    if kind == "three":
-        return L1, L2, L3
-    xi, eta, phi, N, mu = (np.asarray(v, dtype=np.float64) for v in (xi, eta, phi, N, mu))
-    c = np.sqrt(a * b)
-    if kind == "weighted":
-        norm = np.sqrt(xi**2 + eta**2 + (c * phi) ** 2)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            L = (L1 * np.abs(xi) + L2 * np.abs(eta) + L3 * c * np.abs(phi)) / norm
-        L = np.where(norm > 0.0, L, (L1 + L2 + L3) / 3.0)
-        return L, L, L
-    # blended (CONTACT's choice), spin and its saturation value measured in 1/mm there
-    f = (np.pi * a**2 / 4.0) / (8.0 * a / 3.0)
-    num = xi**2 + eta**2 + (phi * f) ** 2
-    den = xi**2 / L1 + eta**2 / L2 + (phi * f) ** 2 / L3
-    with np.errstate(invalid="ignore", divide="ignore"):
-        Lx = num / den
-    Lx = np.where(den > 0.0, Lx, L1)
-    ch1 = mu * N / (c**2 * G * k.C11)
-    ch2 = mu * N / (c**2 * G * k.C22)
-    ch3 = mu * N / (c**3 * G * k.C23) * 1e-3
-    with np.errstate(invalid="ignore", divide="ignore"):
-        r = np.sqrt((xi**2 + eta**2 + (phi * 1e-3) ** 2) / (ch1**2 + ch2**2 + ch3**2))
-    w = np.clip(np.nan_to_num(r / 3.0, nan=0.0), 0.0, 1.0)
-    return ((1 - w) * L1 + w * Lx, (1 - w) * L2 + w * Lx, (1 - w) * L3 + w * Lx)
+    xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
+    shape = a.shape
+    flat = [np.ascontiguousarray(v).ravel() for v in (xi, eta, phi, a, b, N, mu, G, nu)]
+    out = _flex(KALKER_TABLE, *flat, _FLEX.index(kind), np.empty((flat[0].size, 3)))
+    return out[:, 0].reshape(shape), out[:, 1].reshape(shape), out[:, 2].reshape(shape)
 
 
 def fastsim(
@@ -215,13 +197,13 @@ def fastsim(
     for name, n in (("nx", nx), ("ny", ny)):
         if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or n < 1:
             raise CreepError(f"grid size {name} must be an integer >= 1, got {n!r}")
+    if flexibility not in _FLEX:
+        raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
     xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
-    L1, L2, L3 = flexibilities(a, b, G, nu, flexibility, xi, eta, phi, N, mu)
     shape = xi.shape
-    flat = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=np.float64).ravel()
-            for v in (a, b, N, mu, xi, eta, phi, L1, L2, L3)]
-    out = np.empty((flat[0].size, 3))
-    _fastsim(*flat, int(nx), int(ny), bound == "elliptic", out)
+    flat = [np.ascontiguousarray(v).ravel() for v in (xi, eta, phi, a, b, N, mu, G, nu)]
+    out = _fastsim_all(KALKER_TABLE, *flat, _FLEX.index(flexibility), int(nx), int(ny),
+                       bound == "elliptic", np.empty((flat[0].size, 3)))
     return CreepForces(Fx=out[:, 0].reshape(shape), Fy=out[:, 1].reshape(shape),
                        Mz=out[:, 2].reshape(shape))
 

@@ -6,7 +6,8 @@ For a load ``N`` the contact area is an ellipse with semi-axes ``a`` (along ``x`
 (along ``y``), the pressure is ``p = pmax sqrt(1 - x^2/a^2 - y^2/b^2)`` and the bodies
 approach by ``delta``. The eccentricity follows from the curvature ratio through the complete
 elliptic integrals (Johnson 1985, §4.2), solved here by a bracketed Newton iteration
-in ``log (b/a)^2`` on Carlson's symmetric integrals (no curve fit).
+in ``log (b/a)^2`` on Carlson's symmetric integrals ``R_F``, ``R_D`` (Carlson 1995; numba
+kernels in :mod:`contact._creep_kernels`, no curve fit).
 
 Everything is vectorised: the arguments broadcast to one leading shape. SI units.
 """
@@ -17,8 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.special import elliprd, elliprf
-
+from contact._creep_kernels import _hertz, _hertz_load
 from contact.errors import ConformalContactError, LoadError, MaterialError
 
 __all__ = [
@@ -28,11 +28,6 @@ __all__ = [
     "ellipse",
     "load_from_approach",
 ]
-
-#: Newton iteration on the eccentricity: stop when the update in ``log (b/a)^2`` is below this.
-_ECC_TOL = 1e-14
-_ECC_MAXIT = 60
-
 
 def _first_bad(mask: NDArray, values: NDArray) -> float:
     return float(np.asarray(values)[mask].ravel()[0])
@@ -212,51 +207,6 @@ def _check_curvatures(A: ArrayLike, B: ArrayLike) -> tuple[NDArray, NDArray]:
     return A, B
 
 
-def _ratio_of_p(p: NDArray) -> NDArray:
-    """Curvature ratio ``B_max / A_min`` of an ellipse with ``p = (minor/major)^2``.
-
-    ``B/A = [E/(1-e^2) - K]/(K - E) = (3 R_F - R_D) / (p R_D)`` with ``R_F = R_F(0, p, 1)``,
-    ``R_D = R_D(0, p, 1)`` (Carlson 1995; no cancellation as ``e -> 0``).
-    """
-    rf = elliprf(0.0, p, 1.0)
-    rd = elliprd(0.0, p, 1.0)
-    return (3.0 * rf - rd) / (p * rd)
-
-
-def _solve_p(ratio: NDArray) -> NDArray:
-    """``p = (minor/major)^2`` such that ``_ratio_of_p(p) = ratio`` (``ratio >= 1``)."""
-    target = np.log(ratio)
-    # bracket in t = log p: t in [lo, 0]; r(p) ~ 1/p^(3/2) for small p (up to logs), so
-    # p = ratio^-(4/3) is a good start (Greenwood 1997) and p = ratio^-2 / 1e3 a safe lower end.
-    lo = np.log(np.minimum(1.0, ratio**-2.0 * 1e-3))
-    hi = np.zeros_like(target)
-    t = np.clip(-4.0 / 3.0 * target, lo, hi)
-    h = 1e-7
-    for _ in range(_ECC_MAXIT):
-        f = np.log(_ratio_of_p(np.exp(t))) - target
-        # f decreases with t: f > 0 means t is too small
-        lo = np.where(f > 0.0, t, lo)
-        hi = np.where(f <= 0.0, t, hi)
-        df = (np.log(_ratio_of_p(np.exp(t - h))) - np.log(_ratio_of_p(np.exp(t + h)))) / (-2 * h)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t_new = t - f / df
-        outside = ~((t_new > lo) & (t_new < hi)) | ~np.isfinite(t_new)
-        t_new = np.where(outside, 0.5 * (lo + hi), t_new)
-        done = np.abs(t_new - t) <= _ECC_TOL * np.maximum(1.0, np.abs(t))
-        t = np.where(f == 0.0, t, t_new)
-        if np.all(done | (f == 0.0)):
-            break
-    return np.minimum(np.exp(t), 1.0)
-
-
-def _geometry(A: NDArray, B: NDArray):
-    """Shape factors: ``p``, ``R_F``, ``R_D`` and whether ``a`` is the major semi-axis."""
-    a_major = A <= B
-    ratio = np.where(a_major, B / A, A / B)
-    p = np.where(ratio == 1.0, 1.0, _solve_p(np.maximum(ratio, 1.0)))
-    return p, elliprf(0.0, p, 1.0), elliprd(0.0, p, 1.0), a_major
-
-
 def ellipse(
     A: ArrayLike, B: ArrayLike, N: ArrayLike, E1: ArrayLike = 2.1e11, nu1: ArrayLike = 0.28,
     E2: ArrayLike | None = None, nu2: ArrayLike | None = None,
@@ -317,15 +267,9 @@ def ellipse(
         raise LoadError(f"normal load must be finite and > 0, got {_first_bad(bad, N)} N")
     Es = effective_modulus(E1, nu1, E2, nu2)
     A, B, N, Es = np.broadcast_arrays(A, B, N, Es)
-    p, rf, rd, a_major = _geometry(A, B)
-    A_min = np.minimum(A, B)
-    # (K - E) / e^2 = R_D / 3
-    major = (N * rd / (2.0 * np.pi * Es * A_min)) ** (1.0 / 3.0)
-    minor = major * np.sqrt(p)
-    a = np.where(a_major, major, minor)
-    b = np.where(a_major, minor, major)
-    pmax = 3.0 * N / (2.0 * np.pi * a * b)
-    approach = 3.0 * N * rf / (2.0 * np.pi * major * Es)
+    flat = [np.ascontiguousarray(v).ravel() for v in (A, B, N, Es)]
+    out = _hertz(*flat, np.empty((flat[0].size, 4))).reshape(A.shape + (4,))
+    a, b, pmax, approach = out[..., 0], out[..., 1], out[..., 2], out[..., 3]
     X = (3.0 * N / (4.0 * Es * (A + B))) ** (1.0 / 3.0)
     return HertzEllipse(
         a=a, b=b, pmax=pmax, approach=approach, N=N.copy(), A=A.copy(), B=B.copy(),
@@ -367,6 +311,5 @@ def load_from_approach(
         raise LoadError(f"approach must be finite and > 0, got {_first_bad(bad, d)} m")
     Es = effective_modulus(E1, nu1, E2, nu2)
     A, B, d, Es = np.broadcast_arrays(A, B, d, Es)
-    p, rf, rd, _ = _geometry(A, B)
-    alpha = (rd / (2.0 * np.pi * Es * np.minimum(A, B))) ** (1.0 / 3.0)
-    return (2.0 * np.pi * alpha * Es * d / (3.0 * rf)) ** 1.5
+    flat = [np.ascontiguousarray(v).ravel() for v in (A, B, d, Es)]
+    return _hertz_load(*flat, np.empty(flat[0].size)).reshape(A.shape)

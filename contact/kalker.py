@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from contact._creep_kernels import _kalker
 from contact.errors import CreepError, MaterialError
 
 __all__ = ["CreepCoefficients", "coefficients", "linear_forces", "KALKER_TABLE"]
@@ -57,8 +58,6 @@ KALKER_TABLE = np.array([
     [[3.40, 4.12, 5.20], [3.40, 3.67, 3.98], [1.33, 1.47, 1.63], [1.21, 1.19, 1.16]],
 ]).reshape(2, 10, 4, 3)
 
-_NU_NODES = (0.0, 0.25, 0.5)
-_G_MIN = 0.1
 
 
 @dataclass(frozen=True)
@@ -83,48 +82,6 @@ def _check(ratio: NDArray, nu: NDArray) -> None:
             "Kalker's coefficients are tabulated for Poisson ratios in [0, 0.5], got "
             f"{float(nu[bad].ravel()[0])}"
         )
-
-
-def _lagrange_nu(c: NDArray, nu: NDArray) -> NDArray:
-    """Quadratic Lagrange in ``nu`` through ``c[..., 0..2]`` at 0, 0.25, 0.5, applied to 1/C."""
-    inv = ((nu - 0.25) * (nu - 0.5) * 8.0 / c[..., 0]
-           - (nu - 0.5) * nu * 16.0 / c[..., 1]
-           + nu * (nu - 0.25) * 8.0 / c[..., 2])
-    return 1.0 / inv
-
-
-def _table(case: NDArray, g: NDArray, nu: NDArray) -> NDArray:
-    """Table value, ``(..., 4)``, linear in ``g`` in [0.1, 1], Lagrange in ``nu``."""
-    t = np.clip(g, _G_MIN, 1.0) * 10.0 - 1.0  # 0 .. 9
-    i = np.clip(np.floor(t).astype(np.intp), 0, 8)
-    w = (t - i)[..., None, None]
-    c = (1.0 - w) * KALKER_TABLE[case, i] + w * KALKER_TABLE[case, i + 1]  # (..., 4, 3)
-    return _lagrange_nu(c, nu[..., None])
-
-
-def _asym_a_small(g: NDArray, nu: NDArray) -> NDArray:
-    """Kalker's asymptotes for ``a/b = g -> 0`` (C11, C22, C23: Kalker 1990 App. E; C33 strip theory)."""
-    pi = np.pi
-    c11 = pi**2 / (4.0 * (1.0 - nu))
-    c22 = np.full_like(g, pi**2 / 4.0)
-    c23 = pi * np.sqrt(g) / (3.0 * (1.0 - nu)) * (1.0 + nu * (np.log(16.0 / g) - 5.0))
-    c33 = pi**2 / (16.0 * (1.0 - nu) * g)
-    return np.stack(np.broadcast_arrays(c11, c22, c23, c33), axis=-1)
-
-
-def _asym_b_small(g: NDArray, nu: NDArray) -> NDArray:
-    """Kalker's asymptotes for ``b/a = g -> 0`` (Kalker 1990 App. E); C33 see module notes."""
-    pi = np.pi
-    L = np.log(16.0 / g**2)
-    k = 3.0 - np.log(4.0)
-    c11 = 2.0 * pi / ((L - 2.0 * nu) * g) * (1.0 + k / (L - 2.0 * nu))
-    d = (1.0 - nu) * L + 2.0 * nu
-    c22 = 2.0 * pi / g * (1.0 + (1.0 - nu) * k / d) / d
-    c23 = 2.0 * pi / (3.0 * g**1.5 * ((1.0 - nu) * L - 2.0 + 4.0 * nu))
-    # no asymptote for C33 is given in the sources: linear extrapolation in g of the last two
-    # table rows (kept positive); the scaling below makes it equal the row g = 0.1 there.
-    c33 = np.ones_like(g)
-    return np.stack(np.broadcast_arrays(c11, c22, c23, c33), axis=-1)
 
 
 def coefficients(a_over_b: ArrayLike, nu: ArrayLike = 0.28) -> CreepCoefficients:
@@ -165,24 +122,9 @@ def coefficients(a_over_b: ArrayLike, nu: ArrayLike = 0.28) -> CreepCoefficients
     nu = np.asarray(nu, dtype=np.float64)
     _check(r, nu)
     r, nu = np.broadcast_arrays(r, nu)
-    case = (r > 1.0).astype(np.intp)
-    g = np.where(r > 1.0, 1.0 / r, r)
-    out = _table(case, g, nu)
-    small = g < _G_MIN
-    if np.any(small):
-        gs, ns, cs = g[small], nu[small], case[small]
-        g0 = np.full_like(gs, _G_MIN)
-        edge = _table(cs, g0, ns)
-        asym = np.where(cs[:, None] == 0, _asym_a_small(gs, ns), _asym_b_small(gs, ns))
-        asym0 = np.where(cs[:, None] == 0, _asym_a_small(g0, ns), _asym_b_small(g0, ns))
-        w = (gs / _G_MIN)[:, None]
-        val = asym * (1.0 + (edge / asym0 - 1.0) * w)
-        # C33 for b/a < 0.1: linear extrapolation of the rows g = 0.1 and 0.2
-        row2 = _table(cs, np.full_like(gs, 0.2), ns)[:, 3]
-        c33_ext = np.maximum(edge[:, 3] + (gs - _G_MIN) * (row2 - edge[:, 3]) / 0.1,
-                             0.25 * edge[:, 3])
-        val[:, 3] = np.where(cs == 1, c33_ext, val[:, 3])
-        out[small] = val
+    out = _kalker(KALKER_TABLE, np.ascontiguousarray(r).ravel(), np.ascontiguousarray(nu).ravel(),
+                  np.empty((r.size, 4)))
+    out = out.reshape(r.shape + (4,))
     return CreepCoefficients(C11=out[..., 0], C22=out[..., 1], C23=out[..., 2], C33=out[..., 3])
 
 

@@ -308,3 +308,27 @@ def test_bad_options():
         nadal_limit(np.radians(95.0), 0.3)
     with pytest.raises(LoadError, match="-0.2"):
         nadal_limit(1.0, -0.2)
+
+
+def test_fastsim_cases_example(tmp_path):
+    import importlib.util
+    import json
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "examples" / "fastsim_cases.py"
+    spec = importlib.util.spec_from_file_location("fastsim_cases", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    out = tmp_path / "fs.json"
+    res = mod.main(json_path=str(out))
+    data = json.loads(out.read_text())
+    assert set(data) == {"parabolic_40", "elliptic_40", "parabolic_200", "elliptic_200"}
+    # the 40 x 40 grid is within 1 % of the 200 x 200 one; the elliptic bound carries less
+    for bound in ("parabolic", "elliptic"):
+        assert_allclose(data[f"{bound}_40"], data[f"{bound}_200"], rtol=1e-2)
+    assert abs(data["elliptic_200"]) < abs(data["parabolic_200"]) < 1.0
+    # the linear theory (unsaturated) would exceed the friction limit here
+    Fy_lin = linear_forces(0.0, -6.25e-4, 0.625, 8e-3, 4e-3, 82e9, 0.28)[1]
+    assert Fy_lin / (0.3 * 82e3) < data["parabolic_200"] < 0
+    assert_allclose(res["curve"]["fastsim_parabolic"], res["curve"]["published_fastsim"],
+                    rtol=3.5e-2)

@@ -194,3 +194,14 @@ def test_bad_load(N):
 def test_bad_material(kw, text):
     with pytest.raises(MaterialError, match=text):
         ellipse(1.0, 2.0, 1e4, **kw)
+
+
+def test_carlson_kernels_match_scipy(rng):
+    from scipy.special import elliprd, elliprf
+
+    from contact._creep_kernels import _rd, _rf
+
+    p = np.concatenate([np.geomspace(1e-12, 1.0, 40), rng.uniform(0, 1, 20)])
+    for x, y, z in [(0.0, pi, 1.0) for pi in p] + [tuple(rng.uniform(0.01, 5, 3)) for _ in range(20)]:
+        assert_allclose(_rf(x, y, z), elliprf(x, y, z), rtol=2e-15)
+        assert_allclose(_rd(x, y, z), elliprd(x, y, z), rtol=4e-15)

@@ -1,0 +1,163 @@
+"""FASTSIM and the tangential contact chain: timings against a naive numpy reference.
+
+Run by hand: ``python benchmarks/bench_creep.py [--grid 40] [--wheelset-grid 20]
+[--contacts 4] [--repeat 200]``; prints numbers, asserts nothing.
+
+1. FASTSIM alone on one Hertz ellipse (a = 8 mm, b = 4 mm, 82 kN, lateral creep + spin),
+   ``grid x grid`` elements: the numba kernel, the validating public :func:`contact.creep.fastsim`
+   and a naive numpy version of the same algorithm written here (vectorised over the strips,
+   a Python loop along them), with the agreement of their results.
+2. The tangential chain of one wheelset (``--contacts`` contact points, two per wheel by
+   default): Hertz ellipses from curvatures, contact frames, creepages and FASTSIM
+   ``wheelset-grid`` squared on every contact, against the same chain with the naive FASTSIM.
+   The contact search itself is not part of this chain (it belongs to ``contact.search``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from contact._creep_kernels import _fastsim_all, _fastsim_one
+from contact.creep import fastsim, flexibilities
+from contact.kalker import KALKER_TABLE
+from contact.creepage import contact_frames, creepages, wheelset_velocity
+from contact.hertz import combined_curvatures, ellipse
+
+G, NU = 82e9, 0.28
+
+
+def naive_fastsim(xi, eta, phi, a, b, N, mu, L1, L2, L3, nx, ny, elliptic):
+    """FASTSIM in plain numpy: all strips at once, a Python loop over the elements."""
+    dy = 2 * b / ny
+    y = -b + (np.arange(ny) + 0.5) * dy
+    s = 1 - (y / b) ** 2
+    ay = a * np.sqrt(s)
+    dx = 2 * ay / nx
+    p0 = 3 * N / (2 * np.pi * a * b) if elliptic else 2 * N / (np.pi * a * b)
+    px = np.zeros(ny)
+    py = np.zeros(ny)
+    Fx = Fy = Mz = 0.0
+    for i in range(nx):
+        x = ay - (i + 0.5) * dx
+        h = np.where(i == 0, 0.5 * dx, dx)
+        xm = x + 0.5 * h
+        px = px - h * (xi / L1 - phi * y / L3)
+        py = py - h * (eta / L2 + phi * xm / L3)
+        r = np.maximum(s - (x / a) ** 2, 0.0)
+        g = mu * p0 * (np.sqrt(r) if elliptic else r)
+        q = np.hypot(px, py)
+        f = np.where(q > g, g / np.where(q > 0, q, 1.0), 1.0)
+        px, py = px * f, py * f
+        Fx += np.sum(px * dx) * dy
+        Fy += np.sum(py * dx) * dy
+        Mz += np.sum((x * py - y * px) * dx) * dy
+    return Fx, Fy, Mz
+
+
+def best_time(fn, repeat):
+    fn()
+    best = np.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def bench_fastsim(grid: int, repeat: int) -> dict:
+    a, b, N, mu = 8e-3, 4e-3, 82e3, 0.3
+    xi, eta, phi = 0.0, -6.25e-4, 0.625
+    L1, L2, L3 = (float(v) for v in flexibilities(a, b, G, NU))
+    t_kernel = best_time(lambda: _fastsim_one(a, b, N, mu, xi, eta, phi, L1, L2, L3, grid, grid,
+                                              False), repeat)
+    t_public = best_time(lambda: fastsim(xi, eta, phi, a, b, N, mu, G, NU, nx=grid,
+                                         flexibility="three"), repeat)
+    t_naive = best_time(lambda: naive_fastsim(xi, eta, phi, a, b, N, mu, L1, L2, L3, grid, grid,
+                                              False), max(3, repeat // 20))
+    k = _fastsim_one(a, b, N, mu, xi, eta, phi, L1, L2, L3, grid, grid, False)
+    n = naive_fastsim(xi, eta, phi, a, b, N, mu, L1, L2, L3, grid, grid, False)
+    diff = max(abs(k[i] - n[i]) for i in range(3)) / max(abs(n[1]), abs(n[2]))
+    print(f"== FASTSIM {grid} x {grid}, one contact (parabolic bound)")
+    print(f"  numba kernel            {t_kernel * 1e6:9.1f} us")
+    print(f"  contact.creep.fastsim   {t_public * 1e6:9.1f} us  (validation + Kalker coefficients)")
+    print(f"  naive numpy             {t_naive * 1e6:9.1f} us")
+    print(f"  ratio naive / kernel    {t_naive / t_kernel:9.1f}   naive / public "
+          f"{t_naive / t_public:6.1f}   max difference / |Fy| {diff:.1e}")
+    return dict(kernel_us=t_kernel * 1e6, public_us=t_public * 1e6, naive_us=t_naive * 1e6,
+                ratio_kernel=t_naive / t_kernel, ratio_public=t_naive / t_public, diff=diff)
+
+
+def _wheelset_inputs(m: int):
+    r0, e0, V = 0.46, 0.75, 10.0
+    side = np.where(np.arange(m) % 2 == 0, 1.0, -1.0)
+    gamma = np.where(np.arange(m) < 2, 0.03, 0.9) * side
+    r = r0 + 0.002 * side
+    P = np.stack([np.zeros(m), side * e0, r0 - r], axis=1)
+    n = np.stack([np.zeros(m), -np.sin(gamma), np.cos(gamma)], axis=1)
+    k_wheel = np.stack([1 / r, np.full(m, 1 / 0.3)], axis=1)
+    k_rail = np.stack([np.zeros(m), np.full(m, 1 / 0.3) * 0.0 + 1 / 0.08], axis=1)
+    N = np.full(m, 5e4)
+    return dict(P=P, n=n, k_wheel=k_wheel, k_rail=k_rail, N=N, c=np.array([0, 0, r0]), V=V,
+                r0=r0)
+
+
+def _chain(inp, grid, naive):
+    A, B = combined_curvatures(inp["k_wheel"], inp["k_rail"])
+    h = ellipse(A, B, inp["N"], E1=2 * G * (1 + NU), nu1=NU)
+    F = contact_frames(inp["n"], np.eye(3))
+    v, w = wheelset_velocity(np.eye(3), inp["V"], lateral_rate=0.01, yaw_rate=0.005,
+                             pitch_rate=inp["V"] / inp["r0"])
+    cr = creepages(inp["P"], F, inp["c"], v, w)
+    if not naive:
+        return fastsim(cr.xi, cr.eta, cr.phi, h.a, h.b, h.N, 0.3, G, NU, nx=grid,
+                       flexibility="three")
+    L1, L2, L3 = flexibilities(h.a, h.b, G, NU)
+    return [naive_fastsim(cr.xi[i], cr.eta[i], cr.phi[i], h.a[i], h.b[i], h.N[i], 0.3, L1[i],
+                          L2[i], L3[i], grid, grid, False) for i in range(h.a.size)]
+
+
+def bench_wheelset(grid: int, m: int, repeat: int) -> dict:
+    inp = _wheelset_inputs(m)
+    t_pkg = best_time(lambda: _chain(inp, grid, False), repeat)
+    t_naive = best_time(lambda: _chain(inp, grid, True), max(3, repeat // 20))
+    f = _chain(inp, grid, False)
+    ref = np.array(_chain(inp, grid, True))
+    diff = float(np.max(np.abs(f.Fy - ref[:, 1]) / np.abs(ref[:, 1])))
+    # the kernel's share: FASTSIM on all contacts at once
+    A, B = combined_curvatures(inp["k_wheel"], inp["k_rail"])
+    h = ellipse(A, B, inp["N"], E1=2 * G * (1 + NU), nu1=NU)
+    z = np.full(m, 1e-3)
+    args = (KALKER_TABLE, z, z, z * 100, h.a, h.b, h.N, np.full(m, 0.3), np.full(m, G),
+            np.full(m, NU), 0, grid, grid, False, np.empty((m, 3)))
+    t_k = best_time(lambda: _fastsim_all(*args), repeat)
+    print(f"== tangential chain of one wheelset: {m} contacts, Hertz + frames + creepages + "
+          f"FASTSIM {grid} x {grid} (no search)")
+    print(f"  package                 {t_pkg * 1e6:9.1f} us   (FASTSIM kernel on all contacts "
+          f"{t_k * 1e6:.1f} us)")
+    print(f"  with naive numpy FASTSIM{t_naive * 1e6:9.1f} us")
+    print(f"  ratio                   {t_naive / t_pkg:9.1f}   max rel. difference of Fy "
+          f"{diff:.1e}")
+    return dict(package_us=t_pkg * 1e6, naive_us=t_naive * 1e6, ratio=t_naive / t_pkg,
+                kernel_us=t_k * 1e6, diff=diff)
+
+
+def main(grid: int = 40, wheelset_grid: int = 20, contacts: int = 4, repeat: int = 200) -> dict:
+    return dict(fastsim=bench_fastsim(grid, repeat),
+                wheelset=bench_wheelset(wheelset_grid, contacts, repeat))
+
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--grid", type=int, default=40,
+                   help="FASTSIM elements per axis for the single-contact timing (default 40)")
+    p.add_argument("--wheelset-grid", type=int, default=20,
+                   help="FASTSIM elements per axis in the wheelset chain (default 20)")
+    p.add_argument("--contacts", type=int, default=4,
+                   help="contact points of the wheelset (default 4: tread and flange per wheel)")
+    p.add_argument("--repeat", type=int, default=200,
+                   help="repeats, the best time is reported (default 200)")
+    a = p.parse_args()
+    main(a.grid, a.wheelset_grid, a.contacts, a.repeat)
