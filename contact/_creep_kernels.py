@@ -190,7 +190,7 @@ def _hertz_p(ratio):
 
 @nb.njit(**JIT)
 def _hertz(A, B, N, Es, out):
-    """Hertz ellipses: ``out[k] = (a, b, pmax, approach)`` for 1-D inputs of equal length."""
+    """Hertz ellipses: ``out[k] = (a, b, pmax, approach, m, n)`` for 1-D inputs of equal length."""
     for k in range(A.size):
         a_major = A[k] <= B[k]
         A1 = min(A[k], B[k])
@@ -207,6 +207,9 @@ def _hertz(A, B, N, Es, out):
             out[k, 1] = major
         out[k, 2] = 3.0 * N[k] / (2.0 * math.pi * major * minor)
         out[k, 3] = 3.0 * N[k] * rf / (2.0 * math.pi * major * Es[k])
+        X = (3.0 * N[k] / (4.0 * Es[k] * (A[k] + B[k]))) ** (1.0 / 3.0)
+        out[k, 4] = out[k, 0] / X
+        out[k, 5] = out[k, 1] / X
     return out
 
 
@@ -355,3 +358,68 @@ def _fastsim_all(table, xi, eta, phi, a, b, N, mu, G, nu, kind, nx, ny, elliptic
         out[k, 1] = fy
         out[k, 2] = mz
     return out
+
+
+# ------------------------------------------------------------------ kinematics
+@nb.njit(**JIT)
+def _contact_frames(n, R, direction, out):
+    """Contact frames ``[t, l, n]``: ``n`` normalised, ``t`` the projection of ``R[:, :, 0]``.
+
+    Returns the index of the first contact whose normal is parallel to the rolling direction
+    (or has zero length), ``-1`` when all are fine.
+    """
+    for k in range(n.shape[0]):
+        nn = math.sqrt(n[k, 0] ** 2 + n[k, 1] ** 2 + n[k, 2] ** 2)
+        if nn == 0.0:
+            return k
+        n0, n1, n2 = n[k, 0] / nn, n[k, 1] / nn, n[k, 2] / nn
+        T0, T1, T2 = R[k, 0, 0], R[k, 1, 0], R[k, 2, 0]
+        d = T0 * n0 + T1 * n1 + T2 * n2
+        t0, t1, t2 = T0 - d * n0, T1 - d * n1, T2 - d * n2
+        tn = math.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
+        if tn <= 1e-9 * math.sqrt(T0 * T0 + T1 * T1 + T2 * T2):
+            return k
+        t0, t1, t2 = direction * t0 / tn, direction * t1 / tn, direction * t2 / tn
+        out[k, 0, 0], out[k, 1, 0], out[k, 2, 0] = t0, t1, t2
+        out[k, 0, 1] = n1 * t2 - n2 * t1
+        out[k, 1, 1] = n2 * t0 - n0 * t2
+        out[k, 2, 1] = n0 * t1 - n1 * t0
+        out[k, 0, 2], out[k, 1, 2], out[k, 2, 2] = n0, n1, n2
+    return -1
+
+
+@nb.njit(**JIT)
+def _creepages(P, F, c, v, w, V, out):
+    """``out[k] = (xi, eta, phi)`` with ``v_P = v + w x (P - c)`` (all ``(m, 3)``, ``F`` ``(m, 3, 3)``)."""
+    for k in range(P.shape[0]):
+        r0, r1, r2 = P[k, 0] - c[k, 0], P[k, 1] - c[k, 1], P[k, 2] - c[k, 2]
+        w0, w1, w2 = w[k, 0], w[k, 1], w[k, 2]
+        u0 = v[k, 0] + w1 * r2 - w2 * r1
+        u1 = v[k, 1] + w2 * r0 - w0 * r2
+        u2 = v[k, 2] + w0 * r1 - w1 * r0
+        out[k, 0] = (u0 * F[k, 0, 0] + u1 * F[k, 1, 0] + u2 * F[k, 2, 0]) / V
+        out[k, 1] = (u0 * F[k, 0, 1] + u1 * F[k, 1, 1] + u2 * F[k, 2, 1]) / V
+        out[k, 2] = (w0 * F[k, 0, 2] + w1 * F[k, 1, 2] + w2 * F[k, 2, 2]) / V
+    return out
+
+
+@nb.njit(**JIT)
+def _combined(kw, kr, psi, out):
+    """``out[k] = (A, B)``: eigenvalues of ``(K_w + R(psi) K_r R(psi)^T)/2``, ``A`` nearer ``x``."""
+    for k in range(kw.shape[0]):
+        c = math.cos(psi[k])
+        s = math.sin(psi[k])
+        hxx = 0.5 * (kw[k, 0] + kr[k, 0] * c * c + kr[k, 1] * s * s)
+        hyy = 0.5 * (kw[k, 1] + kr[k, 0] * s * s + kr[k, 1] * c * c)
+        hxy = 0.5 * (kr[k, 0] - kr[k, 1]) * s * c
+        mean = 0.5 * (hxx + hyy)
+        rad = math.hypot(0.5 * (hxx - hyy), hxy)
+        sign = 1.0 if hxx >= hyy else -1.0
+        out[k, 0] = mean + sign * rad
+        out[k, 1] = mean - sign * rad
+    return out
+
+
+def _c(a) -> np.ndarray:
+    """A writeable C-contiguous float64 copy of ``a`` (broadcast views are read-only)."""
+    return np.array(a, dtype=np.float64, order="C")

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from contact._creep_kernels import _fastsim_all, _flex
+from contact._creep_kernels import _c, _fastsim_all, _flex
 from contact.errors import CreepError, LoadError, NoContactError
 from contact.kalker import KALKER_TABLE, coefficients
 
@@ -138,7 +138,7 @@ def flexibilities(
         raise CreepError(f"unknown flexibility kind {kind!r}; expected one of {_FLEX}")
     xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
     shape = a.shape
-    flat = [np.ascontiguousarray(v).ravel() for v in (xi, eta, phi, a, b, N, mu, G, nu)]
+    flat = [_c(v).ravel() for v in (xi, eta, phi, a, b, N, mu, G, nu)]
     out = _flex(KALKER_TABLE, *flat, _FLEX.index(kind), np.empty((flat[0].size, 3)))
     return out[:, 0].reshape(shape), out[:, 1].reshape(shape), out[:, 2].reshape(shape)
 
@@ -201,7 +201,7 @@ def fastsim(
         raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
     xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
     shape = xi.shape
-    flat = [np.ascontiguousarray(v).ravel() for v in (xi, eta, phi, a, b, N, mu, G, nu)]
+    flat = [_c(v).ravel() for v in (xi, eta, phi, a, b, N, mu, G, nu)]
     out = _fastsim_all(KALKER_TABLE, *flat, _FLEX.index(flexibility), int(nx), int(ny),
                        bound == "elliptic", np.empty((flat[0].size, 3)))
     return CreepForces(Fx=out[:, 0].reshape(shape), Fy=out[:, 1].reshape(shape),

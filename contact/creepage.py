@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from contact._creep_kernels import _c, _contact_frames, _creepages
 from contact.errors import ConvergenceError, CreepError
 
 __all__ = [
@@ -35,10 +36,6 @@ __all__ = [
     "rolling_moment",
     "solve_pitch_rate",
 ]
-
-#: a normal within this angle (sine) of the rolling direction has no contact frame
-_PARALLEL = 1e-9
-
 
 @dataclass(frozen=True)
 class Creepages:
@@ -98,21 +95,12 @@ def contact_frames(
                          f"{n.shape} and {R.shape}")
     if direction not in (1.0, -1.0):
         raise CreepError(f"direction must be +1 or -1, got {direction!r}")
-    nn = np.linalg.norm(n, axis=1)
-    if np.any(nn == 0.0):
-        raise CreepError("a contact normal is the zero vector")
-    n = n / nn[:, None]
-    T = R[:, :, 0]
-    t = T - np.sum(T * n, axis=1)[:, None] * n
-    tn = np.linalg.norm(t, axis=1)
-    bad = tn <= _PARALLEL * np.linalg.norm(T, axis=1)
-    if np.any(bad):
-        i = int(np.flatnonzero(bad)[0])
-        raise CreepError(f"contact {i}: the normal {n[i].tolist()} is parallel to the rolling "
-                         "direction (no contact plane)")
-    t = direction * t / tn[:, None]
-    l = np.cross(n, t)
-    return np.stack([t, l, n], axis=-1)
+    out = np.empty((n.shape[0], 3, 3))
+    i = _contact_frames(_c(n), _c(R), float(direction), out)
+    if i >= 0:
+        raise CreepError(f"contact {i}: the normal {n[i].tolist()} is zero or parallel to the "
+                         "rolling direction (no contact plane)")
+    return out
 
 
 def creepages(
@@ -167,11 +155,9 @@ def creepages(
     V = float(V)
     if not (V > 0.0) or not np.isfinite(V):
         raise CreepError(f"reference speed V must be finite and > 0, got {V}")
-    vp = v + np.cross(w, P - c)
-    xi = np.einsum("mi,mi->m", vp, F[:, :, 0]) / V
-    eta = np.einsum("mi,mi->m", vp, F[:, :, 1]) / V
-    phi = np.einsum("mi,mi->m", w, F[:, :, 2]) / V
-    return Creepages(xi=xi, eta=eta, phi=phi)
+    out = _creepages(_c(P), _c(F), _c(c),
+                     _c(v), _c(w), V, np.empty((m, 3)))
+    return Creepages(xi=out[:, 0], eta=out[:, 1], phi=out[:, 2])
 
 
 def wheelset_velocity(

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from contact._creep_kernels import _hertz, _hertz_load
+from contact._creep_kernels import _c, _combined, _hertz, _hertz_load
 from contact.errors import ConformalContactError, LoadError, MaterialError
 
 __all__ = [
@@ -131,20 +131,16 @@ def combined_curvatures(
             f"and {kr.shape}"
         )
     psi = np.asarray(angle, dtype=np.float64)
-    if not np.all(np.isfinite(kw)) or not np.all(np.isfinite(kr)) or not np.all(np.isfinite(psi)):
+    if not (np.isfinite(kw).all() and np.isfinite(kr).all() and np.isfinite(psi).all()):
         raise ConformalContactError("curvatures and angle must be finite (got NaN or inf)")
-    c, s = np.cos(psi), np.sin(psi)
-    # gap Hessian / 2 in the wheel's axes (rolling x, lateral y)
-    hxx = 0.5 * (kw[..., 0] + kr[..., 0] * c * c + kr[..., 1] * s * s)
-    hyy = 0.5 * (kw[..., 1] + kr[..., 0] * s * s + kr[..., 1] * c * c)
-    hxy = 0.5 * (kr[..., 0] - kr[..., 1]) * s * c
-    mean = 0.5 * (hxx + hyy)
-    rad = np.hypot(0.5 * (hxx - hyy), hxy)
-    sign = np.where(hxx >= hyy, 1.0, -1.0)
-    A = mean + sign * rad
-    B = mean - sign * rad
-    bad = ~((A > 0.0) & (B > 0.0))
-    if np.any(bad):
+    kw, kr, psi = np.broadcast_arrays(kw, kr, psi[..., None])
+    shape = kw.shape[:-1]
+    out = _combined(_c(kw).reshape(-1, 2), _c(kr).reshape(-1, 2),
+                    _c(psi[..., 0]).ravel(), np.empty((int(np.prod(shape)), 2)))
+    A = out[:, 0].reshape(shape)
+    B = out[:, 1].reshape(shape)
+    if not ((out > 0.0).all()):
+        bad = ~((A > 0.0) & (B > 0.0))
         i = np.flatnonzero(bad.ravel())[0]
         a_i, b_i = float(np.ravel(A)[i]), float(np.ravel(B)[i])
         raise ConformalContactError(
@@ -260,20 +256,24 @@ def ellipse(
     >>> round(float(h.a) * 1e3, 4), round(float(h.pmax) / 1e6, 1)
     (0.8662, 636.3)
     """
-    A, B = _check_curvatures(A, B)
-    N = np.asarray(N, dtype=np.float64)
-    bad = ~(N > 0.0) | ~np.isfinite(N)
-    if np.any(bad):
-        raise LoadError(f"normal load must be finite and > 0, got {_first_bad(bad, N)} N")
-    Es = effective_modulus(E1, nu1, E2, nu2)
-    A, B, N, Es = np.broadcast_arrays(A, B, N, Es)
-    flat = [np.ascontiguousarray(v).ravel() for v in (A, B, N, Es)]
-    out = _hertz(*flat, np.empty((flat[0].size, 4))).reshape(A.shape + (4,))
-    a, b, pmax, approach = out[..., 0], out[..., 1], out[..., 2], out[..., 3]
-    X = (3.0 * N / (4.0 * Es * (A + B))) ** (1.0 / 3.0)
+    E2 = E1 if E2 is None else E2
+    nu2 = nu1 if nu2 is None else nu2
+    A, B, N, E1, nu1, E2, nu2 = np.broadcast_arrays(
+        *(np.asarray(v, dtype=np.float64) for v in (A, B, N, E1, nu1, E2, nu2)))
+    S = np.stack([v.ravel() for v in (A, B, N, E1, E2, nu1, nu2)])
+    if not (np.isfinite(S).all() and (S[:5] > 0.0).all() and (S[5:] > -1.0).all()
+            and (S[5:] < 0.5).all()):
+        _check_curvatures(A, B)
+        bad = ~(N > 0.0) | ~np.isfinite(N)
+        if np.any(bad):
+            raise LoadError(f"normal load must be finite and > 0, got {_first_bad(bad, N)} N")
+        effective_modulus(E1, nu1, E2, nu2)
+    Es = 1.0 / ((1.0 - S[5] ** 2) / S[3] + (1.0 - S[6] ** 2) / S[4])
+    out = _hertz(S[0], S[1], S[2], Es, np.empty((S.shape[1], 6))).reshape(A.shape + (6,))
     return HertzEllipse(
-        a=a, b=b, pmax=pmax, approach=approach, N=N.copy(), A=A.copy(), B=B.copy(),
-        m=a / X, n=b / X, E_star=Es.copy(),
+        a=out[..., 0], b=out[..., 1], pmax=out[..., 2], approach=out[..., 3], N=S[2].reshape(A.shape),
+        A=S[0].reshape(A.shape), B=S[1].reshape(A.shape), m=out[..., 4], n=out[..., 5],
+        E_star=Es.reshape(A.shape),
     )
 
 
@@ -311,5 +311,5 @@ def load_from_approach(
         raise LoadError(f"approach must be finite and > 0, got {_first_bad(bad, d)} m")
     Es = effective_modulus(E1, nu1, E2, nu2)
     A, B, d, Es = np.broadcast_arrays(A, B, d, Es)
-    flat = [np.ascontiguousarray(v).ravel() for v in (A, B, d, Es)]
+    flat = [_c(v).ravel() for v in (A, B, d, Es)]
     return _hertz_load(*flat, np.empty(flat[0].size)).reshape(A.shape)

@@ -104,7 +104,7 @@ def test_tabulated_longitudinal_creep_curve():
     a, b, N, mu = 6.304e-3, 12.61e-3, 106.7e3, 0.33
     f = fastsim(TRACTCURV_XI, 0.0, 0.0, a, b, N, mu, G, NU, nx=100)
     r = -f.Fx / (mu * N)
-    # the initial slopes differ by 2.9 % (table 0.007126 at 1e-5; Kalker's C11 gives 0.006923,
+    # the initial slopes differ by 3.1 % (table 0.007126 at 1e-5; Kalker's C11 gives 0.006923,
     # which FASTSIM reproduces): compare raw within 3.5 %, and the curve shape after matching
     # the initial slope within the table's 1 % tolerance
     assert_allclose(r[0], G * a * b * coefficients(a / b, NU).C11 * 1e-5 / (mu * N), rtol=2e-3)
