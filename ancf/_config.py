@@ -50,8 +50,6 @@ class MechanicsTolerances:
     #: Cable3 axial term: share ``theta = 1 / (1 + c EA L_e^2 / EI)`` of the full Gauss rule
     #: blended with the locking-free Lobatto rule (``c``; see ancf.forces).
     axial_blend: float = 0.3
-    #: Gauss points of the full axial rule per element order (3: Cable3, 5: Cable5).
-    axial_full_points: tuple = (None, None, None, 5, None, 6)
     #: a C0 joint of the mesh counts as collinear (a rigid joint is then the exact linear slope
     #: tie of :class:`ancf.Model`) when the sine of the angle between its two reference slopes
     #: is at most this.

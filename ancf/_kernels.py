@@ -33,15 +33,17 @@ def _locate(x0, xp):
 
 
 @nb.njit(**JIT)
-def _shape(degree, xi, length, der, out):
-    if degree == 3:
+def _shape(kernel, xi, length, der, out):
+    """Shape functions of the element with kernel id ``kernel`` (``Element.kernel``): 0
+    Cable3, 1 Cable5. A new element adds its generated kernel here."""
+    if kernel == 0:
         _shape3(xi, length, der, out)
-    else:
+    elif kernel == 1:
         _shape5(xi, length, der, out)
 
 
 @nb.njit(**JIT)
-def _cable_eval(x0, lens, coords, degree, x, der, out):
+def _cable_eval(x0, lens, coords, kernel, x, der, out):
     """Evaluate the ``der``-th derivative of a cable mesh at the parameters ``x``.
 
     ``x0`` (ne,) element start parameters, ``lens`` (ne,) element lengths, ``coords``
@@ -53,7 +55,7 @@ def _cable_eval(x0, lens, coords, degree, x, der, out):
         xp = x[p]
         e = _locate(x0, xp)
         L = lens[e]
-        _shape(degree, (xp - x0[e]) / L, L, der, buf)
+        _shape(kernel, (xp - x0[e]) / L, L, der, buf)
         s0 = 0.0
         s1 = 0.0
         s2 = 0.0
@@ -68,13 +70,13 @@ def _cable_eval(x0, lens, coords, degree, x, der, out):
 
 
 @nb.njit(**JIT)
-def _cable_eval_elem(lens, coords, degree, elem, xi, der, out):
+def _cable_eval_elem(lens, coords, kernel, elem, xi, der, out):
     """Evaluate the ``der``-th derivative at local coordinates ``xi`` of given elements."""
     nf = coords.shape[1]
     buf = np.empty(nf)
     for p in range(xi.size):
         e = elem[p]
-        _shape(degree, xi[p], lens[e], der, buf)
+        _shape(kernel, xi[p], lens[e], der, buf)
         for c in range(3):
             s = 0.0
             for i in range(nf):
@@ -123,7 +125,7 @@ def _bezier_decompose(t, c, k, ns, out):
 
 
 @nb.njit(**JIT)
-def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, xi_out, d_out):
+def _closest_newton(lens, coords, kernel, points, pidx, elem, xi0, tol, maxit, xi_out, d_out):
     """Newton iterations on ``f(x) = (r(x) - p) . r'(x) = 0`` inside one element each.
 
     Start ``k`` refines point ``points[pidx[k]]`` in element ``elem[k]`` from the local
@@ -141,9 +143,9 @@ def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, x
         L = lens[e]
         xc = xi0[k]
         for it in range(maxit):
-            _shape(degree, xc, L, 0, b0)
-            _shape(degree, xc, L, 1, b1)
-            _shape(degree, xc, L, 2, b2)
+            _shape(kernel, xc, L, 0, b0)
+            _shape(kernel, xc, L, 1, b1)
+            _shape(kernel, xc, L, 2, b2)
             f = 0.0
             df = 0.0
             for c in range(3):
@@ -168,7 +170,7 @@ def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, x
             xc = xn
             if done:
                 break
-        _shape(degree, xc, L, 0, b0)
+        _shape(kernel, xc, L, 0, b0)
         d2 = 0.0
         for c in range(3):
             r = 0.0
@@ -180,7 +182,7 @@ def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, x
 
 
 @nb.njit(**JIT)
-def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
+def _cable_strains(coords, lens, kernel, xa, xb, eps_out, kap_out):
     """Axial strain ``|r'| - 1`` at the axial points ``xa`` and curvature vectors
     ``(r' x r'') / |r'|^2`` at the bending points ``xb`` of every element.
 
@@ -196,7 +198,7 @@ def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
     for e in range(ne):
         L = lens[e]
         for p in range(xa.size):
-            _shape(degree, xa[p], L, 1, n1)
+            _shape(kernel, xa[p], L, 1, n1)
             for c in range(3):
                 s = 0.0
                 for i in range(nf):
@@ -204,8 +206,8 @@ def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
                 a[c] = s
             eps_out[e, p] = np.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) - 1.0
         for p in range(xb.size):
-            _shape(degree, xb[p], L, 1, n1)
-            _shape(degree, xb[p], L, 2, n2)
+            _shape(kernel, xb[p], L, 1, n1)
+            _shape(kernel, xb[p], L, 2, n2)
             for c in range(3):
                 s1 = 0.0
                 s2 = 0.0
@@ -221,7 +223,7 @@ def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
 
 
 @nb.njit(**JIT)
-def _cable_element(ce, L, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f, k,
+def _cable_element(ce, L, kernel, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f, k,
                    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc):
     """Elastic force ``f`` (nd,), tangent ``k`` (nd, nd) and strain energy of one element.
 
@@ -235,13 +237,13 @@ def _cable_element(ce, L, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac,
     nd = 3 * nf
     na = xa.size
     energy = 0.0
-    # shape functions from unit-length tables: N_i^(m)(xi; L) = L^(k_i - m) N_i^(m)(xi; 1)
+    # shape functions from unit-length tables: N_i^(m)(xi; L) = L^(k_i - m) N_i^(m)(xi; 1),
+    # k_i the length order of function i (Element.length_orders, in sc[2])
     Ta1, Tb1, Tb2 = tabs
-    vp = nf // 2
     for i in range(nf):
-        ki = i % vp
-        sc[0, i] = L ** (ki - 1)
-        sc[1, i] = L ** (ki - 2)
+        ki = sc[2, i]
+        sc[0, i] = L ** (ki - 1.0)
+        sc[1, i] = L ** (ki - 2.0)
     for i in range(nd):
         f[i] = 0.0
     if jac:
@@ -474,7 +476,7 @@ def _cable_element(ce, L, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac,
 
 
 @nb.njit(**JIT)
-def _cable_damping(ce, ve, L, degree, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2, m33):
+def _cable_damping(ce, ve, L, kernel, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2, m33):
     """Add the strain-rate damping force of one element to ``f`` and ``cfac * C`` to ``k``.
 
     Virtual work ``int d_eps eps_dot d(eps) + d_K K_dot . dK dx`` (Exudyn's axial and bending
@@ -487,7 +489,7 @@ def _cable_damping(ce, ve, L, degree, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
     if da > 0.0:
         for p in range(xa.size):
             w = Ga[p, p] * L
-            _shape(degree, xa[p], L, 1, n1)
+            _shape(kernel, xa[p], L, 1, n1)
             a0 = 0.0
             a1 = 0.0
             a2 = 0.0
@@ -521,8 +523,8 @@ def _cable_damping(ce, ve, L, degree, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
         Jb = m33[1]
         for p in range(xb.size):
             w = wb[p] * L
-            _shape(degree, xb[p], L, 1, n1)
-            _shape(degree, xb[p], L, 2, n2)
+            _shape(kernel, xb[p], L, 1, n1)
+            _shape(kernel, xb[p], L, 2, n2)
             a = np.zeros(3)
             b = np.zeros(3)
             va = np.zeros(3)
@@ -584,26 +586,30 @@ def _cable_work(nf, na):
 
 
 @nb.njit(**JIT)
-def _cable_tables(degree, nf, xa, xb):
+def _cable_tables(kernel, lorders, xa, xb):
     """Unit-length shape-function derivative tables (r' at ``xa``; r', r'' at ``xb``) and a
-    (2, nf) scale buffer."""
+    (3, nf) scale buffer whose last row holds the length orders ``lorders`` (nf,)."""
+    nf = lorders.size
     Ta1 = np.empty((xa.size, nf))
     Tb1 = np.empty((xb.size, nf))
     Tb2 = np.empty((xb.size, nf))
     buf = np.empty(nf)
     for p in range(xa.size):
-        _shape(degree, xa[p], 1.0, 1, buf)
+        _shape(kernel, xa[p], 1.0, 1, buf)
         Ta1[p] = buf
     for p in range(xb.size):
-        _shape(degree, xb[p], 1.0, 1, buf)
+        _shape(kernel, xb[p], 1.0, 1, buf)
         Tb1[p] = buf
-        _shape(degree, xb[p], 1.0, 2, buf)
+        _shape(kernel, xb[p], 1.0, 2, buf)
         Tb2[p] = buf
-    return (Ta1, Tb1, Tb2), np.empty((2, nf))
+    sc = np.empty((3, nf))
+    for i in range(nf):
+        sc[2, i] = lorders[i]
+    return (Ta1, Tb1, Tb2), sc
 
 
 @nb.njit(**JIT)
-def _cable_elastic(coords, lens, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f_out, k_out, u_out):
+def _cable_elastic(coords, lens, kernel, lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f_out, k_out, u_out):
     """Elastic forces, exact tangent stiffness and strain energy of every cable element.
 
     ``coords`` (ne, nf, 3), ``Ga`` (ne, na, na), ``eps0`` (ne, na), ``kap0`` (ne, nb, 3);
@@ -613,17 +619,17 @@ def _cable_elastic(coords, lens, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap
     ne = coords.shape[0]
     nf = coords.shape[1]
     n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(degree, nf, xa, xb)
+    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
     kbuf = np.empty((3 * nf, 3 * nf))
     for e in range(ne):
         kk = k_out[e] if jac else kbuf
-        u_out[e] = _cable_element(coords[e], lens[e], degree, xa, Ga[e], diag, xb, wb, EA, EI,
+        u_out[e] = _cable_element(coords[e], lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI,
                                   eps0[e], kap0[e], jac, f_out[e], kk,
                                   n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
 
 
 @nb.njit(**JIT)
-def _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, diag, xb, wb,
+def _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag, xb, wb,
                   EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out,
                   vd, da, db, cfac):
     """Fused Newton step data in the free coordinates of ``q = q_p + T d``.
@@ -654,7 +660,7 @@ def _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, di
     nd = edofs.shape[1]
     nf = nd // 3
     n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(degree, nf, xa, xb)
+    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
     ce = np.empty((nf, 3))
     fe = np.empty(nd)
     ke = np.empty((nd, nd))
@@ -664,13 +670,13 @@ def _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, di
         for i in range(nf):
             for c in range(3):
                 ce[i, c] = q_out[edofs[e, 3 * i + c]]
-        energy += _cable_element(ce, lens[e], degree, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
+        energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
                                  kap0[e], jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
         if damped:
             for i in range(nf):
                 for c in range(3):
                     ve[i, c] = qd[edofs[e, 3 * i + c]]
-            _cable_damping(ce, ve, lens[e], degree, xa, Ga[e], xb, wb, da, db,
+            _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
                            cfac if jac else 0.0, fe, ke, n1, n2, m33)
         for i in range(nd):
             g = edofs[e, i]
@@ -816,7 +822,7 @@ def _band_lu_apply(ab, kl, ku, b):
 
 
 @nb.njit(**JIT)
-def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, diag,
+def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
             xb, wb, EA, EI, eps0, kap0, F_r, n_steps, dt, am, af, beta, gamma, tol_abs, max_iter,
             stride, D_out, V_out, U_out, it_out, da, db, modified, jac_out, hist_out,
             jd, R0j, kj):
@@ -878,7 +884,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
                 for j in range(n):
                     for i in range(ab.shape[0]):
                         ab[i, j] = 0.0
-            _cable_system(d_mid, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, diag,
+            _cable_system(d_mid, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
                           xb, wb, EA, EI, eps0, kap0, refresh, kl, ku, q, r, ab, v_mid, da, db, cfac)
             if nj > 0:
                 _kink_joints(q, jd, R0j, kj, refresh, fj, kjm)
@@ -932,7 +938,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
             for i in range(n):
                 D_out[row, i] = d[i]
                 V_out[row, i] = v[i]
-            U_out[row] = _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga,
+            U_out[row] = _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
                                        diag, xb, wb, EA, EI, eps0, kap0, False, kl, ku, q, r, ab,
                                        v_mid[:0], 0.0, 0.0, 0.0)
             if nj > 0:

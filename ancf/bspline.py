@@ -33,8 +33,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import BSpline, make_interp_spline
 
 from ancf._config import TOL
-from ancf.elements import Cable3
-from ancf.errors import BSplineError
+from ancf.elements import cable_for_order
+from ancf.errors import BSplineError, ParameterError
 from ancf.mesh import CableMesh, _c1_nodes
 
 __all__ = [
@@ -154,6 +154,8 @@ def _hermite_to_bezier(start, end, L, p):
 
 def _element_bezier(mesh: CableMesh) -> NDArray[np.float64]:
     """Bezier control points (ne, p+1, 3) of every element of the mesh."""
+    if not mesh.element.is_curve():
+        raise BSplineError(f"{mesh.element.name} elements are not Bezier segments of one curve")
     p = mesh.order
     nvec = mesh.element.vectors_per_node
     c = mesh._coords  # (ne, 2*nvec, 3)
@@ -199,7 +201,7 @@ def _end_derivatives(mesh: CableMesh, k: int):
     right = c[1:].copy()
     left[:, [0, nv]] -= ref
     right[:, [0, nv]] -= ref
-    ki = np.tile(np.arange(nv), 2)
+    ki = el.function_length_orders()
     scale = mesh.element_lengths[:, None] ** (ki[None, :] - k)
     end = (el.shape_functions([1.0], 1.0, k)[0] * scale[:-1])[:, :, None] * left
     start = (el.shape_functions([0.0], 1.0, k)[0] * scale[1:])[:, :, None] * right
@@ -440,18 +442,20 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
         return _from_rational(spline, order, tol)
     t, c, k = _check_spline(spline)
     p = order if order is not None else (3 if k <= 3 else 5)
-    if p not in (3, 5):
-        raise BSplineError(f"order must be 3 or 5, got {order!r}")
+    try:
+        el = cable_for_order(p)
+    except ParameterError:
+        raise BSplineError(f"order must be 3 or 5, got {order!r}") from None
     if k > p:
         raise BSplineError(f"cannot represent degree {k} exactly with order-{p} elements")
-    nvec = 2 if p == 3 else 3
+    nvec = el.vectors_per_node
     xb, P = bezier_segments(BSpline(t, c, k))
     vals, counts = np.unique(t[k + 1 : -k - 1], return_counts=True)
     L = np.diff(xb)
     start, end = _bezier_derivs(_elevate(P, p), L, nvec)
     # continuity at a knot of multiplicity m is C^(k-m): the element's own (C^(nvec-1)) holds
     # where k - m >= nvec - 1, otherwise the node is a C0 joint carrying both sides
-    smooth = k - counts >= nvec - 1
+    smooth = k - counts >= el.continuity
     left, right = end[:-1], start[1:]
     # smooth nodes: values agree to rounding; take the side of the longer piece (derivatives
     # of a short piece carry more rounding, like 1/L^d)
@@ -473,7 +477,7 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
     cont = np.minimum(k - counts, p - 1).astype(np.int64)
     node_after = np.cumsum(np.concatenate([[1], reps[:-1]])) + (reps - 1)  # node index per knot
     c1 = node_after[smooth & (cont == 1)]
-    return CableMesh(node_x, V[:, 0], V[:, 1], V[:, 2] if nvec == 3 else None,
+    return CableMesh(node_x, *(V[:, j] for j in range(nvec)),
                      continuity=cont, c1_nodes=c1)
 
 
@@ -522,7 +526,8 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
     k = mesh.dofs_per_node
     rows, cols, vals = [], [], []
     nrow = 0
-    if mesh.element is Cable3:
+    el = mesh.element
+    if el.c2_reducible:
         dofs = mesh.element_dofs
         lens = mesh.element_lengths
         en = mesh.element_nodes
@@ -530,11 +535,12 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
         skip = np.union1d(mesh.c1_nodes, _c1_nodes(mesh.x, c1_at))
         inner = inner[~np.isin(en[inner, 1], skip)]
         for e in inner:  # per interior node: 24 entries (element loop is in setup, not hot)
-            bl = Cable3.shape_functions([1.0], lens[e], 2)[0]
-            br = Cable3.shape_functions([0.0], lens[e + 1], 2)[0]
+            bl = el.shape_functions([1.0], lens[e], 2)[0]
+            br = el.shape_functions([0.0], lens[e + 1], 2)[0]
+            nf = el.n_functions()
             for c in range(3):
-                rows += [nrow + c] * 8
-                cols += list(dofs[e, c::3][:4]) + list(dofs[e + 1, c::3][:4])
+                rows += [nrow + c] * (2 * nf)
+                cols += list(dofs[e, c::3][:nf]) + list(dofs[e + 1, c::3][:nf])
                 vals += list(bl) + list(-br)
             nrow += 3
     for i in mesh.joints:
@@ -581,7 +587,7 @@ def c2_basis(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_matrix:
     scipy.sparse.csr_matrix, shape (n_dofs, n_free)
     """
     k = mesh.dofs_per_node
-    if mesh.element is not Cable3:
+    if not mesh.element.c2_reducible:
         keep = np.ones(mesh.n_dofs, dtype=bool)
         rows = np.arange(mesh.n_dofs)
         for i in mesh.joints:  # position of node i+1 := position of node i

@@ -1,12 +1,16 @@
 """ANCF element types and their metadata.
 
-Each element is a small class whose class attributes describe it (nodes, vectors per node,
-dof names, polynomial degree), so generic code and tests can loop over all elements
-(the scikit-fem pattern). Shape functions come from :mod:`ancf._generated`, derived by
-:mod:`ancf._symbolic`.
+Each element is a small class whose class attributes describe it: nodes, nodal vectors and
+the power of the element length each one scales with, dof names, degree, continuity, default
+quadrature rules and the id of its shape-function kernel in :mod:`ancf._kernels`. Every
+element-dependent branch of the package asks the element (never its degree or vector count),
+and the tests loop over :data:`ELEMENTS` (the scikit-fem pattern,
+``skfem/element/element.py``). A new element is one class here plus one shape-function kernel.
+Shape functions come from :mod:`ancf._generated`, derived by :mod:`ancf._symbolic`.
 
-References: cubic Hermite cable, Gerstmayr & Irschik (2008), Shabana, *Computational
-Continuum Mechanics* (2008), ch. 6; quintic Hermite cable with ``r_xx`` nodes, ancf.md 1.2.
+References: cubic Hermite cable, Gerstmayr & Irschik (2008, J. Sound Vib. 318:461), Shabana,
+*Computational Continuum Mechanics* (2008), ch. 6; quintic Hermite cable with ``r_xx`` nodes
+(Hermite interpolation of order 5, de Boor, *A Practical Guide to Splines*, 2001, ch. II).
 """
 
 from __future__ import annotations
@@ -31,12 +35,28 @@ class Element:
     vectors_per_node: ClassVar[int] = 0
     #: names of the nodal vectors, in the order they appear in q
     vector_names: ClassVar[tuple[str, ...]] = ()
+    #: power of the element length ``L`` each nodal vector's shape function scales with,
+    #: ``N_i(xi; L) = L^k_i N_i(xi; 1)``: 0 for ``r``, 1 for ``r_x``, 2 for ``r_xx``, 0 for
+    #: the cross-section gradients ``r_y``, ``r_z`` of a beam
+    length_orders: ClassVar[tuple[int, ...]] = ()
     #: spatial dimension of each vector
     dim: ClassVar[int] = 3
     #: polynomial degree along the axis
     degree: ClassVar[int] = 0
     #: continuity between elements that share a node
     continuity: ClassVar[int] = 0
+    #: id of the element's shape-function kernel (``ancf._kernels._shape``)
+    kernel: ClassVar[int] = -1
+    #: default quadrature of the axial and the bending term, ``(kind, points)``
+    axial_quadrature: ClassVar[tuple[str, int]] = ("gauss", 1)
+    bending_quadrature: ClassVar[tuple[str, int]] = ("gauss", 1)
+    #: full Gauss rule of the slenderness-blended axial term (``ancf.forces``)
+    axial_full_quadrature: ClassVar[tuple[str, int]] = ("gauss", 1)
+    #: whether ``Model(axial_blend="auto")`` blends the default axial rule
+    blend_by_default: ClassVar[bool] = False
+    #: whether C2 can be imposed by elimination, ``q = B d`` (``ancf.c2_basis``,
+    #: ``Model(c2=True)``): a cubic whose own continuity is C1
+    c2_reducible: ClassVar[bool] = False
     _shape = staticmethod(lambda xi, L, der, out: None)
     _mass = staticmethod(lambda L, out: None)
     _load = staticmethod(lambda L, out: None)
@@ -49,6 +69,29 @@ class Element:
     def dofs(cls) -> int:
         """Degrees of freedom of one element."""
         return cls.n_nodes * cls.dofs_per_node()
+
+    @classmethod
+    def n_functions(cls) -> int:
+        """Scalar shape functions of one element (``n_nodes * vectors_per_node``)."""
+        return cls.n_nodes * cls.vectors_per_node
+
+    @classmethod
+    def function_length_orders(cls) -> NDArray[np.float64]:
+        """(n_functions,) power of ``L`` of each scalar shape function, node-major."""
+        return np.tile(np.asarray(cls.length_orders, dtype=float), cls.n_nodes)
+
+    @classmethod
+    def vector_index(cls, name: str) -> int:
+        """Position of the nodal vector ``name`` (e.g. ``"r_x"``) within a node."""
+        if name not in cls.vector_names:
+            raise ParameterError(f"{cls.name} has no nodal vector {name!r} (it has {cls.vector_names})")
+        return cls.vector_names.index(name)
+
+    @classmethod
+    def is_curve(cls) -> bool:
+        """Whether the nodal vectors are the successive x-derivatives ``r, r_x, r_xx, ...``
+        of one curve (a cable; its elements are Bezier segments, ``ancf.bspline``)."""
+        return tuple(cls.length_orders) == tuple(range(cls.vectors_per_node))
 
     @classmethod
     def dof_names(cls) -> tuple[str, ...]:
@@ -112,8 +155,15 @@ class Cable3(Element):
     name = "Cable3"
     vectors_per_node = 2
     vector_names = ("r", "r_x")
+    length_orders = (0, 1)
     degree = 3
     continuity = 1
+    kernel = 0
+    axial_quadrature = ("lobatto", 3)
+    bending_quadrature = ("gauss", 3)
+    axial_full_quadrature = ("gauss", 5)
+    blend_by_default = True
+    c2_reducible = True
     _shape = staticmethod(_g3.cable3_shape)
     _mass = staticmethod(_g3.cable3_mass)
     _load = staticmethod(_g3.cable3_load)
@@ -125,19 +175,38 @@ class Cable5(Element):
     name = "Cable5"
     vectors_per_node = 3
     vector_names = ("r", "r_x", "r_xx")
+    length_orders = (0, 1, 2)
     degree = 5
     continuity = 2
+    kernel = 1
+    axial_quadrature = ("gauss", 4)
+    bending_quadrature = ("gauss", 5)
+    axial_full_quadrature = ("gauss", 6)
     _shape = staticmethod(_g5.cable5_shape)
     _mass = staticmethod(_g5.cable5_mass)
     _load = staticmethod(_g5.cable5_load)
 
 
+#: every element type, the registry that generic code and tests loop over
 ELEMENTS: tuple[type[Element], ...] = (Cable3, Cable5)
 
 
-def element_for_order(order: int) -> type[Element]:
-    """The cable element of polynomial ``order`` 3 or 5."""
+def cable_for_order(order: int) -> type[Element]:
+    """The cable element of polynomial ``order`` 3 (:class:`Cable3`) or 5 (:class:`Cable5`)
+    (the ``order`` argument of :meth:`ancf.CableMesh.straight`, :func:`ancf.fit`)."""
     for e in ELEMENTS:
-        if e.degree == order:
+        if e.is_curve() and e.degree == order and not isinstance(order, bool):
             return e
     raise ParameterError(f"order must be 3 (Cable3) or 5 (Cable5), got {order!r}")
+
+
+def cable_for_vectors(names: tuple[str, ...]) -> type[Element]:
+    """The cable element whose nodal vectors are ``names`` (``("r", "r_x")``: Cable3)."""
+    for e in ELEMENTS:
+        if e.is_curve() and e.vector_names == tuple(names):
+            return e
+    raise ParameterError(f"no cable element has the nodal vectors {tuple(names)}")
+
+
+#: kept for existing callers
+element_for_order = cable_for_order

@@ -251,7 +251,7 @@ def strains(model, q: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float6
     xb, _ = model.bending_quadrature
     eps = np.empty((c.shape[0], xa.size))
     kap = np.empty((c.shape[0], xb.size, 3))
-    _kernels._cable_strains(c, model.mesh.element_lengths, model.mesh.order, xa, xb, eps, kap)
+    _kernels._cable_strains(c, model.mesh.element_lengths, model.mesh.element.kernel, xa, xb, eps, kap)
     return eps, kap
 
 
@@ -300,7 +300,8 @@ def element_forces(model, q: ArrayLike, jacobian: bool = True):
     u = np.empty(ne)
     _kernels._cable_elastic(
         c, model._cache.setdefault("lens", np.ascontiguousarray(model.mesh.element_lengths)),
-        model.mesh.order, xa, Ga, model.axial_diagonal, xb, wb,
+        model.mesh.element.kernel, model.mesh.element.function_length_orders(), xa, Ga,
+        model.axial_diagonal, xb, wb,
         sec.EA, sec.EI, eps0, kap0, jacobian, f, k, u,
     )
     return f, (k if jacobian else None), u
@@ -373,16 +374,16 @@ def strain_energy(model, q: ArrayLike) -> float:
 
 
 def _vector_powers(mesh) -> NDArray[np.float64]:
-    """Power of ``L`` in each scalar shape function (0 for r, 1 for r_x, 2 for r_xx)."""
-    vp = mesh.element.vectors_per_node
-    return np.tile(np.arange(vp), mesh.element.n_nodes).astype(float)
+    """Power of ``L`` in each scalar shape function (``Element.length_orders``)."""
+    return mesh.element.function_length_orders()
 
 
 def mass_matrix(model) -> sps.csr_matrix:
     """Consistent mass matrix ``rho A sum_e int N^T N dx`` (exact), sparse ``(n_dofs, n_dofs)``.
 
     Uses ``element.mass_integrals`` at unit length scaled by ``L^(1 + k_i + k_j)`` (``k`` the
-    derivative order of each nodal vector), which is exact for Hermite shape functions.
+    length order of each nodal vector, ``Element.length_orders``), exact for shape functions
+    that scale so.
     """
     key = "mass"
     if key not in model._cache:
@@ -404,7 +405,7 @@ def _line_load_vector(model, f_of_x) -> NDArray[np.float64]:
     mesh = model.mesh
     L = mesh.element_lengths
     xg, wg = quadrature("gauss", 8)
-    nf = mesh.element.n_nodes * mesh.element.vectors_per_node
+    nf = mesh.element.n_functions()
     N1 = mesh.element.shape_functions(xg, 1.0)  # (m, nf) at unit length
     k = _vector_powers(mesh)
     x = mesh.element_starts[:, None] + L[:, None] * xg[None, :]  # (ne, m)
@@ -459,8 +460,9 @@ def moment_forces(model, q: ArrayLike, jacobian: bool = True):
     m = len(model._moments)
     dofs = np.empty((m, 3), dtype=np.int64)
     dQ = np.empty((m, 3, 3)) if jacobian else None
+    slope = 3 * mesh.element.vector_index("r_x")
     for k, (i, M) in enumerate(model._moments):  # one entry per moment, not per element
-        d = i * mesh.dofs_per_node + 3 + np.arange(3)
+        d = i * mesh.dofs_per_node + slope + np.arange(3)
         a = q[d]
         s = a @ a
         Mxa = np.cross(M, a)

@@ -172,7 +172,7 @@ def closest_point(
     pts = np.ascontiguousarray(p)
     m = pts.shape[0]
     ne = mesh.n_elements
-    lens, coords, deg = mesh.element_lengths, mesh._coords, mesh.order
+    lens, coords, deg = mesh.element_lengths, mesh._coords, mesh.element.kernel
 
     def newton(pidx, elem, xi0):
         xo = np.empty(elem.size)

@@ -19,8 +19,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ancf import _kernels
 from ancf._config import TOL
-from ancf.elements import Cable3, Cable5, Element
-from ancf.errors import MeshError
+from ancf.elements import Element, cable_for_order, cable_for_vectors
+from ancf.errors import AncfError, MeshError
 
 
 def _real_array(name: str, a) -> NDArray[np.float64]:
@@ -127,7 +127,7 @@ class CableMesh:
                 f"node parameters must be non-decreasing: x[{i + 1}] = {x[i + 1]!r} < x[{i}] = {x[i]!r}"
             )
         n = x.size
-        self._element: type[Element] = Cable3 if r_xx is None else Cable5
+        self._element: type[Element] = cable_for_vectors(("r", "r_x") if r_xx is None else ("r", "r_x", "r_xx"))
         self._r = _as_points("r", r, n)
         self._r_x = _as_points("r_x", r_x, n)
         self._r_xx = None if r_xx is None else _as_points("r_xx", r_xx, n)
@@ -243,16 +243,21 @@ class CableMesh:
         x = np.linspace(0.0, float(length), int(n_elements) + 1)
         r = o + x[:, None] * d
         r_x = np.tile(d, (x.size, 1))
-        if order not in (3, 5):
-            raise MeshError(f"order must be 3 or 5, got {order!r}")
+        try:
+            el = cable_for_order(order)
+        except AncfError:
+            raise MeshError(f"order must be 3 or 5, got {order!r}") from None
         # a straight line is smooth everywhere: every breakpoint as smooth as a knot can be
-        cont = np.full(int(n_elements) - 1, order - 1, dtype=np.int64)
-        if order == 3:
-            return cls(x, r, r_x, continuity=cont)
-        return cls(x, r, r_x, np.zeros_like(r), continuity=cont)
+        cont = np.full(int(n_elements) - 1, el.degree - 1, dtype=np.int64)
+        higher = [np.zeros_like(r)] * (el.vectors_per_node - 2)  # r_xx, ... of a line
+        return cls(x, r, r_x, *higher, continuity=cont)
+
+    def _vectors(self) -> list[NDArray[np.float64]]:
+        """The nodal vectors in the element's order (``element.vector_names``)."""
+        return [self._r, self._r_x] + ([self._r_xx] if self._r_xx is not None else [])
 
     def _element_coords(self) -> NDArray[np.float64]:
-        vecs = [self._r, self._r_x] + ([self._r_xx] if self._r_xx is not None else [])
+        vecs = self._vectors()
         a, b = self._elem_nodes[:, 0], self._elem_nodes[:, 1]
         parts = [v[a] for v in vecs] + [v[b] for v in vecs]
         return np.ascontiguousarray(np.stack(parts, axis=1))
@@ -359,8 +364,7 @@ class CableMesh:
     @property
     def q(self) -> NDArray[np.float64]:
         """Flat nodal coordinates, node-major: ``[r, r_x(, r_xx)]`` per node."""
-        vecs = [self._r, self._r_x] + ([self._r_xx] if self._r_xx is not None else [])
-        return np.concatenate(vecs, axis=1).ravel()
+        return np.concatenate(self._vectors(), axis=1).ravel()
 
     def with_q(self, q: ArrayLike) -> "CableMesh":
         """A mesh with the same parameters and element type and new coordinates ``q``."""
@@ -368,7 +372,7 @@ class CableMesh:
         if q.shape != (self.n_dofs,):
             raise MeshError(f"q must have shape ({self.n_dofs},), got {q.shape}")
         v = q.reshape(self.n_nodes, self._element.vectors_per_node, 3)
-        return CableMesh(self._x, v[:, 0], v[:, 1], v[:, 2] if self._r_xx is not None else None,
+        return CableMesh(self._x, *(v[:, k] for k in range(v.shape[1])),
                          continuity=self._continuity, c1_nodes=self._c1_nodes)
 
     def __repr__(self) -> str:
@@ -402,7 +406,7 @@ class CableMesh:
         _check_der(der)
         flat, shape = self._params(x)
         out = np.empty((flat.size, 3))
-        _kernels._cable_eval(self._x0, self._lens, self._coords, self.order, flat, der, out)
+        _kernels._cable_eval(self._x0, self._lens, self._coords, self._element.kernel, flat, der, out)
         return out.reshape(shape + (3,))
 
     def evaluate_element(self, elem: ArrayLike, xi: ArrayLike, der: int = 0) -> NDArray[np.float64]:
@@ -425,7 +429,7 @@ class CableMesh:
         if not np.isfinite(xi).all() or (xi < 0).any() or (xi > 1).any():
             raise MeshError("local coordinates xi must lie in [0, 1]")
         out = np.empty((xi.size, 3))
-        _kernels._cable_eval_elem(self._lens, self._coords, self.order, e, xi, der, out)
+        _kernels._cable_eval_elem(self._lens, self._coords, self._element.kernel, e, xi, der, out)
         return out.reshape(shape + (3,))
 
     # geometry (implemented in ancf.geometry) ----------------------------------------

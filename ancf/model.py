@@ -355,8 +355,11 @@ class Model:
             raise ParameterError(f"mesh must be a CableMesh, got {type(mesh).__name__}")
         if not isinstance(section, Section):
             raise ParameterError(f"section must be a Section, got {type(section).__name__}")
-        if c2 and mesh.order != 3:
-            raise ParameterError("c2=True applies to Cable3 meshes (Cable5 is C2 by construction)")
+        if c2 and not mesh.element.c2_reducible:
+            raise ParameterError(
+                f"c2=True applies to Cable3 meshes ({mesh.element.name} is C{mesh.element.continuity} "
+                "by construction)"
+            )
         self.section = section
         self.relative_strain = bool(relative_strain)
         self.c2 = bool(c2)
@@ -377,10 +380,9 @@ class Model:
             )
         from ancf import forces
 
-        default_a = ("lobatto", 3) if mesh.order == 3 else ("gauss", 4)
-        if c2:
-            default_a = ("spline", 2)
-        default_b = ("gauss", 3) if mesh.order == 3 else ("gauss", 5)
+        el = mesh.element
+        default_a = ("spline", 2) if c2 else el.axial_quadrature
+        default_b = el.bending_quadrature
         self._axial_rule = tuple(axial_quadrature or default_a)
         self._bending_rule = tuple(bending_quadrature or default_b)
         spline = self._axial_rule[0] == "spline"
@@ -392,7 +394,7 @@ class Model:
         if isinstance(axial_blend, str):
             if axial_blend != "auto":
                 raise ParameterError(f"axial_blend must be a number, None or 'auto', got {axial_blend!r}")
-            if axial_quadrature is None and mesh.order == 3 and not c2:
+            if axial_quadrature is None and el.blend_by_default and not c2:
                 axial_blend = MECH.axial_blend
             else:
                 axial_blend = None
@@ -409,7 +411,7 @@ class Model:
             self.axial_points = xa
             self.axial_gram = np.ascontiguousarray(Gs)
         else:
-            xf, wf = forces.quadrature("gauss", MECH.axial_full_points[mesh.order])
+            xf, wf = forces.quadrature(*el.axial_full_quadrature)
             lam = section.EA * mesh.element_lengths**2 / section.EI
             theta = 1.0 / (1.0 + axial_blend * lam)
             na = xa.size + xf.size
@@ -443,6 +445,7 @@ class Model:
         """Linear slope ties ``b - (|b0| / |a0|) a = 0`` of the collinear joints; direction
         penalties (:func:`ancf._kernels._kink_joints`) at the kinks."""
         mesh = self.mesh
+        sl = mesh.element.vector_index("r_x")
         kd, kt, kk = [], [], []
         lens = mesh.element_lengths
         starts = mesh.element_starts
@@ -461,7 +464,7 @@ class Model:
                     )
                 near = np.minimum(np.abs(starts - mesh.x[i]), np.abs(starts + lens - mesh.x[i]))
                 l_j = float(lens[np.argsort(near)[:2]].min())
-                kd.append([self._dof(i, 1, c) for c in range(3)] + [self._dof(i + 1, 1, c) for c in range(3)])
+                kd.append([self._dof(i, sl, c) for c in range(3)] + [self._dof(i + 1, sl, c) for c in range(3)])
                 nv = np.cross(a0, b0)
                 nv /= np.linalg.norm(nv)
                 nx = np.array([[0.0, -nv[2], nv[1]], [nv[2], 0.0, -nv[0]], [-nv[1], nv[0], 0.0]])
@@ -470,7 +473,7 @@ class Model:
                 continue
             c = nb / na
             for k in range(3):
-                dofs = np.array([self._dof(i + 1, 1, k), self._dof(i, 1, k)])
+                dofs = np.array([self._dof(i + 1, sl, k), self._dof(i, sl, k)])
                 self._rows.append((dofs, np.array([1.0, -c]), 0.0))
         if kd:
             self._kinks = (np.array(kd, dtype=np.int64), np.array(kt), np.array(kk))
@@ -535,6 +538,7 @@ class Model:
         i = self.node(node)
         self._pin_rows(i)
         t0 = self.mesh.r_x[i]
+        slope = self.mesh.element.vector_index("r_x")
         nt = np.linalg.norm(t0)
         if nt == 0:
             raise ParameterError(f"node {node}: the reference slope is zero, the clamp direction is undefined")
@@ -544,7 +548,7 @@ class Model:
         n1 = np.cross(t0, helper)
         n1 /= np.linalg.norm(n1)
         n2 = np.cross(t0, n1)
-        dofs = np.array([self._dof(i, 1, c) for c in range(3)])
+        dofs = np.array([self._dof(i, slope, c) for c in range(3)])
         for nv in (n1, n2):
             nv = np.where(np.abs(nv) < 1e-15, 0.0, nv)
             self._rows.append((dofs, nv, 0.0))
@@ -554,7 +558,7 @@ class Model:
 
     def _pin_rows(self, i: int):
         for c in range(3):
-            d = self._dof(i, 0, c)
+            d = self._dof(i, self.mesh.element.vector_index("r"), c)
             self._rows.append((np.array([d]), np.array([1.0]), float(self.mesh.q[d])))
 
     def pin(self, node: int) -> Model:

@@ -102,6 +102,7 @@ class _System:
         self.F_dead_r = self.tvec(self.F_dead)
         self.length = float(max(model.mesh.x[-1] - model.mesh.x[0], np.ptp(model.mesh.r, axis=0).max()))
         self.lens = np.ascontiguousarray(model.mesh.element_lengths, dtype=float)
+        self.lorders = model.mesh.element.function_length_orders()
         self.xb, self.wb = model.bending_quadrature
         self.eps0, self.kap0 = _forces._reference_strains(model)
         self.jd, self.jR0, self.jk = model._kinks
@@ -158,7 +159,7 @@ class _System:
         ab = self.band() if jac else self._no_band
         U = _kernels._cable_system(
             np.ascontiguousarray(d, dtype=float), self.q_p, self.indptr, self.indices, self.data,
-            self.edofs, self.lens, m.mesh.order, m.axial_points, m.axial_gram, m.axial_diagonal,
+            self.edofs, self.lens, m.mesh.element.kernel, self.lorders, m.axial_points, m.axial_gram, m.axial_diagonal,
             self.xb, self.wb, m.section.EA, m.section.EI, self.eps0, self.kap0, jac, self.kl,
             self.ku, q, r, ab, self._no_vel if vd is None else np.ascontiguousarray(vd, dtype=float),
             m.section.damping_axial, m.section.damping_bending, float(cfac),
@@ -667,7 +668,7 @@ def solve_dynamic(
         try:
             status = _kernels._ga_run(
                 dd, vv, aa, Mb, system.kl, system.ku, system.q_p, system.indptr, system.indices,
-                system.data, system.edofs, system.lens, m.mesh.order, m.axial_points,
+                system.data, system.edofs, system.lens, m.mesh.element.kernel, system.lorders, m.axial_points,
                 m.axial_gram, m.axial_diagonal, system.xb, system.wb, m.section.EA, m.section.EI,
                 system.eps0, system.kap0, system.F_dead_r, n_steps, float(dt), am, af, beta,
                 gamma, tol * L, int(max_iter), int(stride), D, Vd, U, iters,

@@ -6,10 +6,11 @@ from numpy.testing import assert_allclose
 
 from ancf import Cable3, Cable5
 from ancf._symbolic import hermite
+from ancf.elements import ELEMENTS
 from tests import reference
 
-ELEMENTS = [Cable3, Cable5]
-REF = {Cable3: reference.hermite_cubic, Cable5: reference.hermite_quintic}
+#: independent textbook formulas, by element name (every registered element needs one)
+REF = {"Cable3": reference.hermite_cubic, "Cable5": reference.hermite_quintic}
 
 
 @pytest.mark.parametrize("el", ELEMENTS)
@@ -57,7 +58,7 @@ def test_against_textbook_formulas(el, der):
     L = 1.3
     xi = np.linspace(0, 1, 9)
     got = el.shape_functions(xi, L, der)
-    want = np.array([REF[el](v, L, der) for v in xi])
+    want = np.array([REF[el.name](v, L, der) for v in xi])
     assert_allclose(got, want, rtol=1e-12, atol=1e-12)
 
 
@@ -88,6 +89,35 @@ def test_mass_and_load_integrals(el):
                                   [54, 13 * L, 156, -22 * L], [-13 * L, -3 * L**2, -22 * L, 4 * L**2]])
         assert_allclose(el.mass_integrals(L), ref, rtol=1e-14)
         assert_allclose(el.load_integrals(L), [L / 2, L**2 / 12, L / 2, -L**2 / 12], rtol=1e-14)
+
+
+@pytest.mark.parametrize("el", ELEMENTS)
+@pytest.mark.parametrize("der", [0, 1, 2, 3])
+def test_length_orders_scale_the_shape_functions(el, der):
+    """N_i^(m)(xi; L) = L^(k_i - m) N_i^(m)(xi; 1) with k_i from ``Element.length_orders``,
+    the scaling every kernel and the mass and load integrals rely on."""
+    L = 2.7
+    xi = np.linspace(0, 1, 7)
+    k = el.function_length_orders()
+    assert k.size == el.n_functions() and len(el.length_orders) == el.vectors_per_node
+    assert_allclose(el.shape_functions(xi, L, der),
+                    el.shape_functions(xi, 1.0, der) * L ** (k - der), rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("el", ELEMENTS)
+def test_default_rules_and_kernel_ids(el):
+    """Each element names its rules and a distinct shape-function kernel; the kernel id
+    evaluates the element's own shape functions (the dispatch of every numba path)."""
+    from ancf import _kernels
+    from ancf.forces import quadrature
+
+    for rule in (el.axial_quadrature, el.bending_quadrature, el.axial_full_quadrature):
+        quadrature(*rule)
+    assert len({e.kernel for e in ELEMENTS}) == len(ELEMENTS)
+    out = np.empty(el.n_functions())
+    _kernels._shape(el.kernel, 0.3, 1.7, 1, out)
+    assert_allclose(out, el.shape_functions([0.3], 1.7, 1)[0], rtol=1e-14)
+    assert el.dof_names()[0] == "r0_x" and len(el.dof_names()) == el.dofs()
 
 
 def test_metadata():
