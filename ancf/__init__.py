@@ -35,6 +35,8 @@ Section        -- cross-section and material (``Section.rectangle``, ``Section.c
 Model          -- mesh + section + boundary conditions (clamp, pin, fix), loads (point_force,
                   end_moment, gravity, distributed_load), C2 elimination (``c2=True``),
                   mesh joints rigid (default) or hinges (``joints=``)
+System         -- the assembled model the solvers share: q = q_p + T d, residual, tangent,
+                  mass, force contributions (``ancf.system``)
 solve_static   -- Newton-Raphson with adaptive load stepping -> StaticResult (.q, .mesh)
 solve_dynamic  -- generalised-alpha (Chung-Hulbert) time integration -> DynamicResult
 eigen          -- natural frequencies (rad/s, ascending) and modes
@@ -72,6 +74,7 @@ from ancf.mesh import CableMesh
 from ancf.model import AnisotropicSectionWarning, Model, Section
 from ancf.rotation import RotationField, interpolation_errors, objectivity
 from ancf.solve import DynamicResult, StaticResult, eigen, solve_dynamic, solve_static
+from ancf.system import System
 
 __version__ = "0.1.0"
 
@@ -98,6 +101,7 @@ __all__ = [
     # mechanics
     "Section",
     "Model",
+    "System",
     "solve_static",
     "solve_dynamic",
     "eigen",

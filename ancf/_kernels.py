@@ -775,73 +775,232 @@ def _csr_tmatvec(indptr, indices, data, x, out):
 
 
 @nb.njit(**JIT)
-def _band_lu_factor(ab, kl, ku):
-    """Banded LU **without pivoting**, in place in LAPACK ``gbtrf`` storage.
+def _band_lu(ab, kl, ku, ipiv):
+    """Banded LU with partial pivoting, in place in LAPACK ``gbtrf`` storage (the algorithm of
+    LAPACK ``dgbtf2``; Golub & Van Loan, *Matrix Computations*, 4th ed., 4.3.5).
 
-    Meant for the generalised-alpha iteration matrix ``c M + K`` (mass-dominated, definite in
-    practice); returns False on a pivot below ``1e-13`` of the largest diagonal entry (the
-    caller then falls back to LAPACK with partial pivoting).
+    ``ab`` (2 kl + ku + 1, n): entry ``A[i, j]`` at ``ab[kl + ku + i - j, j]``, the first
+    ``kl`` rows zero on entry (room for the fill-in of the row interchanges). Writes the pivot
+    rows into ``ipiv`` (n,); returns 0, or ``k + 1`` for a zero pivot in column ``k``.
     """
     n = ab.shape[1]
-    off = kl + ku
-    dmax = 0.0
+    kv = kl + ku
     for k in range(n):
-        dmax = max(dmax, abs(ab[off, k]))
-    tiny = 1e-13 * dmax
-    for k in range(n):
-        piv = ab[off, k]
-        if abs(piv) <= tiny:
-            return False
         iend = min(n, k + kl + 1)
-        jend = min(n, k + ku + 1)
+        p = k
+        big = abs(ab[kv, k])
         for i in range(k + 1, iend):
-            l = ab[off + i - k, k] / piv
-            ab[off + i - k, k] = l
-            if l == 0.0:
+            v = abs(ab[kv + i - k, k])
+            if v > big:
+                big = v
+                p = i
+        ipiv[k] = p
+        if big == 0.0:
+            return k + 1
+        jend = min(n, k + kv + 1)
+        if p != k:
+            for j in range(k, jend):
+                t = ab[kv + k - j, j]
+                ab[kv + k - j, j] = ab[kv + p - j, j]
+                ab[kv + p - j, j] = t
+        piv = ab[kv, k]
+        for i in range(k + 1, iend):
+            ab[kv + i - k, k] /= piv
+        for j in range(k + 1, jend):
+            akj = ab[kv + k - j, j]
+            if akj == 0.0:
                 continue
-            for j in range(k + 1, jend):
-                ab[off + i - j, j] -= l * ab[off + k - j, j]
-    return True
+            for i in range(k + 1, iend):
+                ab[kv + i - j, j] -= ab[kv + i - k, k] * akj
+    return 0
 
 
 @nb.njit(**JIT)
-def _band_lu_apply(ab, kl, ku, b):
-    """Solve with the factors of :func:`_band_lu_factor`; ``b`` becomes the solution."""
+def _band_lu_solve(ab, kl, ku, ipiv, b):
+    """Solve ``A x = b`` with the factors of :func:`_band_lu`; ``b`` (n,) becomes ``x``."""
     n = b.size
-    off = kl + ku
+    kv = kl + ku
     for k in range(n):
-        yk = b[k]
-        if yk != 0.0:
+        p = ipiv[k]
+        if p != k:
+            t = b[k]
+            b[k] = b[p]
+            b[p] = t
+        bk = b[k]
+        if bk != 0.0:
             for i in range(k + 1, min(n, k + kl + 1)):
-                b[i] -= ab[off + i - k, k] * yk
+                b[i] -= ab[kv + i - k, k] * bk
     for k in range(n - 1, -1, -1):
         s = b[k]
-        for j in range(k + 1, min(n, k + ku + 1)):
-            s -= ab[off + k - j, j] * b[j]
-        b[k] = s / ab[off, k]
+        for j in range(k + 1, min(n, k + kv + 1)):
+            s -= ab[kv + k - j, j] * b[j]
+        b[k] = s / ab[kv, k]
 
 
 @nb.njit(**JIT)
-def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
-            xb, wb, EA, EI, eps0, kap0, F_r, n_steps, dt, am, af, beta, gamma, tol_abs, max_iter,
-            stride, D_out, V_out, U_out, it_out, da, db, modified, jac_out, hist_out,
-            jd, R0j, kj):
+def _end_moments(q, mdofs, moments, lam, jac, f_out, k_out):
+    """End moments as forces on the slopes ``a = q[mdofs[m]]``: ``f = -lam (M x a) / |a|^2``
+    (the residual convention, internal minus applied) and, when ``jac``, its derivative
+    ``-lam ([M]x / s - 2 (M x a) a^T / s^2)``, ``s = |a|^2`` (``ancf.Model.end_moment``)."""
+    for m in range(mdofs.shape[0]):
+        a0 = q[mdofs[m, 0]]
+        a1 = q[mdofs[m, 1]]
+        a2 = q[mdofs[m, 2]]
+        M0 = moments[m, 0]
+        M1 = moments[m, 1]
+        M2 = moments[m, 2]
+        s = a0 * a0 + a1 * a1 + a2 * a2
+        c0 = M1 * a2 - M2 * a1
+        c1 = M2 * a0 - M0 * a2
+        c2 = M0 * a1 - M1 * a0
+        f_out[m, 0] = -lam * c0 / s
+        f_out[m, 1] = -lam * c1 / s
+        f_out[m, 2] = -lam * c2 / s
+        if jac:
+            g = -lam / s
+            h = 2.0 * lam / (s * s)
+            k_out[m, 0, 0] = h * c0 * a0
+            k_out[m, 0, 1] = g * -M2 + h * c0 * a1
+            k_out[m, 0, 2] = g * M1 + h * c0 * a2
+            k_out[m, 1, 0] = g * M2 + h * c1 * a0
+            k_out[m, 1, 1] = h * c1 * a1
+            k_out[m, 1, 2] = g * -M0 + h * c1 * a2
+            k_out[m, 2, 0] = g * -M1 + h * c2 * a0
+            k_out[m, 2, 1] = g * M0 + h * c2 * a1
+            k_out[m, 2, 2] = h * c2 * a2
+
+
+@nb.njit(**JIT)
+def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
+                 xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, jac, kl, ku,
+                 q_out, r_out, ab_out, vd, da, db, cfac):
+    """Reduced residual ``T^T (f_int(q) + C(q) v - lam F - lam Q(q))`` at ``q = q_p + T d`` and,
+    when ``jac``, its band tangent ``T^T (K + cfac C - lam dQ/dq) T`` written into ``ab_out``
+    (zeroed here); returns the strain energy (elements and kink joints).
+
+    The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_system`,
+    with strain-rate damping ``da``, ``db`` at free velocities ``vd``), the rigid kink joints
+    ``jd``, ``jR0``, ``jk`` (:func:`_kink_joints`), the end moments on the slope dofs ``md``
+    (m, 3) with moments ``mM`` (m, 3) (:func:`_end_moments`) and the reduced dead loads
+    ``F_r`` (n_free,), all scaled by the load factor ``lam`` except the elastic forces.
+    """
+    if jac:
+        for j in range(ab_out.shape[1]):
+            for i in range(ab_out.shape[0]):
+                ab_out[i, j] = 0.0
+    U = _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
+                      xb, wb, EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out, vd, da, db, cfac)
+    nj = jd.shape[0]
+    if nj > 0:
+        fj = np.empty((nj, 6))
+        kj = np.empty((nj, 6, 6))
+        U += _kink_joints(q_out, jd, jR0, jk, jac, fj, kj)
+        _reduce_vector(fj, jd, indptr, indices, data, r_out)
+        if jac:
+            _reduce_banded(kj, jd, indptr, indices, data, kl, ku, ab_out)
+    nm = md.shape[0]
+    if nm > 0 and lam != 0.0:
+        fm = np.empty((nm, 3))
+        km = np.empty((nm, 3, 3))
+        _end_moments(q_out, md, mM, lam, jac, fm, km)
+        _reduce_vector(fm, md, indptr, indices, data, r_out)
+        if jac:
+            _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
+    if lam != 0.0:
+        for i in range(r_out.size):
+            r_out[i] -= lam * F_r[i]
+    return U
+
+
+@nb.njit(**JIT)
+def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+                   diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, kl, ku,
+                   tol_abs, step_abs, stall_abs, max_iter, hist):
+    """Newton iterations on the static residual at load factor ``lam`` (``ancf.solve_static``).
+
+    ``d`` (n_free,) is the start and becomes the last iterate. Converged when ``|r| <=
+    tol_abs`` (status 1), when an update is at most ``step_abs`` (status 2, the round-off floor
+    of stiff axial terms) or when the residual stalled (no halving in two iterations) with an
+    update at most ``stall_abs`` (status 3); status 0 is a failure (no convergence in
+    ``max_iter``, divergence, a singular tangent or a non-finite value). The residual norms go
+    to ``hist`` (max_iter + 2,); returns ``(status, number of norms)``.
+    """
+    n = d.size
+    q = np.empty(q_p.size)
+    r = np.empty(n)
+    ab = np.zeros((n, 2 * kl + ku + 1)).T  # Fortran order: band columns contiguous
+    ipiv = np.empty(n, dtype=np.int64)
+    dd = np.empty(n)
+    nh = 0
+    for it in range(max_iter + 1):
+        _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+                     diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, True, kl, ku,
+                     q, r, ab, d[:0], 0.0, 0.0, 0.0)
+        res = 0.0
+        for i in range(n):
+            res += r[i] * r[i]
+        res = np.sqrt(res)
+        hist[nh] = res
+        nh += 1
+        if not np.isfinite(res):
+            return 0, nh
+        if res <= tol_abs:
+            return 1, nh
+        if it == max_iter:
+            break
+        if _band_lu(ab, kl, ku, ipiv) != 0:
+            return 0, nh
+        for i in range(n):
+            dd[i] = -r[i]
+        _band_lu_solve(ab, kl, ku, ipiv, dd)
+        step = 0.0
+        for i in range(n):
+            if not np.isfinite(dd[i]):
+                return 0, nh
+            step = max(step, abs(dd[i]))
+        for i in range(n):
+            d[i] += dd[i]
+        stalled = nh >= 3 and hist[nh - 1] > 0.5 * hist[nh - 2] and hist[nh - 2] > 0.5 * hist[nh - 3]
+        small = step <= step_abs
+        if small or (stalled and step <= stall_abs):
+            # the update (the error estimate of quadratic convergence) is at round-off level
+            _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+                         diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, False, kl,
+                         ku, q, r, ab, d[:0], 0.0, 0.0, 0.0)
+            res = 0.0
+            for i in range(n):
+                res += r[i] * r[i]
+            hist[nh] = np.sqrt(res)
+            nh += 1
+            if hist[nh - 1] <= tol_abs:
+                return 1, nh
+            return (2 if small else 3), nh
+        if it > 3 and res > 1e6 * hist[0]:
+            break
+    return 0, nh
+
+
+@nb.njit(**JIT)
+def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+            diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, n_steps, dt, am, af, beta,
+            gamma, tol_abs, max_iter, stride, D_out, V_out, U_out, it_out, da, db, modified,
+            jac_out, hist_out):
     """Generalised-alpha time loop (Chung & Hulbert 1993) with Newton iterations per step.
 
     Free coordinates ``d``, velocities ``v`` and accelerations ``a`` (n_free,) are advanced in
-    place over ``n_steps`` steps of ``dt``; the balance ``M a_{n+1-am} + T^T f(q_{n+1-af}) =
-    F_r`` is solved with the iteration matrix ``(1 - am)/(beta dt^2) M + (1 - af) K``, exact
-    at every iteration (``modified`` false) or kept from an earlier iteration and refreshed
-    only when the iteration contracts slowly (update ratio > 0.25) or takes more than 6
+    place over ``n_steps`` steps of ``dt``; the balance ``M a_{n+1-am} + r(q_{n+1-af},
+    v_{n+1-af}) = 0`` with ``r`` the full residual of :func:`_system_eval` (elastic, damping,
+    kink joints, end moments, dead loads at full value) is solved with the iteration matrix
+    ``(1 - am)/(beta dt^2) M + (1 - af) (K + gamma/(beta dt) C)`` factorised by
+    :func:`_band_lu` (partial pivoting: the end-moment stiffness is not symmetric), exact at
+    every iteration (``modified`` false) or kept from an earlier iteration and refreshed only
+    when the iteration contracts slowly (update ratio > 0.25) or takes more than 6
     iterations (``modified`` true). States every ``stride`` steps (and the last) go to
     ``D_out``, ``V_out`` (rows 1...) with the strain energy in ``U_out``; ``it_out``
-    (n_steps,) gets the iterations; ``jac_out[0]`` the number of Jacobian evaluations; ``da``,
-    ``db`` strain-rate damping coefficients (:func:`_cable_damping`); ``hist_out``
-    (max_iter,) the residual norms ``|M a + T^T f - F_r|`` of the iterations of the last step
-    (NaN after the last iteration done); ``jd``, ``R0j``, ``kj`` the rigid kink joints
-    (:func:`_kink_joints`, ``(0, 6)`` for none). Returns 0, or
-    ``-(step + 1)`` for a step that did not converge, or ``step + 1`` when a pivot failed (the
-    caller redoes the run with LAPACK).
+    (n_steps,) gets the iterations; ``jac_out[0]`` the number of Jacobian evaluations;
+    ``hist_out`` (max_iter,) the residual norms ``|M a + r|`` of the iterations of the last
+    step (NaN after the last iteration done). Returns 0, ``-(step + 1)`` for a step that did
+    not converge, or ``step + 1`` for a singular iteration matrix.
     """
     n = d.size
     nq = q_p.size
@@ -849,6 +1008,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     q = np.empty(nq)
     r = np.empty(n)
     ab = np.zeros((n, Mb.shape[0])).T  # Fortran order: band columns contiguous
+    ipiv = np.empty(n, dtype=np.int64)
     d_pred = np.empty(n)
     dn = np.empty(n)
     d_mid = np.empty(n)
@@ -859,9 +1019,6 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     c_m = (1.0 - am) / bdt2
     cfac = gamma / (beta * dt)
     v_mid = np.empty(n)
-    nj = jd.shape[0]
-    fj = np.empty((nj, 6))
-    kjm = np.empty((nj, 6, 6))
     have_lu = False
     row = 1
     njac = 0
@@ -880,20 +1037,12 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                 acc[i] = (1.0 - am) * a_new[i] + am * a[i]
                 v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new[i])) + af * v[i]
             refresh = (not modified) or (not have_lu)
-            if refresh:
-                for j in range(n):
-                    for i in range(ab.shape[0]):
-                        ab[i, j] = 0.0
-            _cable_system(d_mid, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
-                          xb, wb, EA, EI, eps0, kap0, refresh, kl, ku, q, r, ab, v_mid, da, db, cfac)
-            if nj > 0:
-                _kink_joints(q, jd, R0j, kj, refresh, fj, kjm)
-                _reduce_vector(fj, jd, indptr, indices, data, r)
-                if refresh:
-                    _reduce_banded(kjm, jd, indptr, indices, data, kl, ku, ab)
-            # res = M acc + r - F ; S = c_m M + (1 - af) K
+            _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa,
+                         Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, refresh,
+                         kl, ku, q, r, ab, v_mid, da, db, cfac)
+            # res = M acc + r ; S = c_m M + (1 - af) K
             for i in range(n):
-                res[i] = r[i] - F_r[i]
+                res[i] = r[i]
             for j in range(n):
                 lo = max(0, j - ku)
                 hi = min(n, j + kl + 1)
@@ -907,7 +1056,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                     for i in range(lo, hi):
                         ab[off + i - j, j] = (1.0 - af) * ab[off + i - j, j] + c_m * Mb[off + i - j, j]
                 njac += 1
-                if not _band_lu_factor(ab, kl, ku):
+                if _band_lu(ab, kl, ku, ipiv) != 0:
                     return step + 1
                 have_lu = True
             rn = 0.0
@@ -915,11 +1064,13 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                 rn += res[i] * res[i]
                 res[i] = -res[i]
             hist_out[it] = np.sqrt(rn)
-            _band_lu_apply(ab, kl, ku, res)
+            _band_lu_solve(ab, kl, ku, ipiv, res)
             dmax = 0.0
             for i in range(n):
                 dn[i] += res[i]
                 dmax = max(dmax, abs(res[i]))
+            if not np.isfinite(dmax):
+                break
             if dmax <= tol_abs:
                 ok = True
                 it_out[step] = it + 1
@@ -938,11 +1089,10 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             for i in range(n):
                 D_out[row, i] = d[i]
                 V_out[row, i] = v[i]
-            U_out[row] = _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                                       diag, xb, wb, EA, EI, eps0, kap0, False, kl, ku, q, r, ab,
-                                       v_mid[:0], 0.0, 0.0, 0.0)
-            if nj > 0:
-                U_out[row] += _kink_joints(q, jd, R0j, kj, False, fj, kjm)
+            U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
+                                      lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0,
+                                      jk, md, mM, F_r, False, kl, ku, q, r, ab, v_mid[:0], 0.0,
+                                      0.0, 0.0)
             row += 1
     jac_out[0] = njac
     return 0

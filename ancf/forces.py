@@ -62,8 +62,10 @@ Any rule can be chosen per model
 (``Model(axial_quadrature=..., axial_blend=...)``).
 
 All element quantities come from numba kernels (:mod:`ancf._kernels`) over all elements at
-once; assembly into the reduced coordinates ``d`` (``q = q_p + T d``, :meth:`Model.reduction`)
-writes LAPACK band storage directly, or scipy sparse matrices for the full space.
+once. The functions here work in the full coordinates ``q`` (scipy sparse matrices) and take a
+Model or its :class:`ancf.System`, whose cached reference strains, loads and element data they
+use; the solvers assemble in the reduced coordinates ``d`` (``q = q_p + T d``) through
+:meth:`ancf.System.evaluate`.
 """
 
 from __future__ import annotations
@@ -219,34 +221,25 @@ def c2_spline_rule(mesh) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     return _SPLINE_POINTS.copy(), G
 
 
-def _edofs(model) -> NDArray[np.int64]:
-    ed = model._cache.get("edofs")
-    if ed is None:
-        ed = np.ascontiguousarray(model.mesh.element_dofs.astype(np.int64))
-        model._cache["edofs"] = ed
-    return ed
+def _system(model):
+    from ancf.system import as_system
+
+    return as_system(model)
 
 
-def _coords(model, q: NDArray[np.float64]) -> NDArray[np.float64]:
-    mesh = model.mesh
+def _coords_of(edofs, q: NDArray[np.float64]) -> NDArray[np.float64]:
+    return q[edofs].reshape(edofs.shape[0], edofs.shape[1] // 3, 3)
+
+
+def _full(name: str, q, n: int) -> NDArray[np.float64]:
     q = np.asarray(q, dtype=float)
-    if q.shape != (mesh.n_dofs,):
-        raise ParameterError(f"q must have shape ({mesh.n_dofs},), got {q.shape}")
-    ed = _edofs(model)
-    return q[ed].reshape(ed.shape[0], ed.shape[1] // 3, 3)
+    if q.shape != (n,):
+        raise ParameterError(f"{name} must have shape ({n},), got {q.shape}")
+    return q
 
 
-def strains(model, q: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Axial strain at the axial quadrature points and curvature vectors at the bending ones.
-
-    Returns
-    -------
-    eps : (ne, na) float
-        ``|r'| - 1``.
-    K : (ne, nb, 3) float
-        ``(r' x r'') / |r'|^2`` per unit reference length.
-    """
-    c = _coords(model, np.asarray(q, dtype=float))
+def _strains_of(model, edofs, q):
+    c = _coords_of(edofs, q)
     xa = model.axial_points
     xb, _ = model.bending_quadrature
     eps = np.empty((c.shape[0], xa.size))
@@ -255,17 +248,23 @@ def strains(model, q: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float6
     return eps, kap
 
 
-def _reference_strains(model):
-    key = "ref_strains"
-    if key not in model._cache:
-        ne = model.mesh.n_elements
-        na = model.axial_points.size
-        nb = model.bending_quadrature[0].size
-        if model.relative_strain:
-            model._cache[key] = strains(model, model.mesh.q)
-        else:
-            model._cache[key] = (np.zeros((ne, na)), np.zeros((ne, nb, 3)))
-    return model._cache[key]
+def strains(model, q: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Axial strain at the axial quadrature points and curvature vectors at the bending ones.
+
+    Parameters
+    ----------
+    model : Model or System
+    q : (n_dofs,) float
+
+    Returns
+    -------
+    eps : (ne, na) float
+        ``|r'| - 1``.
+    K : (ne, nb, 3) float
+        ``(r' x r'') / |r'|^2`` per unit reference length.
+    """
+    sys_ = _system(model)
+    return _strains_of(sys_.model, sys_.edofs, _full("q", q, sys_.mesh.n_dofs))
 
 
 def element_forces(model, q: ArrayLike, jacobian: bool = True):
@@ -273,7 +272,7 @@ def element_forces(model, q: ArrayLike, jacobian: bool = True):
 
     Parameters
     ----------
-    model : Model
+    model : Model or System
     q : (n_dofs,) float
         Nodal coordinates.
     jacobian : bool
@@ -288,63 +287,53 @@ def element_forces(model, q: ArrayLike, jacobian: bool = True):
     u_e : (ne,) float
         Strain energy of each element.
     """
-    c = _coords(model, np.asarray(q, dtype=float))
+    sys_ = _system(model)
+    c = _coords_of(sys_.edofs, _full("q", q, sys_.mesh.n_dofs))
     ne, nf, _ = c.shape
     nd = 3 * nf
-    sec = model.section
-    xa, Ga = model.axial_points, model.axial_gram
-    xb, wb = model.bending_quadrature
-    eps0, kap0 = _reference_strains(model)
+    e = sys_.elastic
     f = np.empty((ne, nd))
     k = np.empty((ne, nd, nd)) if jacobian else np.empty((1, 1, 1))
     u = np.empty(ne)
-    _kernels._cable_elastic(
-        c, model._cache.setdefault("lens", np.ascontiguousarray(model.mesh.element_lengths)),
-        model.mesh.element.kernel, model.mesh.element.function_length_orders(), xa, Ga,
-        model.axial_diagonal, xb, wb,
-        sec.EA, sec.EI, eps0, kap0, jacobian, f, k, u,
-    )
+    _kernels._cable_elastic(c, sys_.lens, e.kernel, e.lorders, e.xa, e.Ga, e.diagonal, e.xb, e.wb,
+                            e.EA, e.EI, e.eps0, e.kap0, jacobian, f, k, u)
     return f, (k if jacobian else None), u
 
 
-def _sparse_pattern(model):
-    key = "pattern"
-    if key not in model._cache:
-        ed = model.mesh.element_dofs
-        nd = ed.shape[1]
-        rows = np.repeat(ed, nd, axis=1).ravel()
-        cols = np.tile(ed, (1, nd)).ravel()
-        model._cache[key] = (rows, cols)
-    return model._cache[key]
-
-
-def _assemble_sparse(model, k_e) -> sps.csr_matrix:
-    rows, cols = _sparse_pattern(model)
-    n = model.mesh.n_dofs
-    return sps.csr_matrix((k_e.ravel(), (rows, cols)), shape=(n, n))
+def _assemble_sparse(n: int, dofs: NDArray[np.int64], k_e) -> sps.csr_matrix:
+    """``sum_e`` of element matrices ``k_e`` (m, k, k) on the dofs ``dofs`` (m, k)."""
+    nd = dofs.shape[1]
+    rows = np.repeat(dofs, nd, axis=1).ravel()
+    cols = np.tile(dofs, (1, nd)).ravel()
+    return sps.csr_matrix((np.asarray(k_e).ravel(), (rows, cols)), shape=(n, n))
 
 
 def elastic_forces(model, q: ArrayLike, jacobian: bool = True):
-    """Global elastic force vector ``f = dU/dq`` and tangent stiffness ``K = d2U/dq2``.
+    """Global elastic force vector ``f = dU/dq`` and tangent stiffness ``K = d2U/dq2``
+    (elements and rigid kink joints).
+
+    Parameters
+    ----------
+    model : Model or System
+    q : (n_dofs,) float
 
     Returns
     -------
     f : (n_dofs,) float
     K : scipy.sparse.csr_matrix (n_dofs, n_dofs) or None
     """
-    f_e, k_e, _ = element_forces(model, q, jacobian)
-    ed = _edofs(model)
-    n = model.mesh.n_dofs
+    sys_ = _system(model)
+    f_e, k_e, _ = element_forces(sys_, q, jacobian)
+    ed = sys_.edofs
+    n = sys_.mesh.n_dofs
     f = np.bincount(ed.ravel(), weights=f_e.ravel(), minlength=n)
-    K = _assemble_sparse(model, k_e) if jacobian else None
-    jf, jk, _ = joint_forces(model, q, jacobian)
-    jd = model._kinks[0]
+    K = _assemble_sparse(n, ed, k_e) if jacobian else None
+    jf, jk, _ = joint_forces(sys_, q, jacobian)
+    jd = sys_.joints.dofs
     if jd.shape[0]:
         f += np.bincount(jd.ravel(), weights=jf.ravel(), minlength=n)
         if jacobian:
-            rows = np.repeat(jd, 6, axis=1).ravel()
-            cols = np.tile(jd, (1, 6)).ravel()
-            K = K + sps.csr_matrix((jk.ravel(), (rows, cols)), shape=(n, n))
+            K = K + _assemble_sparse(n, jd, jk)
     return f, K
 
 
@@ -354,16 +343,18 @@ def joint_forces(model, q: ArrayLike, jacobian: bool = True):
     Returns
     -------
     f_j : (m, 6) float
-        ``dU_j / d[a, b]`` on the two slopes of each kink joint (dofs ``model._kinks[0]``).
+        ``dU_j / d[a, b]`` on the two slopes of each kink joint (dofs
+        ``model.kink_joints.dofs``).
     k_j : (m, 6, 6) float or None
     U : float
         ``sum_j k_j / 2 |w_j - R0_j u_j|^2``.
     """
-    q = np.ascontiguousarray(q, dtype=float)
-    jd, R0, kj = model._kinks
-    f = np.empty((jd.shape[0], 6))
-    k = np.empty((jd.shape[0], 6, 6))
-    U = _kernels._kink_joints(q, jd, R0, kj, jacobian, f, k) if jd.shape[0] else 0.0
+    sys_ = _system(model)
+    q = np.ascontiguousarray(_full("q", q, sys_.mesh.n_dofs))
+    j = sys_.joints
+    f = np.empty((len(j), 6))
+    k = np.empty((len(j), 6, 6))
+    U = _kernels._kink_joints(q, j.dofs, j.rotations, j.stiffness, jacobian, f, k) if len(j) else 0.0
     return f, (k if jacobian else None), float(U)
 
 
@@ -373,11 +364,6 @@ def strain_energy(model, q: ArrayLike) -> float:
     return float(u.sum()) + joint_forces(model, q, False)[2]
 
 
-def _vector_powers(mesh) -> NDArray[np.float64]:
-    """Power of ``L`` in each scalar shape function (``Element.length_orders``)."""
-    return mesh.element.function_length_orders()
-
-
 def mass_matrix(model) -> sps.csr_matrix:
     """Consistent mass matrix ``rho A sum_e int N^T N dx`` (exact), sparse ``(n_dofs, n_dofs)``.
 
@@ -385,29 +371,17 @@ def mass_matrix(model) -> sps.csr_matrix:
     length order of each nodal vector, ``Element.length_orders``), exact for shape functions
     that scale so.
     """
-    key = "mass"
-    if key not in model._cache:
-        mesh = model.mesh
-        L = mesh.element_lengths
-        M1 = mesh.element.mass_integrals(1.0)
-        k = _vector_powers(mesh)
-        Me = M1[None] * L[:, None, None] ** (1.0 + k[:, None] + k[None, :])[None]
-        Me = model.section.rhoA * Me
-        nf = M1.shape[0]
-        full = np.einsum("eij,ab->eiajb", Me, np.eye(3)).reshape(L.size, 3 * nf, 3 * nf)
-        model._cache[key] = _assemble_sparse(model, full)
-        model._cache["mass_e"] = full
-    return model._cache[key]
+    sys_ = _system(model)
+    return _assemble_sparse(sys_.mesh.n_dofs, sys_.edofs, sys_.element_mass())
 
 
-def _line_load_vector(model, f_of_x) -> NDArray[np.float64]:
+def _line_load_vector(mesh, f_of_x) -> NDArray[np.float64]:
     """Consistent nodal load ``sum_e int N^T f(x) dx`` of a load per length ``f``."""
-    mesh = model.mesh
     L = mesh.element_lengths
     xg, wg = quadrature("gauss", 8)
     nf = mesh.element.n_functions()
     N1 = mesh.element.shape_functions(xg, 1.0)  # (m, nf) at unit length
-    k = _vector_powers(mesh)
+    k = mesh.element.function_length_orders()
     x = mesh.element_starts[:, None] + L[:, None] * xg[None, :]  # (ne, m)
     if callable(f_of_x):
         fv = np.asarray(f_of_x(x.ravel()), dtype=float)
@@ -424,23 +398,28 @@ def _line_load_vector(model, f_of_x) -> NDArray[np.float64]:
 
 def gravity_forces(model) -> NDArray[np.float64]:
     """Generalised gravity force ``rho A int N^T g dx`` (exact), ``(n_dofs,)``."""
-    return _line_load_vector(model, model.section.rhoA * model._gravity)
+    m = _system(model).model
+    return _line_load_vector(m.mesh, m.section.rhoA * m.gravity_acceleration)
+
+
+def _dead_loads(model) -> NDArray[np.float64]:
+    mesh = model.mesh
+    F = np.zeros(mesh.n_dofs)
+    pos = 3 * mesh.element.vector_index("r")
+    for i, Fv in model.point_forces:
+        F[i * mesh.dofs_per_node + pos : i * mesh.dofs_per_node + pos + 3] += Fv
+    g = model.gravity_acceleration
+    if np.any(g != 0) and model.section.rhoA > 0:
+        F += _line_load_vector(mesh, model.section.rhoA * g)
+    for f in model.distributed_loads:
+        F += _line_load_vector(mesh, f)
+    return F
 
 
 def dead_loads(model) -> NDArray[np.float64]:
-    """Sum of the configuration-independent loads: point forces, gravity, distributed."""
-    key = "dead"
-    if key not in model._cache:
-        mesh = model.mesh
-        F = np.zeros(mesh.n_dofs)
-        for i, Fv in model._forces:
-            F[i * mesh.dofs_per_node : i * mesh.dofs_per_node + 3] += Fv
-        if np.any(model._gravity != 0) and model.section.rhoA > 0:
-            F += gravity_forces(model)
-        for f in model._distributed:
-            F += _line_load_vector(model, f)
-        model._cache[key] = F
-    return model._cache[key]
+    """Sum of the configuration-independent loads: point forces, gravity, distributed,
+    ``(n_dofs,)``."""
+    return _system(model).dead.F.copy()
 
 
 def moment_forces(model, q: ArrayLike, jacobian: bool = True):
@@ -454,29 +433,20 @@ def moment_forces(model, q: ArrayLike, jacobian: bool = True):
     dQ : (m, 3, 3) float or None
         ``dQ / dr_x = [M]x / s - 2 (M x r_x) r_x^T / s^2`` with ``s = |r_x|^2``.
     """
-    mesh = model.mesh
-    q = np.asarray(q, dtype=float)
-    Q = np.zeros(mesh.n_dofs)
-    m = len(model._moments)
-    dofs = np.empty((m, 3), dtype=np.int64)
-    dQ = np.empty((m, 3, 3)) if jacobian else None
-    slope = 3 * mesh.element.vector_index("r_x")
-    for k, (i, M) in enumerate(model._moments):  # one entry per moment, not per element
-        d = i * mesh.dofs_per_node + slope + np.arange(3)
-        a = q[d]
-        s = a @ a
-        Mxa = np.cross(M, a)
-        Q[d] += Mxa / s
-        dofs[k] = d
-        if jacobian:
-            Mx = np.array([[0, -M[2], M[1]], [M[2], 0, -M[0]], [-M[1], M[0], 0]])
-            dQ[k] = Mx / s - 2.0 * np.outer(Mxa, a) / s**2
-    return Q, dofs, dQ
+    sys_ = _system(model)
+    q = np.ascontiguousarray(_full("q", q, sys_.mesh.n_dofs))
+    m = sys_.moments
+    f = np.empty((len(m), 3))
+    k = np.empty((len(m), 3, 3))
+    _kernels._end_moments(q, m.dofs, m.moments, 1.0, jacobian, f, k)  # f = -Q, k = -dQ
+    Q = np.zeros(sys_.mesh.n_dofs)
+    np.add.at(Q, m.dofs.ravel(), -f.ravel())
+    return Q, m.dofs.copy(), (-k if jacobian else None)
 
 
 def external_forces(model, q: ArrayLike) -> NDArray[np.float64]:
     """All applied generalised forces at ``q`` (dead loads plus end moments), ``(n_dofs,)``."""
-    F = dead_loads(model).copy()
-    if model._moments:
+    F = dead_loads(model)
+    if len(_system(model).moments):
         F += moment_forces(model, q, jacobian=False)[0]
     return F

@@ -430,13 +430,14 @@ class Model:
         self._moments: list[tuple[int, NDArray[np.float64]]] = []
         self._gravity = np.zeros(3)
         self._distributed: list = []
-        self._reduction: Reduction | None = None
-        self._cache: dict = {}
+        self._system = None
         if joints not in ("rigid", "hinge"):
             raise ParameterError(f"joints must be 'rigid' or 'hinge', got {joints!r}")
         self.joints = joints
         self.joint_stiffness = _positive("joint_stiffness", joint_stiffness)
-        self._kinks = (np.zeros((0, 6), dtype=np.int64), np.zeros((0, 3, 3)), np.zeros(0))
+        from ancf.system import KinkJoints
+
+        self._kinks = KinkJoints(np.zeros((0, 6), dtype=np.int64), np.zeros((0, 3, 3)), np.zeros(0))
         if joints == "rigid":
             self._rigid_joint_rows()
 
@@ -476,7 +477,9 @@ class Model:
                 dofs = np.array([self._dof(i + 1, sl, k), self._dof(i, sl, k)])
                 self._rows.append((dofs, np.array([1.0, -c]), 0.0))
         if kd:
-            self._kinks = (np.array(kd, dtype=np.int64), np.array(kt), np.array(kk))
+            from ancf.system import KinkJoints
+
+            self._kinks = KinkJoints(np.array(kd, dtype=np.int64), np.array(kt), np.array(kk))
 
     def _c2_projection(self, mesh: CableMesh) -> CableMesh:
         """The least-squares projection ``B (B^T B)^-1 B^T q`` of the mesh onto the C2 space
@@ -523,8 +526,7 @@ class Model:
         return a
 
     def _changed(self):
-        self._reduction = None
-        self._cache.clear()
+        self._system = None
 
     # ------------------------------------------------------------------ boundary conditions
     def clamp(self, node: int) -> Model:
@@ -696,134 +698,44 @@ class Model:
 
     # ------------------------------------------------------------------ reduction
     def reduction(self) -> Reduction:
-        """The exact elimination ``q = q_p + T d`` of joints, C2 links and constraints.
+        """The exact elimination ``q = q_p + T d`` of joints, C2 links and constraints
+        (``self.system().reduction``).
 
-        The base basis ``B0`` ties the positions of joint nodes (or is ``ancf.c2_basis`` with
-        ``c2=True``). The constraint rows ``G q = g`` become ``(G B0) d0 = g``; each connected
-        group of them is solved with an SVD (particular solution and null space), so ``T``
-        stays banded.
+        The base basis ``B0`` (:meth:`base_basis`) ties the positions of joint nodes (or is
+        ``ancf.c2_basis`` with ``c2=True``). The constraint rows ``G q = g`` become
+        ``(G B0) d0 = g``; each connected group of them is solved with an SVD (particular
+        solution and null space), so ``T`` stays banded.
         """
-        if self._reduction is None:
-            self._reduction = self._build_reduction()
-        return self._reduction
+        return self.system().reduction
 
-    def _base_basis(self) -> sps.csr_matrix:
+    def system(self):
+        """The :class:`ancf.System` of the model (built on first use and again after any
+        change of the model: a boundary condition, load or constraint)."""
+        if self._system is None:
+            from ancf.system import System
+
+            self._system = System(self)
+        return self._system
+
+    def base_basis(self) -> sps.csr_matrix:
+        """``B0`` (n_dofs, n0): the coordinates before the constraints, ``q = B0 d0``.
+
+        The identity with the position of each joint's second node tied to the first, or
+        the C2 basis ``ancf.c2_basis(mesh)`` with ``c2=True``.
+        """
         mesh = self.mesh
         if self.c2:
             return self._c2_basis
         k = mesh.dofs_per_node
         n = mesh.n_dofs
+        pos = 3 * mesh.element.vector_index("r")
         keep = np.ones(n, dtype=bool)
         for i in mesh.joints:
-            keep[(i + 1) * k : (i + 1) * k + 3] = False
+            keep[(i + 1) * k + pos : (i + 1) * k + pos + 3] = False
         cols = np.cumsum(keep) - 1
         for i in mesh.joints:
-            cols[(i + 1) * k : (i + 1) * k + 3] = cols[i * k : i * k + 3]
+            cols[(i + 1) * k + pos : (i + 1) * k + pos + 3] = cols[i * k + pos : i * k + pos + 3]
         return sps.csr_matrix((np.ones(n), (np.arange(n), cols)), shape=(n, int(keep.sum())))
-
-    def _build_reduction(self) -> Reduction:
-        B0 = self._base_basis()
-        n0 = B0.shape[1]
-        n = self.mesh.n_dofs
-        d_p = np.zeros(n0)
-        new_cols: list[tuple[float, NDArray, NDArray]] = []  # (position key, rows, values)
-        touched = np.zeros(0, dtype=np.int64)
-        if self._rows:
-            # each constraint row c . q[dofs] = g becomes a sparse row over the columns of B0
-            rows = []
-            B0r = (B0.indptr, B0.indices, B0.data)
-            for dofs, coef, val in self._rows:
-                acc: dict[int, float] = {}
-                for dof, cf in zip(dofs.tolist(), coef.tolist()):
-                    for p in range(B0r[0][dof], B0r[0][dof + 1]):
-                        c = int(B0r[1][p])
-                        acc[c] = acc.get(c, 0.0) + cf * float(B0r[2][p])
-                acc = {c: v for c, v in acc.items() if v != 0.0}
-                rows.append((np.array(sorted(acc), dtype=np.int64),
-                             np.array([acc[c] for c in sorted(acc)]), val))
-            touched = np.unique(np.concatenate([c for c, _, _ in rows]))
-            # connected groups of rows sharing columns (union-find over the few rows)
-            parent = list(range(len(rows)))
-
-            def find(i):
-                while parent[i] != i:
-                    parent[i] = parent[parent[i]]
-                    i = parent[i]
-                return i
-
-            owner: dict[int, int] = {}
-            for k, (cols, _, _) in enumerate(rows):
-                for c in cols.tolist():
-                    if c in owner:
-                        a, b = find(k), find(owner[c])
-                        if a != b:
-                            parent[a] = b
-                    else:
-                        owner[c] = k
-            groups: dict[int, list[int]] = {}
-            for k in range(len(rows)):
-                groups.setdefault(find(k), []).append(k)
-            for members in groups.values():
-                cols = np.unique(np.concatenate([rows[k][0] for k in members]))
-                pos = {c: j for j, c in enumerate(cols.tolist())}
-                As = np.zeros((len(members), cols.size))
-                gs = np.array([rows[k][2] for k in members])
-                for i, k in enumerate(members):
-                    for c, v in zip(rows[k][0].tolist(), rows[k][1].tolist()):
-                        As[i, pos[c]] += v
-                U, sv, Vt = np.linalg.svd(As)
-                tol = max(As.shape) * np.finfo(float).eps * (sv[0] if sv.size else 1.0)
-                rank = int((sv > tol).sum())
-                xs = Vt[:rank].T @ ((U[:, :rank].T @ gs) / sv[:rank])
-                if np.linalg.norm(As @ xs - gs) > 1e-9 * (1.0 + np.linalg.norm(gs)):
-                    raise ParameterError(
-                        f"conflicting constraints on coordinates {cols.tolist()} (e.g. a node both "
-                        "fixed at two different values)"
-                    )
-                d_p[cols] = xs
-                N = Vt[rank:].T
-                N = np.where(np.abs(N) < 1e-14, 0.0, N)
-                for k in range(N.shape[1]):
-                    col = N[:, k]
-                    j = int(np.argmax(np.abs(col)))
-                    col = col * np.sign(col[j])
-                    nz = np.flatnonzero(col)
-                    new_cols.append((float(cols[0]) + 1e-3 * (k + 1), cols[nz], col[nz]))
-        untouched = np.setdiff1d(np.arange(n0), touched)
-        # T0 with columns ordered by position so that the band structure survives
-        keys = np.concatenate([untouched.astype(float), np.array([k for k, _, _ in new_cols])])
-        order = np.argsort(keys, kind="stable")
-        newpos = np.empty(keys.size, dtype=np.int64)
-        newpos[order] = np.arange(keys.size)
-        r_i = [untouched] + [r for _, r, _ in new_cols]
-        c_i = [newpos[: untouched.size]] + [
-            np.full(r.size, newpos[untouched.size + m]) for m, (_, r, _) in enumerate(new_cols)
-        ]
-        v_i = [np.ones(untouched.size)] + [v for _, _, v in new_cols]
-        T0 = sps.csr_matrix(
-            (np.concatenate(v_i), (np.concatenate(r_i), np.concatenate(c_i))), shape=(n0, keys.size)
-        )
-        T = sps.csr_matrix(B0 @ T0)
-        T.eliminate_zeros()
-        T.sort_indices()
-        q_p = np.asarray(B0 @ d_p).ravel()
-        # bandwidth of T^T K T for element-local K
-        ed = self.mesh.element_dofs
-        cmin = np.full(n, np.iinfo(np.int64).max)
-        cmax = np.full(n, -1)
-        rows_of = np.repeat(np.arange(n), np.diff(T.indptr))
-        if T.nnz:
-            np.minimum.at(cmin, rows_of, T.indices)
-            np.maximum.at(cmax, rows_of, T.indices)
-        lo = cmin[ed].min(axis=1)
-        hi = cmax[ed].max(axis=1)
-        jd = self._kinks[0]
-        if jd.shape[0]:  # the kink joints couple the slopes of two nodes: in the band too
-            lo = np.concatenate([lo, cmin[jd].min(axis=1)])
-            hi = np.concatenate([hi, cmax[jd].max(axis=1)])
-        ok = hi >= 0
-        bw = int((hi[ok] - lo[ok]).max()) if ok.any() else 0
-        return Reduction(T=T, q_p=q_p, kl=bw, ku=bw)
 
     # ------------------------------------------------------------------ summaries
     @property
@@ -834,6 +746,45 @@ class Model:
     @property
     def has_moments(self) -> bool:
         return bool(self._moments)
+
+    @property
+    def constraints(self) -> list[tuple[NDArray[np.int64], NDArray[np.float64], float]]:
+        """The linear constraint rows ``(dofs, coefficients, value)``, meaning
+        ``sum_k c_k q[dofs_k] = value``, in the order given (boundary conditions, rigid joint
+        ties, :meth:`fix`, :meth:`constrain`)."""
+        return list(self._rows)
+
+    @property
+    def point_forces(self) -> list[tuple[int, NDArray[np.float64]]]:
+        """``[(node, F), ...]`` dead point forces [N]."""
+        return list(self._forces)
+
+    @property
+    def end_moments(self) -> list[tuple[int, NDArray[np.float64]]]:
+        """``[(node, M), ...]`` end moments [N m] on the slope directions."""
+        return list(self._moments)
+
+    @property
+    def gravity_acceleration(self) -> NDArray[np.float64]:
+        """(3,) the summed gravity of :meth:`gravity` [m/s^2]."""
+        return self._gravity.copy()
+
+    @property
+    def distributed_loads(self) -> list:
+        """Loads per unit length of :meth:`distributed_load` (3-vectors or callables)."""
+        return list(self._distributed)
+
+    @property
+    def kink_joints(self):
+        """The rigid kink joints (:class:`ancf.system.KinkJoints`: slope dofs (m, 6),
+        reference rotations (m, 3, 3), penalty factors (m,)); empty for ``joints="hinge"``
+        or a mesh without kinks."""
+        return self._kinks
+
+    @property
+    def c2_basis(self) -> sps.csr_matrix | None:
+        """``B`` of ``q = B d`` with ``c2=True`` (``ancf.c2_basis(model.input_mesh)``), else None."""
+        return self._c2_basis
 
     def __repr__(self) -> str:
         return (

@@ -127,7 +127,8 @@ def test_dynamic_bad_input():
 def test_end_moment_dynamics_conserves_energy_with_moment_potential():
     """A planar tip moment M (conservative in the plane, potential -M theta_tip) applied at
     t = 0 to a clamped cable: kinetic + strain - M theta_tip is conserved with rho_inf = 1
-    (exercises the LAPACK path taken for configuration-dependent loads)."""
+    (the end-moment contribution, configuration-dependent with a non-symmetric tangent, in the
+    numba time loop)."""
     s = ancf.Section(E=1e6, A=0.05 * 0.05, I=0.05**4 / 12, rho=4000.0)
     M = 0.5 * np.pi * s.EI
     model = ancf.Model(ancf.CableMesh.straight(1.0, 4), s).clamp(0).end_moment(-1, (0.0, 0.0, M))
@@ -210,10 +211,11 @@ def test_c2_flexible_pendulum_stretch_matches_cable5():
 
 def test_run_ends_exactly_at_t_end_when_dt_does_not_divide_it():
     """t_end = 0.1, dt = 0.03: ceil(0.1 / 0.03) = 4 equal steps of 0.025, ending at 0.1 (not 0.12);
-    the states equal those of a run asked for dt = 0.025 directly (both integration paths)."""
+    the states equal those of a run asked for dt = 0.025 directly (with and without an
+    end-moment contribution)."""
     for moment in (False, True):
         model = _pendulum()
-        if moment:  # end moments take the Python/LAPACK path
+        if moment:  # a configuration-dependent load in the time loop
             model.end_moment(-1, (0.0, 0.0, 1e-3))
         res = ancf.solve_dynamic(model, 0.1, 0.03)
         assert res.t[-1] == 0.1 and res.iterations.size == 4
@@ -225,9 +227,9 @@ def test_run_ends_exactly_at_t_end_when_dt_does_not_divide_it():
 
 def test_dynamic_convergence_error_reports_residual_on_both_paths():
     """A step that cannot converge (one Newton iteration, tight tolerance) raises
-    ConvergenceError with the last residual and the step's residual history, on the numba path
-    and on the LAPACK path (taken when the model has an end moment, here a zero one); both
-    paths compute the same first-iteration residual |M a + f - F| = |f(q_0) - F| at step 1."""
+    ConvergenceError with the last residual and the step's residual history, with and without
+    an end-moment contribution (here a zero one, which must not change the residual); both
+    compute the same first-iteration residual |M a + f - F| = |f(q_0) - F| at step 1."""
     results = []
     for moment in (False, True):
         model = _pendulum()
@@ -257,8 +259,8 @@ def test_rigid_joint_dynamics_equals_jointless_pendulum():
 
 def test_rigid_kink_joint_dynamics_both_paths_conserve_energy():
     """A pinned pendulum kinked 20 deg at its middle (rigid kink joint: direction penalty in the
-    strain energy, exact for motion in the kink's plane) swinging in its plane under gravity: the numba generalised-alpha path and the
-    LAPACK path (taken with a zero end moment) give the same motion, total energy (joint energy
+    strain energy, exact for motion in the kink's plane) swinging in its plane under gravity:
+    with and without a (zero) end-moment contribution the motion is the same, total energy (joint energy
     included) is conserved with rho_inf = 1 to the bound of the jointless pendulum test, and
     the joint angle stays at 20 deg (the kink is rigid in its plane)."""
     s = ancf.Section(E=1e7, A=0.05 * 0.05, I=0.05**4 / 12, rho=4000.0)

@@ -359,7 +359,7 @@ def test_kink_joint_in_elastic_forces_matches_finite_differences():
     r = np.c_[x, 0 * x, 0 * x]
     r[3:] = r[2] + (x[3:, None] - 2.0) * t[3:]
     model = ancf.Model(ancf.CableMesh(x, r, t), _section())
-    assert model._kinks[0].shape == (1, 6)
+    assert model.kink_joints.dofs.shape == (1, 6)
     q = model.mesh.q + 1e-2 * np.random.default_rng(5).normal(size=model.mesh.n_dofs)
     f, K = ancf.elastic_forces(model, q)
     h = 1e-6

@@ -33,7 +33,7 @@ def _case1(n, order=3, **kw):
 
 
 def _tip_error(res, ux, uy):
-    u = res.mesh.r[-1] - res._ref.r[-1]
+    u = res.mesh.r[-1] - res.reference.r[-1]
     return np.hypot(u[0] - ux, u[1] - uy), u
 
 
@@ -180,7 +180,7 @@ def test_rotated_clamp_direction_gives_rotated_solution():
     model = ancf.Model(mesh, sec).clamp(0).point_force(-1, F)
     res = ancf.solve_static(model, steps=5, tol=1e-10)
     ref8 = ancf.solve_static(_case1(8), steps=5, tol=1e-10)
-    u_ref = ref8.mesh.r[-1] - ref8._ref.r[-1]
+    u_ref = ref8.mesh.r[-1] - ref8.reference.r[-1]
     assert_allclose(res.mesh.r[-1] - mesh.r[-1], R @ u_ref, rtol=0, atol=1e-10)
 
 
@@ -318,8 +318,8 @@ def test_model_bad_input_raises_parameter_error():
         ancf.Section.rectangle(0.01, 0.02, E=2e11, nu="a", rho=7800)
     # the accepted forms still work: a positive magnitude is -z, the vector is taken as given
     ok = ancf.Model(mesh, _case1_section()).gravity(9.81).gravity((0.0, 1.0, 0.0))
-    assert_allclose(ok._gravity, [0.0, 1.0, -9.81])
-    assert model.constrain([-1], [1.0])._rows[-1][0][0] == mesh.n_dofs - 1
+    assert_allclose(ok.gravity_acceleration, [0.0, 1.0, -9.81])
+    assert model.constrain([-1], [1.0]).constraints[-1][0][0] == mesh.n_dofs - 1
 
 
 def test_converged_by_reports_round_off_acceptance():
@@ -431,8 +431,6 @@ def test_rigid_kink_joint_against_linear_frame_theory():
     differences of the reduced residual; eigen: no zero mode (the joint is rigid in and out of
     its plane) against two for the hinge; a rigid rotation about the kink's normal gives zero
     energy, one out of its plane the documented spurious energy (order (theta0 alpha)^2)."""
-    from ancf.solve import _System
-
     sec = ancf.Section(E=2.07e11, A=0.01, I=0.1**4 / 12, rho=7800.0)
     alpha = np.radians(30.0)
     P = 1e-6 * sec.EI / 16
@@ -444,14 +442,13 @@ def test_rigid_kink_joint_against_linear_frame_theory():
     hinge = ancf.Model(mesh, sec, joints="hinge").clamp(0).pin(-1).point_force(-1, (0.0, -P, 0.0))
     assert abs(ancf.solve_static(hinge, steps=1).displacement()[1]) < 1e-3 * abs(P * uy)
     # exact tangent of the joint term (a perturbed, non-equilibrium state)
-    system = _System.of(ancf.Model(mesh, sec).clamp(0))
+    system = ancf.System(ancf.Model(mesh, sec).clamp(0))
     rng = np.random.default_rng(3)
     d = system.project(mesh.q) + 1e-3 * rng.normal(size=system.n)
-    _, ab, _, _ = system.internal(d, 0.0)
-    K = system.band_to_sparse(ab).toarray()
+    K = system.tangent(d, 0.0).toarray()
     h = 1e-7
     Kfd = np.column_stack([
-        (system.internal(d + h * e, 0.0, jac=False)[0] - system.internal(d - h * e, 0.0, jac=False)[0]) / (2 * h)
+        (system.residual(d + h * e, 0.0) - system.residual(d - h * e, 0.0)) / (2 * h)
         for e in np.eye(system.n)
     ])
     assert np.abs(K - Kfd).max() < 1e-6 * np.abs(K).max()
@@ -459,13 +456,13 @@ def test_rigid_kink_joint_against_linear_frame_theory():
     w_hinge, _ = ancf.eigen(ancf.Model(mesh, sec, joints="hinge").clamp(0), 4)
     assert np.all(w_rigid > 0) and np.sum(w_hinge == 0.0) == 2
     free = ancf.Model(mesh, sec)
-    k = free._kinks[2][0]
+    k = free.kink_joints.stiffness[0]
     assert_allclose(k, 1e4 * sec.EI / 1.0, rtol=1e-15)
     c, s_ = np.cos(0.7), np.sin(0.7)
     for Q, exact in ((np.array([[c, -s_, 0], [s_, c, 0], [0, 0, 1]]), True),
                      (np.array([[1, 0, 0], [0, c, -s_], [0, s_, c]]), False)):
         q_rot = ancf.CableMesh(mesh.x, mesh.r @ Q.T, mesh.r_x @ Q.T).q
-        U_rot = _System.of(free).internal(q_rot, 0.0, jac=False)[2]
+        U_rot = free.system().strain_energy(free.system().project(q_rot))
         # closed form k/2 |Q R0 u0 - R0 Q u0|^2 with R0 the 30 deg rotation about z
         R0 = np.array([[np.cos(alpha), -np.sin(alpha), 0], [np.sin(alpha), np.cos(alpha), 0], [0, 0, 1]])
         u0 = np.array([1.0, 0.0, 0.0])
