@@ -33,15 +33,17 @@ def _locate(x0, xp):
 
 
 @nb.njit(**JIT)
-def _shape(degree, xi, length, der, out):
-    if degree == 3:
+def _shape(kernel, xi, length, der, out):
+    """Shape functions of the element with kernel id ``kernel`` (``Element.kernel``): 0
+    Cable3, 1 Cable5. A new element adds its generated kernel here."""
+    if kernel == 0:
         _shape3(xi, length, der, out)
-    else:
+    elif kernel == 1:
         _shape5(xi, length, der, out)
 
 
 @nb.njit(**JIT)
-def _cable_eval(x0, lens, coords, degree, x, der, out):
+def _cable_eval(x0, lens, coords, kernel, x, der, out):
     """Evaluate the ``der``-th derivative of a cable mesh at the parameters ``x``.
 
     ``x0`` (ne,) element start parameters, ``lens`` (ne,) element lengths, ``coords``
@@ -53,7 +55,7 @@ def _cable_eval(x0, lens, coords, degree, x, der, out):
         xp = x[p]
         e = _locate(x0, xp)
         L = lens[e]
-        _shape(degree, (xp - x0[e]) / L, L, der, buf)
+        _shape(kernel, (xp - x0[e]) / L, L, der, buf)
         s0 = 0.0
         s1 = 0.0
         s2 = 0.0
@@ -68,13 +70,13 @@ def _cable_eval(x0, lens, coords, degree, x, der, out):
 
 
 @nb.njit(**JIT)
-def _cable_eval_elem(lens, coords, degree, elem, xi, der, out):
+def _cable_eval_elem(lens, coords, kernel, elem, xi, der, out):
     """Evaluate the ``der``-th derivative at local coordinates ``xi`` of given elements."""
     nf = coords.shape[1]
     buf = np.empty(nf)
     for p in range(xi.size):
         e = elem[p]
-        _shape(degree, xi[p], lens[e], der, buf)
+        _shape(kernel, xi[p], lens[e], der, buf)
         for c in range(3):
             s = 0.0
             for i in range(nf):
@@ -123,7 +125,7 @@ def _bezier_decompose(t, c, k, ns, out):
 
 
 @nb.njit(**JIT)
-def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, xi_out, d_out):
+def _closest_newton(lens, coords, kernel, points, pidx, elem, xi0, tol, maxit, xi_out, d_out):
     """Newton iterations on ``f(x) = (r(x) - p) . r'(x) = 0`` inside one element each.
 
     Start ``k`` refines point ``points[pidx[k]]`` in element ``elem[k]`` from the local
@@ -141,9 +143,9 @@ def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, x
         L = lens[e]
         xc = xi0[k]
         for it in range(maxit):
-            _shape(degree, xc, L, 0, b0)
-            _shape(degree, xc, L, 1, b1)
-            _shape(degree, xc, L, 2, b2)
+            _shape(kernel, xc, L, 0, b0)
+            _shape(kernel, xc, L, 1, b1)
+            _shape(kernel, xc, L, 2, b2)
             f = 0.0
             df = 0.0
             for c in range(3):
@@ -168,7 +170,7 @@ def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, x
             xc = xn
             if done:
                 break
-        _shape(degree, xc, L, 0, b0)
+        _shape(kernel, xc, L, 0, b0)
         d2 = 0.0
         for c in range(3):
             r = 0.0
@@ -180,7 +182,7 @@ def _closest_newton(lens, coords, degree, points, pidx, elem, xi0, tol, maxit, x
 
 
 @nb.njit(**JIT)
-def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
+def _cable_strains(coords, lens, kernel, xa, xb, eps_out, kap_out):
     """Axial strain ``|r'| - 1`` at the axial points ``xa`` and curvature vectors
     ``(r' x r'') / |r'|^2`` at the bending points ``xb`` of every element.
 
@@ -196,7 +198,7 @@ def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
     for e in range(ne):
         L = lens[e]
         for p in range(xa.size):
-            _shape(degree, xa[p], L, 1, n1)
+            _shape(kernel, xa[p], L, 1, n1)
             for c in range(3):
                 s = 0.0
                 for i in range(nf):
@@ -204,8 +206,8 @@ def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
                 a[c] = s
             eps_out[e, p] = np.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) - 1.0
         for p in range(xb.size):
-            _shape(degree, xb[p], L, 1, n1)
-            _shape(degree, xb[p], L, 2, n2)
+            _shape(kernel, xb[p], L, 1, n1)
+            _shape(kernel, xb[p], L, 2, n2)
             for c in range(3):
                 s1 = 0.0
                 s2 = 0.0
@@ -221,7 +223,7 @@ def _cable_strains(coords, lens, degree, xa, xb, eps_out, kap_out):
 
 
 @nb.njit(**JIT)
-def _cable_element(ce, L, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f, k,
+def _cable_element(ce, L, kernel, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f, k,
                    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc):
     """Elastic force ``f`` (nd,), tangent ``k`` (nd, nd) and strain energy of one element.
 
@@ -235,13 +237,13 @@ def _cable_element(ce, L, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac,
     nd = 3 * nf
     na = xa.size
     energy = 0.0
-    # shape functions from unit-length tables: N_i^(m)(xi; L) = L^(k_i - m) N_i^(m)(xi; 1)
+    # shape functions from unit-length tables: N_i^(m)(xi; L) = L^(k_i - m) N_i^(m)(xi; 1),
+    # k_i the length order of function i (Element.length_orders, in sc[2])
     Ta1, Tb1, Tb2 = tabs
-    vp = nf // 2
     for i in range(nf):
-        ki = i % vp
-        sc[0, i] = L ** (ki - 1)
-        sc[1, i] = L ** (ki - 2)
+        ki = sc[2, i]
+        sc[0, i] = L ** (ki - 1.0)
+        sc[1, i] = L ** (ki - 2.0)
     for i in range(nd):
         f[i] = 0.0
     if jac:
@@ -474,7 +476,7 @@ def _cable_element(ce, L, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac,
 
 
 @nb.njit(**JIT)
-def _cable_damping(ce, ve, L, degree, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2, m33):
+def _cable_damping(ce, ve, L, kernel, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2, m33):
     """Add the strain-rate damping force of one element to ``f`` and ``cfac * C`` to ``k``.
 
     Virtual work ``int d_eps eps_dot d(eps) + d_K K_dot . dK dx`` (Exudyn's axial and bending
@@ -487,7 +489,7 @@ def _cable_damping(ce, ve, L, degree, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
     if da > 0.0:
         for p in range(xa.size):
             w = Ga[p, p] * L
-            _shape(degree, xa[p], L, 1, n1)
+            _shape(kernel, xa[p], L, 1, n1)
             a0 = 0.0
             a1 = 0.0
             a2 = 0.0
@@ -521,8 +523,8 @@ def _cable_damping(ce, ve, L, degree, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
         Jb = m33[1]
         for p in range(xb.size):
             w = wb[p] * L
-            _shape(degree, xb[p], L, 1, n1)
-            _shape(degree, xb[p], L, 2, n2)
+            _shape(kernel, xb[p], L, 1, n1)
+            _shape(kernel, xb[p], L, 2, n2)
             a = np.zeros(3)
             b = np.zeros(3)
             va = np.zeros(3)
@@ -584,26 +586,30 @@ def _cable_work(nf, na):
 
 
 @nb.njit(**JIT)
-def _cable_tables(degree, nf, xa, xb):
+def _cable_tables(kernel, lorders, xa, xb):
     """Unit-length shape-function derivative tables (r' at ``xa``; r', r'' at ``xb``) and a
-    (2, nf) scale buffer."""
+    (3, nf) scale buffer whose last row holds the length orders ``lorders`` (nf,)."""
+    nf = lorders.size
     Ta1 = np.empty((xa.size, nf))
     Tb1 = np.empty((xb.size, nf))
     Tb2 = np.empty((xb.size, nf))
     buf = np.empty(nf)
     for p in range(xa.size):
-        _shape(degree, xa[p], 1.0, 1, buf)
+        _shape(kernel, xa[p], 1.0, 1, buf)
         Ta1[p] = buf
     for p in range(xb.size):
-        _shape(degree, xb[p], 1.0, 1, buf)
+        _shape(kernel, xb[p], 1.0, 1, buf)
         Tb1[p] = buf
-        _shape(degree, xb[p], 1.0, 2, buf)
+        _shape(kernel, xb[p], 1.0, 2, buf)
         Tb2[p] = buf
-    return (Ta1, Tb1, Tb2), np.empty((2, nf))
+    sc = np.empty((3, nf))
+    for i in range(nf):
+        sc[2, i] = lorders[i]
+    return (Ta1, Tb1, Tb2), sc
 
 
 @nb.njit(**JIT)
-def _cable_elastic(coords, lens, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f_out, k_out, u_out):
+def _cable_elastic(coords, lens, kernel, lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f_out, k_out, u_out):
     """Elastic forces, exact tangent stiffness and strain energy of every cable element.
 
     ``coords`` (ne, nf, 3), ``Ga`` (ne, na, na), ``eps0`` (ne, na), ``kap0`` (ne, nb, 3);
@@ -613,17 +619,17 @@ def _cable_elastic(coords, lens, degree, xa, Ga, diag, xb, wb, EA, EI, eps0, kap
     ne = coords.shape[0]
     nf = coords.shape[1]
     n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(degree, nf, xa, xb)
+    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
     kbuf = np.empty((3 * nf, 3 * nf))
     for e in range(ne):
         kk = k_out[e] if jac else kbuf
-        u_out[e] = _cable_element(coords[e], lens[e], degree, xa, Ga[e], diag, xb, wb, EA, EI,
+        u_out[e] = _cable_element(coords[e], lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI,
                                   eps0[e], kap0[e], jac, f_out[e], kk,
                                   n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
 
 
 @nb.njit(**JIT)
-def _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, diag, xb, wb,
+def _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag, xb, wb,
                   EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out,
                   vd, da, db, cfac):
     """Fused Newton step data in the free coordinates of ``q = q_p + T d``.
@@ -654,7 +660,7 @@ def _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, di
     nd = edofs.shape[1]
     nf = nd // 3
     n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(degree, nf, xa, xb)
+    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
     ce = np.empty((nf, 3))
     fe = np.empty(nd)
     ke = np.empty((nd, nd))
@@ -664,13 +670,13 @@ def _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, di
         for i in range(nf):
             for c in range(3):
                 ce[i, c] = q_out[edofs[e, 3 * i + c]]
-        energy += _cable_element(ce, lens[e], degree, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
+        energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
                                  kap0[e], jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
         if damped:
             for i in range(nf):
                 for c in range(3):
                     ve[i, c] = qd[edofs[e, 3 * i + c]]
-            _cable_damping(ce, ve, lens[e], degree, xa, Ga[e], xb, wb, da, db,
+            _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
                            cfac if jac else 0.0, fe, ke, n1, n2, m33)
         for i in range(nd):
             g = edofs[e, i]
@@ -769,73 +775,232 @@ def _csr_tmatvec(indptr, indices, data, x, out):
 
 
 @nb.njit(**JIT)
-def _band_lu_factor(ab, kl, ku):
-    """Banded LU **without pivoting**, in place in LAPACK ``gbtrf`` storage.
+def _band_lu(ab, kl, ku, ipiv):
+    """Banded LU with partial pivoting, in place in LAPACK ``gbtrf`` storage (the algorithm of
+    LAPACK ``dgbtf2``; Golub & Van Loan, *Matrix Computations*, 4th ed., 4.3.5).
 
-    Meant for the generalised-alpha iteration matrix ``c M + K`` (mass-dominated, definite in
-    practice); returns False on a pivot below ``1e-13`` of the largest diagonal entry (the
-    caller then falls back to LAPACK with partial pivoting).
+    ``ab`` (2 kl + ku + 1, n): entry ``A[i, j]`` at ``ab[kl + ku + i - j, j]``, the first
+    ``kl`` rows zero on entry (room for the fill-in of the row interchanges). Writes the pivot
+    rows into ``ipiv`` (n,); returns 0, or ``k + 1`` for a zero pivot in column ``k``.
     """
     n = ab.shape[1]
-    off = kl + ku
-    dmax = 0.0
+    kv = kl + ku
     for k in range(n):
-        dmax = max(dmax, abs(ab[off, k]))
-    tiny = 1e-13 * dmax
-    for k in range(n):
-        piv = ab[off, k]
-        if abs(piv) <= tiny:
-            return False
         iend = min(n, k + kl + 1)
-        jend = min(n, k + ku + 1)
+        p = k
+        big = abs(ab[kv, k])
         for i in range(k + 1, iend):
-            l = ab[off + i - k, k] / piv
-            ab[off + i - k, k] = l
-            if l == 0.0:
+            v = abs(ab[kv + i - k, k])
+            if v > big:
+                big = v
+                p = i
+        ipiv[k] = p
+        if big == 0.0:
+            return k + 1
+        jend = min(n, k + kv + 1)
+        if p != k:
+            for j in range(k, jend):
+                t = ab[kv + k - j, j]
+                ab[kv + k - j, j] = ab[kv + p - j, j]
+                ab[kv + p - j, j] = t
+        piv = ab[kv, k]
+        for i in range(k + 1, iend):
+            ab[kv + i - k, k] /= piv
+        for j in range(k + 1, jend):
+            akj = ab[kv + k - j, j]
+            if akj == 0.0:
                 continue
-            for j in range(k + 1, jend):
-                ab[off + i - j, j] -= l * ab[off + k - j, j]
-    return True
+            for i in range(k + 1, iend):
+                ab[kv + i - j, j] -= ab[kv + i - k, k] * akj
+    return 0
 
 
 @nb.njit(**JIT)
-def _band_lu_apply(ab, kl, ku, b):
-    """Solve with the factors of :func:`_band_lu_factor`; ``b`` becomes the solution."""
+def _band_lu_solve(ab, kl, ku, ipiv, b):
+    """Solve ``A x = b`` with the factors of :func:`_band_lu`; ``b`` (n,) becomes ``x``."""
     n = b.size
-    off = kl + ku
+    kv = kl + ku
     for k in range(n):
-        yk = b[k]
-        if yk != 0.0:
+        p = ipiv[k]
+        if p != k:
+            t = b[k]
+            b[k] = b[p]
+            b[p] = t
+        bk = b[k]
+        if bk != 0.0:
             for i in range(k + 1, min(n, k + kl + 1)):
-                b[i] -= ab[off + i - k, k] * yk
+                b[i] -= ab[kv + i - k, k] * bk
     for k in range(n - 1, -1, -1):
         s = b[k]
-        for j in range(k + 1, min(n, k + ku + 1)):
-            s -= ab[off + k - j, j] * b[j]
-        b[k] = s / ab[off, k]
+        for j in range(k + 1, min(n, k + kv + 1)):
+            s -= ab[kv + k - j, j] * b[j]
+        b[k] = s / ab[kv, k]
 
 
 @nb.njit(**JIT)
-def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, diag,
-            xb, wb, EA, EI, eps0, kap0, F_r, n_steps, dt, am, af, beta, gamma, tol_abs, max_iter,
-            stride, D_out, V_out, U_out, it_out, da, db, modified, jac_out, hist_out,
-            jd, R0j, kj):
+def _end_moments(q, mdofs, moments, lam, jac, f_out, k_out):
+    """End moments as forces on the slopes ``a = q[mdofs[m]]``: ``f = -lam (M x a) / |a|^2``
+    (the residual convention, internal minus applied) and, when ``jac``, its derivative
+    ``-lam ([M]x / s - 2 (M x a) a^T / s^2)``, ``s = |a|^2`` (``ancf.Model.end_moment``)."""
+    for m in range(mdofs.shape[0]):
+        a0 = q[mdofs[m, 0]]
+        a1 = q[mdofs[m, 1]]
+        a2 = q[mdofs[m, 2]]
+        M0 = moments[m, 0]
+        M1 = moments[m, 1]
+        M2 = moments[m, 2]
+        s = a0 * a0 + a1 * a1 + a2 * a2
+        c0 = M1 * a2 - M2 * a1
+        c1 = M2 * a0 - M0 * a2
+        c2 = M0 * a1 - M1 * a0
+        f_out[m, 0] = -lam * c0 / s
+        f_out[m, 1] = -lam * c1 / s
+        f_out[m, 2] = -lam * c2 / s
+        if jac:
+            g = -lam / s
+            h = 2.0 * lam / (s * s)
+            k_out[m, 0, 0] = h * c0 * a0
+            k_out[m, 0, 1] = g * -M2 + h * c0 * a1
+            k_out[m, 0, 2] = g * M1 + h * c0 * a2
+            k_out[m, 1, 0] = g * M2 + h * c1 * a0
+            k_out[m, 1, 1] = h * c1 * a1
+            k_out[m, 1, 2] = g * -M0 + h * c1 * a2
+            k_out[m, 2, 0] = g * -M1 + h * c2 * a0
+            k_out[m, 2, 1] = g * M0 + h * c2 * a1
+            k_out[m, 2, 2] = h * c2 * a2
+
+
+@nb.njit(**JIT)
+def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
+                 xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, jac, kl, ku,
+                 q_out, r_out, ab_out, vd, da, db, cfac):
+    """Reduced residual ``T^T (f_int(q) + C(q) v - lam F - lam Q(q))`` at ``q = q_p + T d`` and,
+    when ``jac``, its band tangent ``T^T (K + cfac C - lam dQ/dq) T`` written into ``ab_out``
+    (zeroed here); returns the strain energy (elements and kink joints).
+
+    The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_system`,
+    with strain-rate damping ``da``, ``db`` at free velocities ``vd``), the rigid kink joints
+    ``jd``, ``jR0``, ``jk`` (:func:`_kink_joints`), the end moments on the slope dofs ``md``
+    (m, 3) with moments ``mM`` (m, 3) (:func:`_end_moments`) and the reduced dead loads
+    ``F_r`` (n_free,), all scaled by the load factor ``lam`` except the elastic forces.
+    """
+    if jac:
+        for j in range(ab_out.shape[1]):
+            for i in range(ab_out.shape[0]):
+                ab_out[i, j] = 0.0
+    U = _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
+                      xb, wb, EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out, vd, da, db, cfac)
+    nj = jd.shape[0]
+    if nj > 0:
+        fj = np.empty((nj, 6))
+        kj = np.empty((nj, 6, 6))
+        U += _kink_joints(q_out, jd, jR0, jk, jac, fj, kj)
+        _reduce_vector(fj, jd, indptr, indices, data, r_out)
+        if jac:
+            _reduce_banded(kj, jd, indptr, indices, data, kl, ku, ab_out)
+    nm = md.shape[0]
+    if nm > 0 and lam != 0.0:
+        fm = np.empty((nm, 3))
+        km = np.empty((nm, 3, 3))
+        _end_moments(q_out, md, mM, lam, jac, fm, km)
+        _reduce_vector(fm, md, indptr, indices, data, r_out)
+        if jac:
+            _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
+    if lam != 0.0:
+        for i in range(r_out.size):
+            r_out[i] -= lam * F_r[i]
+    return U
+
+
+@nb.njit(**JIT)
+def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+                   diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, kl, ku,
+                   tol_abs, step_abs, stall_abs, max_iter, hist):
+    """Newton iterations on the static residual at load factor ``lam`` (``ancf.solve_static``).
+
+    ``d`` (n_free,) is the start and becomes the last iterate. Converged when ``|r| <=
+    tol_abs`` (status 1), when an update is at most ``step_abs`` (status 2, the round-off floor
+    of stiff axial terms) or when the residual stalled (no halving in two iterations) with an
+    update at most ``stall_abs`` (status 3); status 0 is a failure (no convergence in
+    ``max_iter``, divergence, a singular tangent or a non-finite value). The residual norms go
+    to ``hist`` (max_iter + 2,); returns ``(status, number of norms)``.
+    """
+    n = d.size
+    q = np.empty(q_p.size)
+    r = np.empty(n)
+    ab = np.zeros((n, 2 * kl + ku + 1)).T  # Fortran order: band columns contiguous
+    ipiv = np.empty(n, dtype=np.int64)
+    dd = np.empty(n)
+    nh = 0
+    for it in range(max_iter + 1):
+        _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+                     diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, True, kl, ku,
+                     q, r, ab, d[:0], 0.0, 0.0, 0.0)
+        res = 0.0
+        for i in range(n):
+            res += r[i] * r[i]
+        res = np.sqrt(res)
+        hist[nh] = res
+        nh += 1
+        if not np.isfinite(res):
+            return 0, nh
+        if res <= tol_abs:
+            return 1, nh
+        if it == max_iter:
+            break
+        if _band_lu(ab, kl, ku, ipiv) != 0:
+            return 0, nh
+        for i in range(n):
+            dd[i] = -r[i]
+        _band_lu_solve(ab, kl, ku, ipiv, dd)
+        step = 0.0
+        for i in range(n):
+            if not np.isfinite(dd[i]):
+                return 0, nh
+            step = max(step, abs(dd[i]))
+        for i in range(n):
+            d[i] += dd[i]
+        stalled = nh >= 3 and hist[nh - 1] > 0.5 * hist[nh - 2] and hist[nh - 2] > 0.5 * hist[nh - 3]
+        small = step <= step_abs
+        if small or (stalled and step <= stall_abs):
+            # the update (the error estimate of quadratic convergence) is at round-off level
+            _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+                         diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, False, kl,
+                         ku, q, r, ab, d[:0], 0.0, 0.0, 0.0)
+            res = 0.0
+            for i in range(n):
+                res += r[i] * r[i]
+            hist[nh] = np.sqrt(res)
+            nh += 1
+            if hist[nh - 1] <= tol_abs:
+                return 1, nh
+            return (2 if small else 3), nh
+        if it > 3 and res > 1e6 * hist[0]:
+            break
+    return 0, nh
+
+
+@nb.njit(**JIT)
+def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
+            diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, n_steps, dt, am, af, beta,
+            gamma, tol_abs, max_iter, stride, D_out, V_out, U_out, it_out, da, db, modified,
+            jac_out, hist_out):
     """Generalised-alpha time loop (Chung & Hulbert 1993) with Newton iterations per step.
 
     Free coordinates ``d``, velocities ``v`` and accelerations ``a`` (n_free,) are advanced in
-    place over ``n_steps`` steps of ``dt``; the balance ``M a_{n+1-am} + T^T f(q_{n+1-af}) =
-    F_r`` is solved with the iteration matrix ``(1 - am)/(beta dt^2) M + (1 - af) K``, exact
-    at every iteration (``modified`` false) or kept from an earlier iteration and refreshed
-    only when the iteration contracts slowly (update ratio > 0.25) or takes more than 6
+    place over ``n_steps`` steps of ``dt``; the balance ``M a_{n+1-am} + r(q_{n+1-af},
+    v_{n+1-af}) = 0`` with ``r`` the full residual of :func:`_system_eval` (elastic, damping,
+    kink joints, end moments, dead loads at full value) is solved with the iteration matrix
+    ``(1 - am)/(beta dt^2) M + (1 - af) (K + gamma/(beta dt) C)`` factorised by
+    :func:`_band_lu` (partial pivoting: the end-moment stiffness is not symmetric), exact at
+    every iteration (``modified`` false) or kept from an earlier iteration and refreshed only
+    when the iteration contracts slowly (update ratio > 0.25) or takes more than 6
     iterations (``modified`` true). States every ``stride`` steps (and the last) go to
     ``D_out``, ``V_out`` (rows 1...) with the strain energy in ``U_out``; ``it_out``
-    (n_steps,) gets the iterations; ``jac_out[0]`` the number of Jacobian evaluations; ``da``,
-    ``db`` strain-rate damping coefficients (:func:`_cable_damping`); ``hist_out``
-    (max_iter,) the residual norms ``|M a + T^T f - F_r|`` of the iterations of the last step
-    (NaN after the last iteration done); ``jd``, ``R0j``, ``kj`` the rigid kink joints
-    (:func:`_kink_joints`, ``(0, 6)`` for none). Returns 0, or
-    ``-(step + 1)`` for a step that did not converge, or ``step + 1`` when a pivot failed (the
-    caller redoes the run with LAPACK).
+    (n_steps,) gets the iterations; ``jac_out[0]`` the number of Jacobian evaluations;
+    ``hist_out`` (max_iter,) the residual norms ``|M a + r|`` of the iterations of the last
+    step (NaN after the last iteration done). Returns 0, ``-(step + 1)`` for a step that did
+    not converge, or ``step + 1`` for a singular iteration matrix.
     """
     n = d.size
     nq = q_p.size
@@ -843,6 +1008,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
     q = np.empty(nq)
     r = np.empty(n)
     ab = np.zeros((n, Mb.shape[0])).T  # Fortran order: band columns contiguous
+    ipiv = np.empty(n, dtype=np.int64)
     d_pred = np.empty(n)
     dn = np.empty(n)
     d_mid = np.empty(n)
@@ -853,9 +1019,6 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
     c_m = (1.0 - am) / bdt2
     cfac = gamma / (beta * dt)
     v_mid = np.empty(n)
-    nj = jd.shape[0]
-    fj = np.empty((nj, 6))
-    kjm = np.empty((nj, 6, 6))
     have_lu = False
     row = 1
     njac = 0
@@ -874,20 +1037,12 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
                 acc[i] = (1.0 - am) * a_new[i] + am * a[i]
                 v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new[i])) + af * v[i]
             refresh = (not modified) or (not have_lu)
-            if refresh:
-                for j in range(n):
-                    for i in range(ab.shape[0]):
-                        ab[i, j] = 0.0
-            _cable_system(d_mid, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga, diag,
-                          xb, wb, EA, EI, eps0, kap0, refresh, kl, ku, q, r, ab, v_mid, da, db, cfac)
-            if nj > 0:
-                _kink_joints(q, jd, R0j, kj, refresh, fj, kjm)
-                _reduce_vector(fj, jd, indptr, indices, data, r)
-                if refresh:
-                    _reduce_banded(kjm, jd, indptr, indices, data, kl, ku, ab)
-            # res = M acc + r - F ; S = c_m M + (1 - af) K
+            _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa,
+                         Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, refresh,
+                         kl, ku, q, r, ab, v_mid, da, db, cfac)
+            # res = M acc + r ; S = c_m M + (1 - af) K
             for i in range(n):
-                res[i] = r[i] - F_r[i]
+                res[i] = r[i]
             for j in range(n):
                 lo = max(0, j - ku)
                 hi = min(n, j + kl + 1)
@@ -901,7 +1056,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
                     for i in range(lo, hi):
                         ab[off + i - j, j] = (1.0 - af) * ab[off + i - j, j] + c_m * Mb[off + i - j, j]
                 njac += 1
-                if not _band_lu_factor(ab, kl, ku):
+                if _band_lu(ab, kl, ku, ipiv) != 0:
                     return step + 1
                 have_lu = True
             rn = 0.0
@@ -909,11 +1064,13 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
                 rn += res[i] * res[i]
                 res[i] = -res[i]
             hist_out[it] = np.sqrt(rn)
-            _band_lu_apply(ab, kl, ku, res)
+            _band_lu_solve(ab, kl, ku, ipiv, res)
             dmax = 0.0
             for i in range(n):
                 dn[i] += res[i]
                 dmax = max(dmax, abs(res[i]))
+            if not np.isfinite(dmax):
+                break
             if dmax <= tol_abs:
                 ok = True
                 it_out[step] = it + 1
@@ -932,11 +1089,10 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, degree
             for i in range(n):
                 D_out[row, i] = d[i]
                 V_out[row, i] = v[i]
-            U_out[row] = _cable_system(d, q_p, indptr, indices, data, edofs, lens, degree, xa, Ga,
-                                       diag, xb, wb, EA, EI, eps0, kap0, False, kl, ku, q, r, ab,
-                                       v_mid[:0], 0.0, 0.0, 0.0)
-            if nj > 0:
-                U_out[row] += _kink_joints(q, jd, R0j, kj, False, fj, kjm)
+            U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
+                                      lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0,
+                                      jk, md, mM, F_r, False, kl, ku, q, r, ab, v_mid[:0], 0.0,
+                                      0.0, 0.0)
             row += 1
     jac_out[0] = njac
     return 0
