@@ -53,7 +53,7 @@ import ancf
 from track.alignment import station_array
 from track.errors import GeometryError
 from track.profiles import RailProfile
-from track.rails import RailPair, RailSweep
+from track.rails import AncfRailSweep, RailCurve, RailPair, RailSweep
 
 
 @dataclass(frozen=True)
@@ -85,7 +85,7 @@ class SurfaceTolerances:
 SURFACE_TOL = SurfaceTolerances()
 
 __all__ = ["BSplineSurface", "RailSurface", "SurfacePoint", "rail_surfaces",
-           "SurfaceTolerances", "SURFACE_TOL"]
+           "ancf_surface_errors", "SurfaceTolerances", "SURFACE_TOL"]
 
 
 # ------------------------------------------------------------------------------ B-spline
@@ -699,6 +699,62 @@ def rail_surfaces(rails: RailPair, profile: RailProfile,
     return {"left": RailSurface(rails.left, profile),
             "right": RailSurface(rails.right, profile if right_profile is None
                                  else right_profile)}
+
+
+def ancf_surface_errors(rail: RailCurve, profile: RailProfile, element_lengths: ArrayLike,
+                        order: int = 3, c2: bool = True, n_samples: int = 2000,
+                        seed: int = 0) -> dict[str, NDArray[np.float64] | dict[str, float]]:
+    """How the surface swept along the rail's ANCF mesh converges to the exact surface.
+
+    Parameters
+    ----------
+    rail : RailCurve
+        The exact rail; its meshes are ``rail.to_ancf(h, order, c2)`` (arc-length parameter).
+    profile : RailProfile
+    element_lengths : (n,) float
+        Target element lengths in m.
+    order, c2
+        As :meth:`RailCurve.to_ancf`.
+    n_samples : int
+        Random ``(u, s)`` pairs, uniform over the stations and the profile parameter.
+    seed : int
+        Seed of ``numpy.random.default_rng``.
+
+    Returns
+    -------
+    dict
+        Arrays over ``element_lengths``: ``"h"`` (longest element, m), ``"position"`` (m),
+        ``"normal"`` (norm of the unit-normal difference), ``"curvature_long"`` and
+        ``"curvature_trans"`` (principal curvatures, 1/m), each the maximum over the samples
+        of the surface swept along the mesh (:class:`~track.rails.AncfRailSweep`) against the
+        exact surface at the same ``(u, s)``; ``"order"``: the slopes of ``log(error)``
+        against ``log(h)`` (``np.polyfit``), keys as the errors.
+    """
+    hs = np.asarray(element_lengths, dtype=np.float64).reshape(-1)
+    if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs <= 0):
+        raise GeometryError(f"element_lengths {hs.tolist()}: expected positive lengths")
+    rng = np.random.default_rng(seed)
+    lo, hi = rail.station_range
+    u = rng.uniform(lo, hi, int(n_samples))
+    s = rng.uniform(0.0, profile.length, int(n_samples))
+    exact = RailSurface(rail, profile).evaluate(u, s)
+    keys = ("position", "normal", "curvature_long", "curvature_trans")
+    rows = []
+    h_max = []
+    for h in hs:
+        sweep = AncfRailSweep.from_rail(rail, float(h), order=order, c2=c2)
+        h_max.append(float(sweep.mesh.element_lengths.max()))
+        ev = RailSurface(sweep, profile).evaluate(u, s)
+        dk = np.abs(ev.curvatures - exact.curvatures).max(axis=0)
+        rows.append([np.linalg.norm(ev.point - exact.point, axis=1).max(),
+                     np.linalg.norm(ev.normal - exact.normal, axis=1).max(), dk[0], dk[1]])
+    err = np.array(rows)
+    out: dict = {"h": np.array(h_max)}
+    out.update({k: err[:, i] for i, k in enumerate(keys)})
+    out["order"] = {k: (float(np.polyfit(np.log(out["h"]), np.log(err[:, i]), 1)[0])
+                        if hs.size >= 2 and np.all(err[:, i] > 0) else float("nan"))
+                    for i, k in enumerate(keys)}
+    return out
 
 
 def _principal(Su, Ss, Suu, Sus, Sss, n, r1):

@@ -188,3 +188,49 @@ def test_scalar_and_array_shapes(general):
     assert grid.position_u.shape == (2, 4, 3) and grid.frame_u.shape == (2, 4, 3, 3)
     assert grid.position_uu is None and grid.frame_uu is None
     assert_allclose(grid.frame[1, 3], one.frame, atol=0)
+
+
+# ------------------------------------------------------------------ convergence study
+def _ramp_track():
+    return Alignment([Line(20.0), Spiral(60.0, 0.0, 1 / 200.0), Arc(20.0, 1 / 200.0)],
+                     vertical=[Grade(100.0, 0.012)],
+                     cant=[Cant(20.0, 0, 0, 0, 0),
+                           Cant.superelevation(60.0, 0.0, 0.15, side="right"),
+                           Cant.superelevation(20.0, 0.15, 0.15, side="right")])
+
+
+def _surface_errors(rail, prof, hs, order, rng):
+    # errors of the surface swept along rail.to_ancf(h) against the exact surface, written
+    # out here (independent of track.surface.ancf_surface_errors)
+    u = rng.uniform(0.0, rail.alignment.length, 1500)
+    s = rng.uniform(0.0, prof.length, 1500)
+    ex = RailSurface(rail, prof).evaluate(u, s)
+    h_used, errs = [], []
+    for h in hs:
+        mesh = rail.to_ancf(h, order=order, c2=True)
+        h_used.append(mesh.element_lengths.max())
+        ev = RailSurface(AncfRailSweep(mesh, rail), prof).evaluate(u, s)
+        errs.append([np.linalg.norm(ev.point - ex.point, axis=1).max(),
+                     np.linalg.norm(ev.normal - ex.normal, axis=1).max(),
+                     np.abs(ev.curvatures - ex.curvatures).max()])
+    errs = np.array(errs)
+    return [np.polyfit(np.log(h_used), np.log(errs[:, i]), 1)[0] for i in range(3)], errs
+
+
+# Orders from interpolation theory: a cubic (Cable3, C2 spline) mesh has r, r_x, r_xx, r_xxx
+# errors O(h^4, h^3, h^2, h); the surface point needs r and the tangent (times the profile
+# height z), the normal r_x and the frame rate (T', times z), the curvatures r_xx and T''.
+# The z-terms carry a small factor (z <= 0.17 m): observed 4, 3, 2 for h = 10 .. 1.25 m.
+# A quintic (Cable5) mesh has O(h^6, h^5, h^4, h^3): observed about 5, 4.3, 3.4 (the
+# z-terms dominate) for h = 40 .. 5 m.
+@pytest.mark.parametrize("side", ["right", pytest.param("left", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("order, hs, bands", [
+    (3, [10.0, 5.0, 2.5, 1.25], [(3.5, 4.4), (2.6, 3.3), (1.6, 2.3)]),
+    (5, [40.0, 20.0, 10.0, 5.0], [(4.7, 6.2), (3.8, 5.2), (3.0, 4.3)]),
+])
+def test_ancf_surface_converges_to_the_exact_surface(side, order, hs, bands, rng):
+    rail = RailPair(_ramp_track()).rail(side)
+    prof = RailProfile.uic60(inclination="1:40")
+    slopes, errs = _surface_errors(rail, prof, hs, order, rng)
+    for name, slope, (lo, hi) in zip(("position", "normal", "curvature"), slopes, bands):
+        assert lo < slope < hi, (name, slope, errs)
