@@ -25,6 +25,7 @@ B-splines
 to_bspline, from_bspline -- exact conversion both ways
 RationalBSpline          -- NURBS curves as (homogeneous BSpline, weights)
 c2_constraints, c2_basis -- C2 as linear constraints ``C q = 0`` or ``q = B d``
+BSplineSurface           -- tensor-product (optionally rational) B-spline surface
 
 Mechanics
 ---------
@@ -60,6 +61,7 @@ from ancf.bspline import (
     knot_multiplicities,
     to_bspline,
 )
+from ancf.bspline_surface import BSplineSurface
 from ancf.elements import Cable3, Cable5
 from ancf.errors import AncfError, BSplineError, ConvergenceError, MeshError, ParameterError
 from ancf.forces import elastic_forces, mass_matrix, strain_energy
@@ -90,6 +92,7 @@ __all__ = [
     "c2_constraints",
     "c2_basis",
     "knot_multiplicities",
+    "BSplineSurface",
     # mechanics
     "Section",
     "Model",

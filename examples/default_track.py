@@ -1,9 +1,9 @@
 """The built-in default track: alignment, both rails as ANCF meshes, surfaces, exports.
 
-The track is the one the main job will run: tangent, clothoid spiral with a linear cant ramp,
-circular curve (R 600 m, 120 mm cant on the outer (right) rail), spiral back and tangent, on
-a 0.5 % grade with a parabolic vertical curve. The script builds the alignment with
-:mod:`track`, the right and left rails as their own space curves, their relative pitch, both
+The track is the one the main job will run (:func:`track.scenarios.default_alignment`):
+tangent, clothoid spiral with a linear cant ramp, circular curve (R 600 m, 120 mm cant on the
+outer (right) rail), spiral back and tangent, on a 0.5 % grade with a parabolic vertical
+curve. The script builds the alignment with :mod:`track`, the right and left rails as their own space curves, their relative pitch, both
 rails as C2-constrained cubic ANCF meshes (nodes at every design joint, kinks kept at the
 cant ramp ends) checked against their exact B-splines and against the exact rails, and the
 60E1 rail surfaces swept along them.
@@ -25,26 +25,12 @@ import numpy as np
 
 import ancf
 import track
-from track import Alignment, Arc, Cant, Grade, Line, RailPair, RailProfile, Spiral, VerticalCurve
+from track import RailPair, RailProfile
+from track.scenarios import default_alignment
 from track.surface import rail_surfaces
 
-RADIUS = 600.0
-SPIRAL = 90.0
-CANT = 0.12
-
-
-def default_alignment() -> Alignment:
-    """Tangent - clothoid - arc - clothoid - tangent, 0.5 % grade with a crest curve."""
-    k = 1.0 / RADIUS
-    horizontal = [Line(100.0), Spiral(SPIRAL, 0.0, k), Arc(200.0, k), Spiral(SPIRAL, k, 0.0), Line(100.0)]
-    vertical = [Grade(250.0, 0.005), VerticalCurve(100.0, 0.005, -0.003), Grade(230.0, -0.003)]
-    sup = lambda L, h0, h1: Cant.superelevation(L, h0, h1, side="right")
-    cant = [sup(100.0, 0, 0), sup(SPIRAL, 0, CANT), sup(200.0, CANT, CANT), sup(SPIRAL, CANT, 0),
-            sup(100.0, 0, 0)]
-    return Alignment(horizontal, vertical, cant)
-
-
 def main(element_length: float = 5.0) -> dict:
+    """Mesh the default track's rails; return lengths, mesh errors and the relative pitch."""
     al = default_alignment()
     pair = RailPair(al)
     u = np.linspace(0.0, al.length, 2001)
@@ -67,8 +53,11 @@ def main(element_length: float = 5.0) -> dict:
     pitch = pair.relative_pitch(u)
     out["relative_pitch"] = pitch
     out["max_relative_pitch"] = float(np.abs(pitch).max())
-    # small-bank estimate in the spiral: cant gradient over the rail head distance (track.md 1.4)
-    out["cant_gradient"] = CANT / SPIRAL
+    # small-bank estimate in the spiral: the cant gradient (Marquis et al., ASME JCND 5(1)
+    # 2010: relative pitch b (phi' + psi' sin theta), phi' ~ cant gradient / b)
+    spiral = al.horizontal[1]
+    cant_end = al.cant(spiral.length + al.horizontal[0].length)
+    out["cant_gradient"] = float(cant_end[1] - cant_end[0]) / spiral.length
     out["positions"] = {"left": pair.left.position(u), "right": pair.right.position(u)}
     return out
 
@@ -105,19 +94,26 @@ def write_outputs(res: dict, out_dir: Path) -> list[Path]:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
+        print("matplotlib is not installed: no plot written (pip install ancf-rail[plot])")
         return written
     fig, ax = plt.subplots(3, 1, figsize=(8, 9))
     ax[0].plot(L[:, 0], L[:, 1], label="left rail")
     ax[0].plot(R[:, 0], R[:, 1], label="right rail")
     ax[0].set_aspect("equal", adjustable="datalim")
     ax[0].set_title("plan")
+    ax[0].set_xlabel("x [m]")
+    ax[0].set_ylabel("y [m]")
     ax[0].legend()
-    ax[1].plot(u, 1e3 * al.curvature(u), color="C0")
+    ax[1].plot(u, 1e3 * al.curvature(u), color="C0", label="curvature")
     ax[1].set_ylabel("curvature [1/km]", color="C0")
     twin = ax[1].twinx()
-    twin.plot(u, 1e3 * (cant[:, 1] - cant[:, 0]), color="C1")
+    twin.plot(u, 1e3 * (cant[:, 1] - cant[:, 0]), color="C1", label="cant")
+    ax[1].set_xlabel("station [m]")
+    ax[1].legend(loc="upper left")
+    twin.legend(loc="upper right")
     twin.set_ylabel("cant D_R - D_L [mm]", color="C1")
-    ax[2].plot(u, 1e3 * res["relative_pitch"])
+    ax[2].plot(u, 1e3 * res["relative_pitch"], label="beta_L - beta_R")
+    ax[2].legend()
     ax[2].set_ylabel("relative rail pitch [mrad]")
     ax[2].set_xlabel("station [m]")
     fig.tight_layout()
@@ -130,8 +126,10 @@ def write_outputs(res: dict, out_dir: Path) -> list[Path]:
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description="Default track: rails as ANCF meshes and surfaces")
-    ap.add_argument("--out", default="ancf-rail-out", help="output folder")
-    ap.add_argument("--element-length", type=float, default=5.0)
+    ap.add_argument("--out", default="ancf-rail-out",
+                    help="output folder (default ancf-rail-out)")
+    ap.add_argument("--element-length", type=float, default=5.0,
+                    help="target ANCF element length in m (default 5.0)")
     args = ap.parse_args()
     res = main(args.element_length)
     print(f"default track, {res['length']:.1f} m; track package {track.__name__}")

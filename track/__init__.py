@@ -46,6 +46,10 @@ RailProfile -- rail profiles (60E1 from data, .prr and two-column readers, incli
 RailSurface, BSplineSurface, rail_surfaces -- swept rail surfaces over any RailSweep: normals,
     principal curvatures, locate (the inverse), B-spline surface, trimesh
 
+Scenarios (:mod:`track.scenarios`)
+----------------------------------
+default_alignment, default_track, TrackScenario -- the built-in default track of the main job
+
 Input files (:mod:`track.io`)
 -----------------------------
 read_design_table, design_table_from_rows -- industry design tables (CSV, TOML, rows)
@@ -102,6 +106,7 @@ from track.rails import (
     ancf_rail_errors,
 )
 from track.surface import BSplineSurface, RailSurface, rail_surfaces
+from track.scenarios import TrackScenario, default_alignment, default_track
 from track.io import design_table_from_rows, read_design_table, read_ifc, read_landxml
 from track.transitions import LAWS, blend, blend_integral, canonical_law
 from track.units import convert
@@ -131,6 +136,10 @@ __all__ = [
     "RailSurface",
     "BSplineSurface",
     "rail_surfaces",
+    # scenarios
+    "default_alignment",
+    "default_track",
+    "TrackScenario",
     # input files
     "read_design_table",
     "design_table_from_rows",

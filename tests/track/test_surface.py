@@ -13,6 +13,7 @@ from numpy.testing import assert_allclose
 from scipy.interpolate import bisplev
 
 from track.alignment import Alignment, Arc, Cant, Grade, Line, Spiral, VerticalCurve
+from ancf.errors import BSplineError
 from track.errors import GeometryError
 from track.profiles import RailProfile
 from track.rails import RailPair
@@ -246,18 +247,29 @@ def test_rail_bspline_surface_at_a_kink_stays_within_the_frame_step(uic60):
 def test_bspline_surface_bad_input():
     tu = np.r_[[0.0] * 4, [1.0] * 4]
     c = np.zeros((4, 4, 3))
-    with pytest.raises(GeometryError, match="knots_u"):
+    with pytest.raises(BSplineError, match="knots_u has 7 values"):
         BSplineSurface(tu[:-1], tu, 3, 3, c)
-    with pytest.raises(GeometryError, match="shape"):
+    with pytest.raises(BSplineError, match="shape"):
         BSplineSurface(tu, tu, 3, 3, np.zeros((4, 4)))
-    with pytest.raises(GeometryError, match="weights"):
+    with pytest.raises(BSplineError, match="weights"):
         BSplineSurface(tu, tu, 3, 3, c, weights=-np.ones((4, 4)))
-    with pytest.raises(GeometryError, match="non-decreasing"):
+    with pytest.raises(BSplineError, match="non-decreasing"):
         BSplineSurface(tu[::-1], tu, 3, 3, c)
-    with pytest.raises(GeometryError, match="NaN"):
+    with pytest.raises(BSplineError, match="NaN"):
         BSplineSurface(tu, tu, 3, 3, c * np.nan)
-    with pytest.raises(GeometryError, match="outside"):
+    with pytest.raises(BSplineError, match="degree_v 2.5"):
+        BSplineSurface(tu, tu, 3, 2.5, c)
+    with pytest.raises(BSplineError, match=r"u parameter 2\.0 outside"):
         BSplineSurface(tu, tu, 3, 3, c)(2.0, 0.5)
+
+
+def test_bspline_surface_lives_in_ancf_and_track_reexports_it():
+    import ancf
+    import track
+    from ancf.bspline_surface import BSplineSurface as in_ancf
+
+    assert ancf.BSplineSurface is in_ancf
+    assert track.BSplineSurface is in_ancf and BSplineSurface is in_ancf
 
 
 # ------------------------------------------------------------------ trimesh
