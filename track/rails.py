@@ -1,64 +1,23 @@
-r"""Rail space curves, rail profile frames and their ANCF / B-spline representations.
+r"""Rail space curves, rail profile frames, the rail sweep protocol, ANCF / B-spline rails.
 
-The two rails of an :class:`~track.alignment.Alignment` (DESIGN.md "Rails", track.md §1.3):
+The rails of an :class:`~track.alignment.Alignment` are :math:`r_{L,R}(u) = R(u) \pm
+\tfrac{b}{2}\, j(u)` (centreline :math:`R`, lateral axis :math:`j` of the track frame
+:math:`A = R_z(\psi) R_y(-\theta) R_x(\phi) = [t, j, k]`, rail head distance :math:`b`), with
+exact station derivatives.  Each rail has a profile frame :math:`P = [T, j_p, k_p]`: the track
+frame pitched about :math:`j` until its first axis is the rail's unit tangent (zero yaw), i.e.
+:math:`j` orthonormalised against :math:`T` (:func:`zero_yaw_frame`).
 
-.. math:: r_{L,R}(u) = R(u) \pm \tfrac{b}{2}\, j(u),
+:class:`RailSweep` is the public protocol a rail surface needs (rail point and profile frame
+with two station derivatives per station); :class:`RailCurve` (exact), :class:`AncfRailSweep`
+(a rail as an ANCF cable mesh) and :class:`BSplineRailSweep` (a rail as a B-spline) implement
+it.  :meth:`RailCurve.to_ancf` meshes a rail, never smoother than the rail at its breakpoints.
 
-with :math:`R` the centreline point, :math:`j` the lateral (left) axis of the track frame
-:math:`A = R_z(\psi) R_y(-\theta) R_x(\phi) = [t, j, k]` and :math:`b` the rail head distance.
-All derivatives are exact: :math:`A'` and :math:`A''` follow from the Euler angles and their
-station derivatives (``Alignment.euler(u, der)``), :math:`R'`, :math:`R''` from
-``Alignment.position(u, der)``; no finite differences.
-
-Rail tangent and profile frame (track.md §1.4).  With :math:`d = r_u = R' \pm \frac b2 j'`
-projected on the track frame, :math:`a = d\cdot t`, :math:`e = d\cdot j`, :math:`c = d\cdot k`:
-
-* pitch :math:`\beta = \operatorname{atan2}(c, a)`, the angle of the rail tangent above
-  :math:`t` in the :math:`(t, k)` plane;
-* yaw :math:`\gamma = \arcsin(e/|d|)`.  It is exactly zero whenever the mean rail elevation is
-  constant (cant pivoting about the centre): the rail tangents lie in the :math:`(t, k)` plane
-  (track.md §1.4 item 1).  With a varying mean elevation (pivot ``"inner"``),
-  :math:`e = \bar D' \cos\theta \sin\phi`, a tiny yaw that this module keeps rather than
-  hides;
-* profile frame :math:`P = A\, R_y(-\beta)\, R_z(\gamma) = [T, j_p, k_p]`: the track frame
-  pitched about :math:`j` by :math:`\beta` (then yawed by :math:`\gamma`, zero for the centre
-  pivot), whose first axis is the rail's exact unit tangent :math:`T = d/|d|`;
-* relative pitch :math:`\Delta\beta = \beta_L - \beta_R`, first-order
-  :math:`b(\phi' + \psi'\sin\theta)` (track.md §1.4 items 2-4, §1.5).
-
-The profile's ``y`` (to the field side) runs along :math:`+j_p` on the left rail and along
-:math:`-j_p` on the right rail; ``z`` along :math:`k_p` on both.
-
-ANCF meshes (:meth:`RailCurve.to_ancf`) interpolate a rail with nodes at every joint of the
-alignment (horizontal, vertical, cant) and at the midpoint of every Helmert (Schramm)
-segment, where the law's second derivative jumps (:attr:`RailCurve.joints`).  Their
-continuity at a joint never exceeds the rail's own, which is measured from the one-sided
-limits of the exact derivatives:
-
-* a tear (position jump, order -1) has no C0 mesh: a grade jump :math:`\Delta\theta` under
-  a bank angle :math:`\phi` turns the lateral axis :math:`j`, and each rail jumps by
-  :math:`b|\sin\phi||\sin(\Delta\theta/2)|` along the track (2.25 mm for a 3 % grade change
-  under 150 mm cant); :meth:`RailCurve.to_ancf` raises :class:`~track.errors.ContinuityError`
-  naming the station and the gap, or with ``tear="close"`` closes it at its midpoint;
-* a kink (unit tangent jump) becomes a C0 joint, a repeated node parameter: at the ends of a
-  linear cant ramp (:math:`\phi'` jumps) and, on a grade, wherever the curvature jumps
-  (:math:`\frac b2 \psi'\sin\theta` jumps: 0.03 mrad for R = 250 m at 1 %);
-* a jump of the second derivative in the mesh parameter without a kink ends a C2 chain of
-  the ``c2=True`` cubic; the quintic (``order=5``) uses a repeated node there, with the
-  common slope and one-sided second derivatives.  In the arc-length parameter this is a
-  jump of the rail's curvature vector (level Line/Arc joints, vertical curve ends); in the
-  station parameter also the tangential part of :math:`r_{uu}` counts, which jumps at every spiral
-  end (:math:`\psi''` jumps, :math:`r_{uu}` gains :math:`\pm\frac b2 \Delta\psi'' t`),
-  although the rail curvature is continuous there;
-* elsewhere the cubic mesh is C1 (``c2=False``) or C2 (``c2=True``, the clamped cubic spline
-  through the nodes, :func:`ancf.fit`).
-
-The mesh parameter is the rail's own arc length (default, so :math:`|r_x| = 1` and the
-reference configuration is stress-free) or the station ``u``.
-
-References: Rathod & Shabana, ASME JCND 1(3) 2006; Marquis, Zaazaa, Sinokrot, Shabana,
-ASME JCND 5(1) 2010 (rail profile frames with zero yaw; relative pitch in spirals); Berzeri,
-Sany, Shabana, UIC Tech. Rep. MBS00-4-UIC 2000 (curved track with ANCF); track.md §1.3-1.5.
+References: Rathod & Shabana, ASME J. Comput. Nonlinear Dyn. 1(3) 264-268, 2006 (Euler-angle
+rail geometry); Marquis, Zaazaa, Sinokrot & Shabana, ASME J. Comput. Nonlinear Dyn. 5(1), 2010
+(rail profile frames with zero yaw, relative pitch in spirals); Berzeri, Sany & Shabana, Tech.
+Rep. MBS00-4-UIC, University of Illinois at Chicago, 2000 (curved track with ANCF); IFC 4.3
+``IfcAlignmentCant`` (rail head elevations).  Derivations, continuity at joints and
+measurements: ``docs/rail_geometry.md``.
 """
 
 from __future__ import annotations
@@ -121,6 +80,13 @@ class RailTolerances:
 RAIL_TOL = RailTolerances()
 
 
+def _plain(value: object) -> str:
+    """``repr`` of a value with numpy scalars and arrays as plain Python numbers and lists."""
+    if isinstance(value, (np.generic, np.ndarray)):
+        value = value.tolist()
+    return repr(value)
+
+
 def _check_alignment(alignment: object) -> None:
     if not isinstance(alignment, Alignment):
         raise TrackError(
@@ -132,15 +98,15 @@ def _check_alignment(alignment: object) -> None:
 def _element_length(value: object) -> float:
     """A positive, finite element length as float, else :class:`GeometryError`."""
     if isinstance(value, (bool, np.bool_)):
-        raise GeometryError(f"element_length {value!r}: expected a positive length in m")
+        raise GeometryError(f"element_length {_plain(value)}: expected a positive length in m")
     try:
         h = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
         raise GeometryError(
-            f"element_length {value!r}: expected a positive length in m"
+            f"element_length {_plain(value)}: expected a positive length in m"
         ) from None
     if not np.isfinite(h) or h <= 0.0:
-        raise GeometryError(f"element_length {value!r}: expected a positive length in m")
+        raise GeometryError(f"element_length {_plain(value)}: expected a positive length in m")
     return h
 
 
@@ -257,7 +223,7 @@ class RailSweep(Protocol):
 
 def _sweep_der(der: object) -> int:
     if isinstance(der, (bool, np.bool_)) or der not in (0, 1, 2):
-        raise GeometryError(f"sweep derivative order {der!r}: expected 0, 1 or 2")
+        raise GeometryError(f"sweep derivative order {_plain(der)}: expected 0, 1 or 2")
     return int(der)  # type: ignore[arg-type]
 
 
@@ -301,7 +267,7 @@ def zero_yaw_frame(T: tuple[NDArray, ...], j: tuple[NDArray, ...]) -> tuple[NDAr
         :math:`k_p = T\times j_p`.  For the exact rail this is the frame
         :math:`A R_y(-\beta) R_z(\gamma)` of :meth:`RailCurve.profile_frame`: the track frame
         pitched about :math:`j` until its first axis is the rail tangent (Marquis, Zaazaa,
-        Sinokrot & Shabana, ASME J. Comput. Nonlinear Dyn. 5(1) 011007, 2010).
+        Sinokrot & Shabana, ASME J. Comput. Nonlinear Dyn. 5(1), 2010).
     """
     d = len(T) - 1
     c = [_dot(j[0], T[0])[:, None]]
@@ -367,7 +333,8 @@ class RailCurve:
     def _frame_derivatives(self, uu: NDArray, order: int = 2) -> tuple[NDArray, ...]:
         r"""A and its station derivatives up to ``order`` (each (m, 3, 3)).
 
-        With the angular velocity per station (track.md §1.2)
+        With the angular velocity per station of the Euler-angle frame (Rathod & Shabana
+        2006)
         :math:`\omega = \psi' e_Z - \theta' R_z(\psi) e_y + \phi' t`, each column
         :math:`c` of A has :math:`c' = \omega\times c` and
         :math:`c'' = \omega'\times c + \omega\times(\omega\times c)`, where
@@ -444,7 +411,7 @@ class RailCurve:
         (m, 3) float or (3,) float
         """
         if der not in (0, 1, 2):
-            raise TrackError(f"rail derivative order {der!r}: expected 0, 1 or 2")
+            raise TrackError(f"rail derivative order {_plain(der)}: expected 0, 1 or 2")
         uu, shape = self._stations(u)
         kin = self._kinematics(uu, der)
         return kin[f"r{der}"].reshape(shape + (3,))
@@ -492,7 +459,8 @@ class RailCurve:
 
         Notes
         -----
-        track.md §1.4: :math:`\beta_{L,R} = \operatorname{atan2}(\pm\frac b2(\phi' +
+        Derived in ``docs/rail_geometry.md``:
+        :math:`\beta_{L,R} = \operatorname{atan2}(\pm\frac b2(\phi' +
         \psi'\sin\theta), 1 \mp \frac b2(\psi'\cos\theta\cos\phi + \theta'\sin\phi))`
         (per unit 3D arc length of the centreline; the same angle per station).
         """
@@ -702,7 +670,7 @@ class RailCurve:
             ``der`` above 2 (the alignment has exact derivatives up to order 2 only).
         """
         if isinstance(der, (bool, np.bool_)) or der not in (0, 1, 2):
-            raise GeometryError(f"rail derivative order {der!r}: available 0, 1, 2")
+            raise GeometryError(f"rail derivative order {_plain(der)}: available 0, 1, 2")
         if parameter == "station":
             return self.position(station_array(x, "rail station")[0], der)
         if parameter != "arc_length":
@@ -899,7 +867,7 @@ class RailCurve:
             The rail is torn and ``tear="raise"``.
         """
         if order not in (3, 5):
-            raise GeometryError(f"order {order!r}: expected 3 or 5")
+            raise GeometryError(f"order {_plain(order)}: expected 3 or 5")
         if tear not in ("raise", "close"):
             raise TrackError(f"tear {tear!r}: expected 'raise' or 'close'")
         element_length = _element_length(element_length)
@@ -979,7 +947,7 @@ class RailCurve:
         """
         n = int(samples_per_element)
         if n < 1:
-            raise GeometryError(f"samples_per_element {samples_per_element!r}: expected >= 1")
+            raise GeometryError(f"samples_per_element {_plain(samples_per_element)}: expected >= 1")
         xi = 0.5 - 0.5 * np.cos(np.pi * (np.arange(n) + 0.5) / n)
         xs = (mesh.element_starts[:, None] + mesh.element_lengths[:, None] * xi).ravel()
         uu = self.station(xs) if parameter == "arc_length" else xs
@@ -1016,7 +984,7 @@ class RailPair:
     >>> a = Alignment([Spiral(100.0, 0.0, 1 / 300)],
     ...               cant=[Cant.superelevation(100.0, 0.0, 0.15, side="right")])
     >>> rails = RailPair(a)
-    >>> round(float(rails.relative_pitch(50.0)) * 1e3, 4)  # mrad, track.md §1.5
+    >>> round(float(rails.relative_pitch(50.0)) * 1e3, 4)  # mrad, about the cant gradient
     -1.5019
     """
 
@@ -1044,7 +1012,8 @@ class RailPair:
 
         Notes
         -----
-        track.md §1.4-1.5: :math:`\Delta\beta \approx b(\phi' + \psi'\sin\theta)`, in the
+        Marquis et al. 2010; ``docs/rail_geometry.md``:
+        :math:`\Delta\beta \approx b(\phi' + \psi'\sin\theta)`, in the
         small-bank limit the cant gradient; zero on tangents and circular curves with
         constant cant at zero grade, :math:`\approx b\kappa\cos\theta\sin\theta` on a graded
         curve with constant cant.
@@ -1211,8 +1180,8 @@ class AncfRailSweep(_CurveSweep):
     -----
     The profile frame has the mesh's own unit tangent and the lateral axis of the track frame
     orthonormalised against it (zero yaw relative to the track frame), as for rail profile
-    frames on ANCF track (Rathod & Shabana, ASME J. Comput. Nonlinear Dyn. 1(3) 190-196,
-    2006; Marquis et al. 2010).  Derivatives are exact (mesh derivatives up to ``r_xxx``).
+    frames on ANCF track (Marquis, Zaazaa, Sinokrot & Shabana, ASME J. Comput. Nonlinear
+    Dyn. 5(1), 2010).  Derivatives are exact (mesh derivatives up to ``r_xxx``).
 
     Examples
     --------
@@ -1343,10 +1312,10 @@ def ancf_rail_errors(rails: RailPair, element_lengths: ArrayLike, order: int = 3
         hs = np.asarray(element_lengths, dtype=np.float64).reshape(-1)
     except (TypeError, ValueError):
         raise GeometryError(
-            f"element_lengths {element_lengths!r}: expected positive lengths"
+            f"element_lengths {_plain(element_lengths)}: expected positive lengths"
         ) from None
     if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs <= 0):
-        raise GeometryError(f"element_lengths {element_lengths!r}: expected positive lengths")
+        raise GeometryError(f"element_lengths {_plain(element_lengths)}: expected positive lengths")
     out: dict[str, dict] = {}
     for rail in rails:
         rows = [rail.mesh_error(rail.to_ancf(h, order, c2, parameter, tear), parameter,

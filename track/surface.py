@@ -1,43 +1,19 @@
-r"""Rail surfaces: the rail profile swept along a rail curve in its profile frame.
+r"""Rail surfaces: the rail profile swept along any rail in its profile frame.
 
-For a rail curve :math:`r(u)` with profile frame :math:`P(u) = [T, j_p, k_p]`
-(:mod:`track.rails`) and a profile :math:`(y(s), z(s))` (:mod:`track.profiles`, ``y`` to the
-field side, ``z`` up, chord-length parameter ``s``), the rail surface is
+For a rail sweep (:class:`track.rails.RailSweep`: rail point :math:`r(u)` and profile frame
+:math:`P(u) = [T, j_p, k_p]`) and a profile :math:`(y(s), z(s))` (:mod:`track.profiles`, ``y``
+to the field side, ``z`` up, chord-length parameter ``s``) the rail surface is
 
 .. math:: S(u, s) = r(u) + Y(s)\, j_p(u) + z(s)\, k_p(u), \qquad Y = \pm y
 
-(``+`` on the left rail, where the field side is :math:`+j`, ``-`` on the right rail).
-Its derivatives are analytic:
-
-.. math::
-
-    S_u = r' + Y j_p' + z k_p', \quad S_s = Y' j_p + z' k_p, \\
-    S_{uu} = r'' + Y j_p'' + z k_p'', \quad S_{us} = Y' j_p' + z' k_p', \quad
-    S_{ss} = Y'' j_p + z'' k_p,
-
-the outward unit normal is :math:`n = \pm S_u \times S_s / |S_u \times S_s|` (up on the crown
-of both rails), and the principal curvatures are the roots of
-:math:`\det(\mathrm{II} - \kappa\,\mathrm{I}) = 0` with the fundamental forms
-:math:`\mathrm{I} = [[E, F], [F, G]]` (:math:`E = S_u\cdot S_u`, ...) and
-:math:`\mathrm{II} = [[L, M], [M, N]]` (:math:`L = S_{uu}\cdot n`, ...), do Carmo,
-*Differential Geometry of Curves and Surfaces*, §3-3.  They are reported **positive where the
-surface is convex** (bends away from the outward normal), the sign used by Hertz theory, so
-the crown of a straight 60E1 rail gives ``(0, 1/0.3)``.  Index 0 is the principal direction
-closer to the rail tangent (longitudinal, rolling direction), index 1 the transverse one.
-
-:class:`BSplineSurface` is a plain tensor-product B-spline surface (knots u and v, degrees,
-control net ``(nu, nv, 3)``, optional weights), the form ``ancf.cad`` writes.
-:meth:`RailSurface.to_bspline` builds one that is exact across the profile (the profile
-spline's own basis: by the partition of unity
-:math:`S = \sum_j B_j(s)\,[r + Y_j j_p + z_j k_p]` with the profile's control points
-:math:`(Y_j, z_j)`) and interpolates the control curves along the rail with clamped cubic splines
-between joints (C0 at every joint, never smoother than the rail).  At a kink of the rail
-(the ends of a linear cant ramp) the profile frame turns by the kink angle, so the exact sweep
-steps by :math:`|z|` times that angle (about 29 um at the foot of the head, 0 on the crown for a
-0.75 mrad kink); the C0 B-spline surface takes the value before the joint and stays within
-that step.
-
-The same profile (``y`` to the field side) serves both rails: :func:`rail_surfaces`.
+(``+`` on the left rail, ``-`` on the right), with analytic derivatives, the outward unit
+normal :math:`n = \pm S_u \times S_s / |S_u \times S_s|` and the principal curvatures from the
+fundamental forms (do Carmo, *Differential Geometry of Curves and Surfaces*, 1976, §3-3),
+**positive where the surface is convex** (the sign of Hertz theory); index 0 longitudinal,
+1 transverse.  :meth:`RailSurface.locate` inverts it (Piegl & Tiller, *The NURBS Book*, 2nd
+ed., §6.1); :meth:`RailSurface.to_bspline` gives an :class:`ancf.BSplineSurface` (re-exported
+here), :meth:`RailSurface.to_trimesh` a triangle mesh.  Derivations, the behaviour at kinks
+and measured accuracy: ``docs/rail_geometry.md``.
 """
 
 from __future__ import annotations
@@ -473,8 +449,14 @@ class RailSurface:
             control curves at the nodes between joints, end slopes from the exact sweep
             (error ~ h^4).
         """
-        if not np.isfinite(element_length) or element_length <= 0.0:
-            raise GeometryError(f"element_length {element_length!r}: expected a positive length")
+        try:
+            h = float(element_length)
+        except (TypeError, ValueError):
+            raise GeometryError(f"element_length {element_length!r}: expected a positive "
+                                "length in m") from None
+        if not np.isfinite(h) or h <= 0.0:
+            raise GeometryError(f"element_length {h}: expected a positive length in m")
+        element_length = h
         prof = self.profile._spline
         cy = self.sign * prof.c[:, 0]
         cz = prof.c[:, 1]

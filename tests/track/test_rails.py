@@ -1,7 +1,10 @@
 """Tests of track.rails: rail curves, zero-yaw profile frames, relative pitch, ANCF rails.
 
-References: track.md §1.3-1.5 (rail curves, pitch formulas, the clothoid with a linear cant ramp
-in closed form and its table), §1.4 item 4 (graded-curve caveat), §6 checks 14-18.
+References: the rail curves and pitch formulas derived in docs/rail_geometry.md (Euler-angle
+track frame of Rathod & Shabana, ASME JCND 1(3) 2006; zero-yaw profile frames and relative pitch
+of Marquis, Zaazaa, Sinokrot & Shabana, ASME JCND 5(1) 2010), the clothoid with a linear cant
+ramp in closed form (Fresnel integrals, scipy.special.fresnel) and tabulated from it,
+finite differences, the IFC 4.3 rail-head definition r = R +- (b/2) j.
 """
 
 from __future__ import annotations
@@ -34,14 +37,14 @@ H1 = 0.150
 
 
 def clothoid_ramp(h1=H1, radius=R_CURVE, ls=L_S, b=B):
-    """track.md §1.5: clothoid from the tangent to R over L_s, linear cant ramp, zero grade."""
+    """Clothoid from the tangent to R over L_s, linear cant ramp, zero grade."""
     return Alignment([Spiral(ls, 0.0, 1.0 / radius)],
                      cant=[Cant.superelevation(ls, 0.0, h1, side="right")],
                      rail_head_distance=b)
 
 
 def closed_form_rails(s, h1=H1, radius=R_CURVE, ls=L_S, b=B):
-    """Rails, tangents and pitches of track.md §1.5, from Fresnel integrals."""
+    """Rails, tangents and pitches of the clothoid ramp in closed form, from Fresnel integrals."""
     s = np.asarray(s, dtype=float)
     a2 = radius * ls
     scale = np.sqrt(a2 * np.pi)
@@ -91,7 +94,7 @@ def general_rails():
     return RailPair(general_alignment())
 
 
-# ------------------------------------------------------------------ §1.5 closed form
+# ------------------------------------------------------------------ closed form
 def test_clothoid_ramp_rails_match_closed_form(ramp_rails):
     s = np.linspace(0.0, L_S, 21)
     ref = closed_form_rails(s)
@@ -109,8 +112,8 @@ def test_clothoid_ramp_rails_match_closed_form(ramp_rails):
      (100.0, (99.598781, 6.280442, -0.075), (99.846378, 4.808642, 0.075),
       -0.755658, 0.751908, 1.507566)],
 )
-def test_clothoid_ramp_table_of_track_md(ramp_rails, s, r_left, r_right, beta_l, beta_r, angle):
-    # track.md §1.5 table (6 decimals) and §6 check 14
+def test_clothoid_ramp_table(ramp_rails, s, r_left, r_right, beta_l, beta_r, angle):
+    # the closed form tabulated to 6 decimals (independent of the Fresnel code above)
     rails = ramp_rails
     assert_allclose(rails.left.position(s), r_left, atol=6e-7)
     assert_allclose(rails.right.position(s), r_right, atol=6e-7)
@@ -121,7 +124,7 @@ def test_clothoid_ramp_table_of_track_md(ramp_rails, s, r_left, r_right, beta_l,
 
 
 def test_small_bank_limit_relative_pitch_is_the_cant_gradient():
-    # track.md §1.4 item 3 / §6 check 15: delta beta ~ d(D_L - D_R)/ds within ~0.5 %; the
+    # small-bank limit (Marquis et al. 2010): delta beta ~ d(D_L - D_R)/ds within ~0.5 %; the
     # deviation vanishes like h^2 + (b kappa)^2 as the bank and curvature go to zero
     s = np.linspace(0.0, L_S, 11)
     gradient = -H1 / L_S
@@ -135,9 +138,9 @@ def test_small_bank_limit_relative_pitch_is_the_cant_gradient():
     assert 1.8 < slope < 2.2
 
 
-# ------------------------------------------------------------------ §1.4 properties
+# ------------------------------------------------------------------ frame properties
 def test_zero_yaw_in_the_track_frame(general_rails, rng):
-    # track.md §1.4 item 1 / §6 check 16: both rail tangents lie in the (t, k) plane
+    # centre pivot: both rail tangents lie in the (t, k) plane
     u = rng.uniform(0.0, general_rails.alignment.length, 300)
     A = general_rails.alignment.frame(u)
     for rail in general_rails:
@@ -152,7 +155,7 @@ def test_zero_yaw_in_the_track_frame(general_rails, rng):
 
 
 def test_pitch_equals_the_general_formula(general_rails, rng):
-    # track.md §1.4 item 2, written per station u (d/ds = cos(theta) d/du)
+    # the pitch formula of docs/rail_geometry.md, written per station u (d/ds = cos(theta) d/du)
     al = general_rails.alignment
     u = rng.uniform(0.0, al.length, 300)
     _, theta, phi = al.euler(u).T
@@ -184,7 +187,7 @@ def test_inner_pivot_yaw_is_kept_and_matches_closed_form(rng):
 
 
 def test_tangents_parallel_on_circular_curve_with_constant_cant():
-    # track.md §1.4 item 4 / §6 check 17
+    # constant cant on a circular curve at zero grade: parallel tangents
     al = Alignment([Arc(200.0, 1 / 500.0)],
                    cant=[Cant.superelevation(200.0, 0.1, 0.1, side="right")])
     rails = RailPair(al)
@@ -205,7 +208,7 @@ def test_tangents_not_parallel_in_spirals(ramp_rails):
 
 @pytest.mark.parametrize("cant", [0.0, 0.1])
 def test_graded_curve_caveat(cant):
-    # track.md §1.4 item 4 / §6 check 18: helix R = 500 m, 1 % grade, constant cant:
+    # graded curve with constant cant: helix R = 500 m, 1 % grade, constant cant:
     # angle 0.029997 mrad ~ b kappa sin(theta) cos(theta)
     al = Alignment([Arc(300.0, 1 / 500.0)], vertical=[Grade(300.0, 0.01)],
                    cant=[Cant.superelevation(300.0, cant, cant, side="right")])
@@ -266,7 +269,7 @@ def test_joint_continuity_classification():
         # the curvature vector jumps by the rail curvature 1/(R -+ b/2) (no cant there)
         assert_allclose(jumps["curvature"][0], 1 / (300.0 - rail.sign * 0.75), rtol=1e-6)
         # kink at the ramp start: |dT| = |delta beta| (2 sin(x/2) = x to 4e-8), beta from
-        # track.md §1.4 with phi = 0, phi' = -(h/L)/b, kappa = 1/300
+        # the pitch formula with phi = 0, phi' = -(h/L)/b, kappa = 1/300
         dphi = -(0.1 / 50.0) / B
         beta = np.arctan2(rail.sign * 0.75 * dphi, 1 - rail.sign * 0.75 / 300.0)
         assert_allclose(jumps["tangent"][1], abs(beta), rtol=1e-6)
@@ -289,7 +292,7 @@ def test_spiral_end_rails_c2_in_arc_length_c1_in_station():
 
 
 def test_helmert_midpoints_are_rail_joints():
-    # Helmert (Schramm) laws have a second-derivative jump at mid-length (track.md §2):
+    # Helmert (Schramm) laws have a second-derivative jump at mid-length (the law is piecewise):
     # a cant Helmert ramp (D'' jumps) makes the rails C1 there; in a horizontal Helmert spiral
     # kappa' stays continuous (only kappa'' jumps), so the rails stay C2 at its midpoint
     al = Alignment([Line(20.0), Spiral(80.0, 0.0, 1 / 300.0, law="helmert"), Arc(40.0, 1 / 300.0)],
@@ -309,7 +312,7 @@ def test_helmert_midpoints_are_rail_joints():
 
 
 def test_landxml_track_rails():
-    # the 18.9 km Finnish InfraModel sample (track.md §3.2; inner-rail cant pivot, Helmert
+    # the 18.9 km Finnish InfraModel sample (LandXML 1.2; inner-rail cant pivot, Helmert
     # cant ramps): no degenerate elements from near-coincident breaks, the inner-pivot yaw is
     # small, cubic rails at 10 m are accurate to a few micrometres
     from pathlib import Path
@@ -491,7 +494,7 @@ def test_scalar_and_array_shapes(ramp_rails):
     b=st.floats(1.0, 1.7),
 )
 def test_property_zero_yaw_and_pitch_formula(k_end, length, grade, h_end, law, b):
-    # track.md §1.4 items 1-2 for random graded spirals with any cant law (centre pivot)
+    # zero yaw and the pitch formula for random graded spirals with any cant law (centre pivot)
     side = "right" if k_end > 0 else "left"
     al = Alignment([Spiral(length, 0.0, k_end)], vertical=[Grade(length, grade)],
                    cant=[Cant.superelevation(length, 0.0, h_end, side=side, law=law)],
@@ -531,7 +534,7 @@ def test_c2_mesh_equals_ancf_fit_with_c1_nodes():
 @pytest.mark.filterwarnings("ignore::track.alignment.CurvatureJumpWarning")  # on purpose
 @pytest.mark.parametrize("side, sign", [("left", 1.0), ("right", -1.0)])
 def test_line_arc_joint_on_a_grade_is_a_kink(side, sign):
-    # track.md §1.4: on a grade the rails pitch by ~ +-(b/2) kappa sin(theta) relative to the
+    # on a grade the rails pitch by ~ +-(b/2) kappa sin(theta) relative to the
     # track frame, so where the curvature jumps (Line -> Arc) each rail has a kink of that size
     grade, kappa = 0.01, 1 / 250.0
     al = Alignment([Line(40.0), Arc(50.0, kappa)], vertical=[Grade(90.0, grade)])
@@ -556,7 +559,7 @@ def torn_rails():
 
 
 def test_torn_rail_is_order_minus_one_and_not_meshed(torn_rails):
-    """Closed form of the gap b |sin phi| |sin(dtheta/2)| (track.md §1.2-1.3: r = R +- (b/2) j)
+    """Closed form of the gap b |sin phi| |sin(dtheta/2)| (IFC 4.3 rail heads: r = R +- (b/2) j)
     against the one-sided rail positions; to_ancf refuses with the station and the gap; the
     error study raises instead of stalling silently."""
     gap = 1.5 * 0.1 * abs(np.sin(0.5 * (np.arctan(-0.01) - np.arctan(0.02))))

@@ -169,6 +169,11 @@ def test_sweep_bad_input(general):
     sw = AncfRailSweep(mesh, rail)
     with pytest.raises(GeometryError, match="derivative order 3"):
         sw.sweep(1.0, 3)
+    # plain numbers in messages, not numpy reprs
+    with pytest.raises(GeometryError, match=r"sweep derivative order 4: expected"):
+        sw.sweep(1.0, np.int64(4))
+    with pytest.raises(GeometryError, match=r"^element_length -1\.0: expected"):
+        rail.to_ancf(np.float64(-1.0))
     with pytest.raises(StationError, match="outside"):
         sw.sweep(500.0)
     with pytest.raises(StationError):
