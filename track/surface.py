@@ -1,43 +1,19 @@
-r"""Rail surfaces: the rail profile swept along a rail curve in its profile frame.
+r"""Rail surfaces: the rail profile swept along any rail in its profile frame.
 
-For a rail curve :math:`r(u)` with profile frame :math:`P(u) = [T, j_p, k_p]`
-(:mod:`track.rails`) and a profile :math:`(y(s), z(s))` (:mod:`track.profiles`, ``y`` to the
-field side, ``z`` up, chord-length parameter ``s``), the rail surface is
+For a rail sweep (:class:`track.rails.RailSweep`: rail point :math:`r(u)` and profile frame
+:math:`P(u) = [T, j_p, k_p]`) and a profile :math:`(y(s), z(s))` (:mod:`track.profiles`, ``y``
+to the field side, ``z`` up, chord-length parameter ``s``) the rail surface is
 
 .. math:: S(u, s) = r(u) + Y(s)\, j_p(u) + z(s)\, k_p(u), \qquad Y = \pm y
 
-(``+`` on the left rail, where the field side is :math:`+j`, ``-`` on the right rail).
-Its derivatives are analytic:
-
-.. math::
-
-    S_u = r' + Y j_p' + z k_p', \quad S_s = Y' j_p + z' k_p, \\
-    S_{uu} = r'' + Y j_p'' + z k_p'', \quad S_{us} = Y' j_p' + z' k_p', \quad
-    S_{ss} = Y'' j_p + z'' k_p,
-
-the outward unit normal is :math:`n = \pm S_u \times S_s / |S_u \times S_s|` (up on the crown
-of both rails), and the principal curvatures are the roots of
-:math:`\det(\mathrm{II} - \kappa\,\mathrm{I}) = 0` with the fundamental forms
-:math:`\mathrm{I} = [[E, F], [F, G]]` (:math:`E = S_u\cdot S_u`, ...) and
-:math:`\mathrm{II} = [[L, M], [M, N]]` (:math:`L = S_{uu}\cdot n`, ...), do Carmo,
-*Differential Geometry of Curves and Surfaces*, §3-3.  They are reported **positive where the
-surface is convex** (bends away from the outward normal), the sign used by Hertz theory, so
-the crown of a straight 60E1 rail gives ``(0, 1/0.3)``.  Index 0 is the principal direction
-closer to the rail tangent (longitudinal, rolling direction), index 1 the transverse one.
-
-:class:`BSplineSurface` is a plain tensor-product B-spline surface (knots u and v, degrees,
-control net ``(nu, nv, 3)``, optional weights), the form ``ancf.cad`` writes.
-:meth:`RailSurface.to_bspline` builds one that is exact across the profile (the profile
-spline's own basis: by the partition of unity
-:math:`S = \sum_j B_j(s)\,[r + Y_j j_p + z_j k_p]` with the profile's control points
-:math:`(Y_j, z_j)`) and interpolates the control curves along the rail with clamped cubic splines
-between joints (C0 at every joint, never smoother than the rail).  At a kink of the rail
-(the ends of a linear cant ramp) the profile frame turns by the kink angle, so the exact sweep
-steps by :math:`|z|` times that angle (about 29 um at the foot of the head, 0 on the crown for a
-0.75 mrad kink); the C0 B-spline surface takes the value before the joint and stays within
-that step.
-
-The same profile (``y`` to the field side) serves both rails: :func:`rail_surfaces`.
+(``+`` on the left rail, ``-`` on the right), with analytic derivatives, the outward unit
+normal :math:`n = \pm S_u \times S_s / |S_u \times S_s|` and the principal curvatures from the
+fundamental forms (do Carmo, *Differential Geometry of Curves and Surfaces*, 1976, §3-3),
+**positive where the surface is convex** (the sign of Hertz theory); index 0 longitudinal,
+1 transverse.  :meth:`RailSurface.locate` inverts it (Piegl & Tiller, *The NURBS Book*, 2nd
+ed., §6.1); :meth:`RailSurface.to_bspline` gives an :class:`ancf.BSplineSurface` (re-exported
+here), :meth:`RailSurface.to_trimesh` a triangle mesh.  Derivations, the behaviour at kinks
+and measured accuracy: ``docs/rail_geometry.md``.
 """
 
 from __future__ import annotations
@@ -50,10 +26,11 @@ from scipy.interpolate import BSpline, make_interp_spline
 from scipy.spatial import cKDTree
 
 import ancf
+from ancf.bspline_surface import BSplineSurface
 from track.alignment import station_array
 from track.errors import GeometryError
 from track.profiles import RailProfile
-from track.rails import RailPair, RailSweep
+from track.rails import AncfRailSweep, RailCurve, RailPair, RailSweep
 
 
 @dataclass(frozen=True)
@@ -85,132 +62,7 @@ class SurfaceTolerances:
 SURFACE_TOL = SurfaceTolerances()
 
 __all__ = ["BSplineSurface", "RailSurface", "SurfacePoint", "rail_surfaces",
-           "SurfaceTolerances", "SURFACE_TOL"]
-
-
-# ------------------------------------------------------------------------------ B-spline
-@dataclass(frozen=True)
-class BSplineSurface:
-    """A tensor-product B-spline surface (optionally rational).
-
-    Parameters
-    ----------
-    knots_u : (nu + degree_u + 1,) float
-        Clamped, non-decreasing knot vector in the first parameter.
-    knots_v : (nv + degree_v + 1,) float
-        The same in the second parameter.
-    degree_u, degree_v : int
-    control : (nu, nv, 3) float
-        Control net (Cartesian points; for a rational surface the *Cartesian* control
-        points, the weights apart).
-    weights : (nu, nv) float or None
-        Positive weights of a NURBS surface; ``None`` for a polynomial surface.
-
-    Notes
-    -----
-    :math:`S(u, v) = \\sum_{ij} N_i(u) M_j(v) w_{ij} P_{ij} / \\sum_{ij} N_i(u) M_j(v) w_{ij}`
-    (Piegl & Tiller, *The NURBS Book*, eq. 4.15), ``w = 1`` without weights.
-    """
-
-    knots_u: NDArray[np.float64]
-    knots_v: NDArray[np.float64]
-    degree_u: int
-    degree_v: int
-    control: NDArray[np.float64]
-    weights: NDArray[np.float64] | None = None
-
-    def __post_init__(self) -> None:
-        tu = np.asarray(self.knots_u, dtype=np.float64)
-        tv = np.asarray(self.knots_v, dtype=np.float64)
-        c = np.asarray(self.control, dtype=np.float64)
-        if c.ndim != 3 or c.shape[2] != 3:
-            raise GeometryError(f"control net must have shape (nu, nv, 3), got {c.shape}")
-        for name, t, k, n in (("u", tu, self.degree_u, c.shape[0]),
-                              ("v", tv, self.degree_v, c.shape[1])):
-            if int(k) != k or k < 1:
-                raise GeometryError(f"degree_{name} {k!r}: expected a positive integer")
-            if t.ndim != 1 or t.size != n + int(k) + 1:
-                raise GeometryError(
-                    f"knots_{name} has {t.size} values, expected n + degree + 1 = {n + int(k) + 1}"
-                )
-            if not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
-                raise GeometryError(f"knots_{name} must be finite and non-decreasing")
-        if not np.all(np.isfinite(c)):
-            raise GeometryError("control net contains NaN or inf")
-        w = None
-        if self.weights is not None:
-            w = np.asarray(self.weights, dtype=np.float64)
-            if w.shape != c.shape[:2] or not np.all(np.isfinite(w)) or np.any(w <= 0):
-                raise GeometryError(f"weights must be positive with shape {c.shape[:2]}")
-        object.__setattr__(self, "knots_u", tu)
-        object.__setattr__(self, "knots_v", tv)
-        object.__setattr__(self, "degree_u", int(self.degree_u))
-        object.__setattr__(self, "degree_v", int(self.degree_v))
-        object.__setattr__(self, "control", c)
-        object.__setattr__(self, "weights", w)
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        """(int, int): size ``(nu, nv)`` of the control net."""
-        return self.control.shape[:2]
-
-    @property
-    def domain(self) -> tuple[tuple[float, float], tuple[float, float]]:
-        """Parameter ranges ``((u0, u1), (v0, v1))``."""
-        ku, kv = self.degree_u, self.degree_v
-        return ((float(self.knots_u[ku]), float(self.knots_u[-ku - 1])),
-                (float(self.knots_v[kv]), float(self.knots_v[-kv - 1])))
-
-    def _basis(self, which: str, x: NDArray, der: int) -> NDArray:
-        t, k, n = ((self.knots_u, self.degree_u, self.shape[0]) if which == "u"
-                   else (self.knots_v, self.degree_v, self.shape[1]))
-        (lo, hi) = self.domain[0 if which == "u" else 1]
-        eps = 1e-12 * max(1.0, abs(hi - lo))
-        if np.any(x < lo - eps) or np.any(x > hi + eps) or not np.all(np.isfinite(x)):
-            raise GeometryError(f"{which} parameter outside the surface domain [{lo}, {hi}]")
-        return BSpline(t, np.eye(n), k, extrapolate=False)(np.clip(x, lo, hi), nu=der)
-
-    def __call__(self, u: ArrayLike, v: ArrayLike, du: int = 0, dv: int = 0
-                 ) -> NDArray[np.float64]:
-        """Points (or partial derivatives, polynomial surfaces only) at pairs ``(u, v)``.
-
-        Parameters
-        ----------
-        u, v : (m,) float
-            Parameter pairs (broadcast together).
-        du, dv : int
-            Derivative orders.
-
-        Returns
-        -------
-        (m, 3) float
-        """
-        uu, vv = np.broadcast_arrays(np.asarray(u, dtype=np.float64),
-                                     np.asarray(v, dtype=np.float64))
-        shape = uu.shape
-        uu, vv = uu.reshape(-1), vv.reshape(-1)
-        Nu = self._basis("u", uu, du)
-        Nv = self._basis("v", vv, dv)
-        if self.weights is None:
-            out = np.einsum("mi,mj,ijk->mk", Nu, Nv, self.control)
-        else:
-            if du or dv:
-                raise GeometryError("derivatives of rational surfaces are not implemented")
-            w = self.weights
-            num = np.einsum("mi,mj,ijk->mk", Nu, Nv, self.control * w[..., None])
-            out = num / np.einsum("mi,mj,ij->m", Nu, Nv, w)[:, None]
-        return out.reshape(shape + (3,))
-
-    def grid(self, u: ArrayLike, v: ArrayLike) -> NDArray[np.float64]:
-        """Points on the grid ``u x v``, shape ``(mu, mv, 3)``."""
-        uu = np.asarray(u, dtype=np.float64).reshape(-1)
-        vv = np.asarray(v, dtype=np.float64).reshape(-1)
-        Nu, Nv = self._basis("u", uu, 0), self._basis("v", vv, 0)
-        if self.weights is None:
-            return np.einsum("ai,bj,ijk->abk", Nu, Nv, self.control)
-        w = self.weights
-        num = np.einsum("ai,bj,ijk->abk", Nu, Nv, self.control * w[..., None])
-        return num / np.einsum("ai,bj,ij->ab", Nu, Nv, w)[..., None]
+           "ancf_surface_errors", "SurfaceTolerances", "SURFACE_TOL"]
 
 
 # ------------------------------------------------------------------------------ rail surface
@@ -597,8 +449,14 @@ class RailSurface:
             control curves at the nodes between joints, end slopes from the exact sweep
             (error ~ h^4).
         """
-        if not np.isfinite(element_length) or element_length <= 0.0:
-            raise GeometryError(f"element_length {element_length!r}: expected a positive length")
+        try:
+            h = float(element_length)
+        except (TypeError, ValueError):
+            raise GeometryError(f"element_length {element_length!r}: expected a positive "
+                                "length in m") from None
+        if not np.isfinite(h) or h <= 0.0:
+            raise GeometryError(f"element_length {h}: expected a positive length in m")
+        element_length = h
         prof = self.profile._spline
         cy = self.sign * prof.c[:, 0]
         cz = prof.c[:, 1]
@@ -699,6 +557,62 @@ def rail_surfaces(rails: RailPair, profile: RailProfile,
     return {"left": RailSurface(rails.left, profile),
             "right": RailSurface(rails.right, profile if right_profile is None
                                  else right_profile)}
+
+
+def ancf_surface_errors(rail: RailCurve, profile: RailProfile, element_lengths: ArrayLike,
+                        order: int = 3, c2: bool = True, n_samples: int = 2000,
+                        seed: int = 0) -> dict[str, NDArray[np.float64] | dict[str, float]]:
+    """How the surface swept along the rail's ANCF mesh converges to the exact surface.
+
+    Parameters
+    ----------
+    rail : RailCurve
+        The exact rail; its meshes are ``rail.to_ancf(h, order, c2)`` (arc-length parameter).
+    profile : RailProfile
+    element_lengths : (n,) float
+        Target element lengths in m.
+    order, c2
+        As :meth:`RailCurve.to_ancf`.
+    n_samples : int
+        Random ``(u, s)`` pairs, uniform over the stations and the profile parameter.
+    seed : int
+        Seed of ``numpy.random.default_rng``.
+
+    Returns
+    -------
+    dict
+        Arrays over ``element_lengths``: ``"h"`` (longest element, m), ``"position"`` (m),
+        ``"normal"`` (norm of the unit-normal difference), ``"curvature_long"`` and
+        ``"curvature_trans"`` (principal curvatures, 1/m), each the maximum over the samples
+        of the surface swept along the mesh (:class:`~track.rails.AncfRailSweep`) against the
+        exact surface at the same ``(u, s)``; ``"order"``: the slopes of ``log(error)``
+        against ``log(h)`` (``np.polyfit``), keys as the errors.
+    """
+    hs = np.asarray(element_lengths, dtype=np.float64).reshape(-1)
+    if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs <= 0):
+        raise GeometryError(f"element_lengths {hs.tolist()}: expected positive lengths")
+    rng = np.random.default_rng(seed)
+    lo, hi = rail.station_range
+    u = rng.uniform(lo, hi, int(n_samples))
+    s = rng.uniform(0.0, profile.length, int(n_samples))
+    exact = RailSurface(rail, profile).evaluate(u, s)
+    keys = ("position", "normal", "curvature_long", "curvature_trans")
+    rows = []
+    h_max = []
+    for h in hs:
+        sweep = AncfRailSweep.from_rail(rail, float(h), order=order, c2=c2)
+        h_max.append(float(sweep.mesh.element_lengths.max()))
+        ev = RailSurface(sweep, profile).evaluate(u, s)
+        dk = np.abs(ev.curvatures - exact.curvatures).max(axis=0)
+        rows.append([np.linalg.norm(ev.point - exact.point, axis=1).max(),
+                     np.linalg.norm(ev.normal - exact.normal, axis=1).max(), dk[0], dk[1]])
+    err = np.array(rows)
+    out: dict = {"h": np.array(h_max)}
+    out.update({k: err[:, i] for i, k in enumerate(keys)})
+    out["order"] = {k: (float(np.polyfit(np.log(out["h"]), np.log(err[:, i]), 1)[0])
+                        if hs.size >= 2 and np.all(err[:, i] > 0) else float("nan"))
+                    for i, k in enumerate(keys)}
+    return out
 
 
 def _principal(Su, Ss, Suu, Sus, Sss, n, r1):
