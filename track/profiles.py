@@ -44,6 +44,7 @@ from scipy.optimize import minimize_scalar
 from track.errors import GeometryError, ProfileFormatError, UnitError
 
 __all__ = [
+    "PlaneProfile",
     "RailProfile",
     "ProfileTolerances",
     "PROFILE_TOL",
@@ -125,8 +126,15 @@ def _rotation(alpha: float) -> NDArray[np.float64]:
     return np.array([[c, -s], [s, c]])
 
 
-class RailProfile:
-    """A rail profile in its profile frame, with a smooth parametric evaluation.
+class PlaneProfile:
+    """A plane profile curve ``(y, z)`` with a smooth parametric evaluation (rail or wheel).
+
+    The common machinery of :class:`RailProfile` and of the wheel profiles of
+    :mod:`contact.wheels`: validation, a C2 spline in chord length (interpolating or
+    smoothing), outward normal, convex-positive curvature, the ``y <-> s`` map and the graph
+    ``z(y)``.  Which side of the curve holds the material is a class attribute: below the
+    curve for a rail (:attr:`material_below` ``= True``, outward normal up on the crown), above
+    it for a wheel (outward normal towards the rail).
 
     Parameters
     ----------
@@ -142,18 +150,16 @@ class RailProfile:
 
     Notes
     -----
-    With ``P(s) = (y(s), z(s))`` the spline in chord length ``s``, the outward unit normal and
-    the convex-positive curvature are
+    With ``P(s) = (y(s), z(s))`` the spline in chord length ``s`` and ``m = +1`` when the
+    material lies below the curve (``-1`` above), the outward unit normal and the
+    convex-positive curvature are
 
-    .. math:: n = \\frac{(-z', y')}{|P'|},\\qquad
-              \\kappa = -\\frac{y' z'' - z' y''}{|P'|^3}.
-
-    Examples
-    --------
-    >>> p = RailProfile.uic60()
-    >>> round(float(p.curvature(p.s_of_y(0.0))), 2)  # crown R300
-    3.33
+    .. math:: n = m\\,\\frac{(-z', y')}{|P'|},\\qquad
+              \\kappa = -m\\,\\frac{y' z'' - z' y''}{|P'|^3}.
     """
+
+    #: the material lies below the curve (rail); ``False`` for a wheel
+    material_below: bool = True
 
     def __init__(self, points: ArrayLike, name: str = "", smoothing: float | None = None):
         pts = np.array(points, dtype=np.float64)
@@ -204,7 +210,7 @@ class RailProfile:
 
     def __repr__(self) -> str:
         return (
-            f"RailProfile(name={self.name!r}, n={len(self._points)}, "
+            f"{type(self).__name__}(name={self.name!r}, n={len(self._points)}, "
             f"y=[{self._points[:, 0].min():.6f}, {self._points[:, 0].max():.6f}] m)"
         )
 
@@ -238,23 +244,33 @@ class RailProfile:
         spl = (self._spline, self._d1, self._d2, self._d3)[der]
         return spl(s)
 
+    @property
+    def _side(self) -> float:
+        return 1.0 if self.material_below else -1.0
+
     def normal(self, s: ArrayLike) -> NDArray[np.float64]:
-        """Outward unit normal ``(-z', y') / |P'|`` at ``s``, shape ``(m, 2)``."""
+        """Outward unit normal ``m (-z', y') / |P'|`` at ``s``, shape ``(m, 2)`` (up on a
+        rail's crown, down on a wheel's tread)."""
         d1 = self.evaluate(s, 1)
-        n = np.stack([-d1[..., 1], d1[..., 0]], axis=-1)
+        n = self._side * np.stack([-d1[..., 1], d1[..., 0]], axis=-1)
         return n / np.linalg.norm(n, axis=-1, keepdims=True)
 
     def curvature(self, s: ArrayLike) -> NDArray[np.float64]:
-        """Curvature at ``s``, positive where convex (crown), shape ``(m,)``, 1/m."""
+        """Curvature at ``s``, positive where convex (a rail's crown, a wheel's flange tip),
+        shape ``(m,)``, 1/m."""
         d1 = self.evaluate(s, 1)
         d2 = self.evaluate(s, 2)
         cross = d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]
-        return -cross / np.linalg.norm(d1, axis=-1) ** 3
+        return -self._side * cross / np.linalg.norm(d1, axis=-1) ** 3
+
+    def _graph_anchor(self) -> int:
+        """Index of the point whose monotone run of ``y`` is the graph: the highest point."""
+        return int(np.argmax(self._points[:, 1]))
 
     def _graph_run(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """The strictly increasing run of point ``y`` containing the highest point."""
+        """The strictly increasing run of point ``y`` containing :meth:`_graph_anchor`."""
         y = self._points[:, 0]
-        top = int(np.argmax(self._points[:, 1]))
+        top = self._graph_anchor()
         inc = np.diff(y) > 0.0
         lo = top
         while lo > 0 and inc[lo - 1]:
@@ -336,9 +352,57 @@ class RailProfile:
         return (d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]) / d1[..., 0] ** 3
 
     # ------------------------------------------------------------------ transformations
-    def _new(self, points: NDArray[np.float64], name: str | None = None) -> RailProfile:
-        return RailProfile(points, name=self.name if name is None else name,
-                           smoothing=self.smoothing)
+    def _new(self, points: NDArray[np.float64], name: str | None = None):
+        return type(self)(points, name=self.name if name is None else name,
+                          smoothing=self.smoothing)
+
+    def mirrored(self):
+        """The profile with ``y`` negated (points re-ordered from small to large ``y``)."""
+        return self._new(self._points * np.array([-1.0, 1.0]))
+
+    def translated(self, dy: float, dz: float):
+        """The profile shifted by ``(dy, dz)`` in m."""
+        if not (np.isfinite(dy) and np.isfinite(dz)):
+            raise GeometryError(f"shift ({dy!r}, {dz!r}) must be finite")
+        return self._new(self._points + np.array([dy, dz]))
+
+    def with_smoothing(self, smoothing: float | None):
+        """The same points with another spline (see the ``smoothing`` parameter)."""
+        return type(self)(self._points, name=self.name, smoothing=smoothing)
+
+
+class RailProfile(PlaneProfile):
+    """A rail profile in its profile frame, with a smooth parametric evaluation.
+
+    A :class:`PlaneProfile` with the material below the curve, plus rail inclination, the
+    head's symmetry axis and the 60E1 profile.
+
+    Parameters
+    ----------
+    points : (n, 2) float
+        ``(y, z)`` in m, ``y`` to the field side, ``z`` up.  Ordered either way (stored from
+        small to large ``y``); exact consecutive duplicates are dropped.
+    name : str
+        Label.
+    smoothing : float or None
+        ``None`` interpolates the points with a C2 cubic spline in chord length; a float is the
+        ``lam`` of :func:`scipy.interpolate.make_smoothing_spline` (chord length in m) for
+        measured, noisy profiles.
+
+    Notes
+    -----
+    With ``P(s) = (y(s), z(s))`` the spline in chord length ``s``, the outward unit normal and
+    the convex-positive curvature are
+
+    .. math:: n = \\frac{(-z', y')}{|P'|},\\qquad
+              \\kappa = -\\frac{y' z'' - z' y''}{|P'|^3}.
+
+    Examples
+    --------
+    >>> p = RailProfile.uic60()
+    >>> round(float(p.curvature(p.s_of_y(0.0))), 2)  # crown R300
+    3.33
+    """
 
     def inclined(self, inclination: float | str | None,
                  pivot: ArrayLike = (0.0, 0.0)) -> RailProfile:
@@ -365,20 +429,6 @@ class RailProfile:
             raise GeometryError(f"pivot must be two finite numbers, got {pivot!r}")
         pts = c + (self._points - c) @ _rotation(alpha).T
         return self._new(pts)
-
-    def mirrored(self) -> RailProfile:
-        """The profile with ``y`` negated (points re-ordered from small to large ``y``)."""
-        return self._new(self._points * np.array([-1.0, 1.0]))
-
-    def translated(self, dy: float, dz: float) -> RailProfile:
-        """The profile shifted by ``(dy, dz)`` in m."""
-        if not (np.isfinite(dy) and np.isfinite(dz)):
-            raise GeometryError(f"shift ({dy!r}, {dz!r}) must be finite")
-        return self._new(self._points + np.array([dy, dz]))
-
-    def with_smoothing(self, smoothing: float | None) -> RailProfile:
-        """The same points with another spline (see the ``smoothing`` parameter)."""
-        return RailProfile(self._points, name=self.name, smoothing=smoothing)
 
     def symmetry_axis(self, half_width: float = PROFILE_TOL.symmetry_half_width
                       ) -> tuple[float, float]:
@@ -463,6 +513,14 @@ class RailProfile:
 
 
 # ---------------------------------------------------------------------- readers
+def _profile_class(cls: type | None) -> type:
+    if cls is None:
+        return RailProfile
+    if not (isinstance(cls, type) and issubclass(cls, PlaneProfile)):
+        raise GeometryError(f"profile_class {cls!r}: expected a PlaneProfile subclass")
+    return cls
+
+
 def _fail(path: PathLike, lineno: int, line: str, why: str) -> ProfileFormatError:
     return ProfileFormatError(f"{Path(path).name}, line {lineno}: {why}: {line.strip()!r}")
 
@@ -490,8 +548,9 @@ def _parse_row(path: PathLike, lineno: int, line: str, ncols: tuple[int, ...]) -
     return vals
 
 
-def read_prr(path: PathLike, smoothing: float | None = None) -> RailProfile:
-    """Read a SIMPACK rail profile (``.prr``).
+def read_prr(path: PathLike, smoothing: float | None = None,
+             profile_class: type[PlaneProfile] | None = None) -> RailProfile:
+    """Read a SIMPACK rail profile (``.prr``) or wheel profile (``.prw``).
 
     Parsed keys (inside ``spline.begin ... spline.end``): ``units.len.f`` (file length units
     per metre: 1000 for mm, the default when absent), ``shift.y``, ``shift.z`` (in file
@@ -506,12 +565,18 @@ def read_prr(path: PathLike, smoothing: float | None = None) -> RailProfile:
     symmetric).  A nonzero ``rotate`` key is refused (its sign convention is not documented in
     the sources at hand; use :meth:`RailProfile.inclined`).
 
+    The optional ``profile_class`` (a :class:`PlaneProfile` subclass, default
+    :class:`RailProfile`) is the type returned, e.g. a wheel profile class of
+    :mod:`contact.wheels`; a SIMPACK ``.prw`` wheel file uses the same axes (``z`` down, so the
+    flange hangs below the taping line in the returned up-positive ``z``).
+
     Raises
     ------
     ProfileFormatError
         Malformed line (the message names the line number), missing point block, unknown
         key value, too few points.
     """
+    profile_class = _profile_class(profile_class)
     lines = _read_lines(path)
     keys: dict[str, tuple[float, int, str]] = {}
     pts: list[list[float]] = []
@@ -591,11 +656,12 @@ def read_prr(path: PathLike, smoothing: float | None = None) -> RailProfile:
         raise ProfileFormatError(f"{Path(path).name}: fewer than {PROFILE_TOL.min_points} "
                                  "points left inside the bounds")
     yz = np.column_stack([p[:, 0], -p[:, 1]]) / factor
-    return RailProfile(yz, name=Path(path).stem, smoothing=smoothing)
+    return profile_class(yz, name=Path(path).stem, smoothing=smoothing)
 
 
 def read_columns(path: PathLike, units: str = "mm", z_down: bool = False,
-                 smoothing: float | None = None) -> RailProfile:
+                 smoothing: float | None = None,
+                 profile_class: type[PlaneProfile] | None = None) -> RailProfile:
     """Read a plain two-column profile file ``y z`` (whitespace, comma or semicolon separated).
 
     Parameters
@@ -607,6 +673,8 @@ def read_columns(path: PathLike, units: str = "mm", z_down: bool = False,
         ``True`` if the file's ``z`` points downwards (it is negated).
     smoothing : float or None
         See :class:`RailProfile`.
+    profile_class : type, optional
+        The :class:`PlaneProfile` subclass returned (default :class:`RailProfile`).
 
     Notes
     -----
@@ -621,6 +689,7 @@ def read_columns(path: PathLike, units: str = "mm", z_down: bool = False,
     UnitError
         Unknown ``units``.
     """
+    profile_class = _profile_class(profile_class)
     if units not in _LENGTH_UNITS:
         raise UnitError(f"profile units {units!r}: expected one of {sorted(_LENGTH_UNITS)}")
     rows: list[list[float]] = []
@@ -644,5 +713,5 @@ def read_columns(path: PathLike, units: str = "mm", z_down: bool = False,
     p = np.array(rows) * _LENGTH_UNITS[units]
     if z_down:
         p[:, 1] *= -1.0
-    return RailProfile(p, name=Path(path).stem, smoothing=smoothing)
+    return profile_class(p, name=Path(path).stem, smoothing=smoothing)
 

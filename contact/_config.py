@@ -1,0 +1,43 @@
+"""Numba options and the named tolerances of :mod:`contact`, in one place."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+#: Options for every numba kernel of :mod:`contact` (``fastmath`` stays off, results cached).
+JIT = dict(nopython=True, cache=True, nogil=True, fastmath=False)
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """Named tolerances and sampling steps of :mod:`contact` (lengths in m)."""
+
+    #: lateral step of the wheel profile table the contact search scans
+    wheel_step: float = 1e-4
+    #: lateral step at which the search scans the gap for its minima (a multiple of
+    #: ``wheel_step``); minima closer than about twice this merge
+    scan_step: float = 4e-4
+    #: lateral step of the rail cross-section table (the rail is evaluated there)
+    rail_step: float = 1e-4
+    #: sampling step of the analytic S1002 profile between its section joins
+    s1002_step: float = 5e-5
+    #: two gap minima are distinct contacts only if the gap rises between them by more than
+    #: this above the higher of the two
+    prominence: float = 1e-6
+    #: gap minima more than this above the lowest one of the wheel are not reported
+    report_window: float = 2e-3
+    #: most contact points reported per wheel
+    max_contacts: int = 6
+    #: golden-section refinement of a gap minimum: bracket width at which it stops
+    refine_abs: float = 1e-11
+    #: Newton iteration of the full 3D search: tolerance on the parameters (m or rad)
+    newton_abs: float = 1e-12
+    newton_iterations: int = 30
+    #: wheelset equilibrium: force residual relative to the load
+    equilibrium_rel: float = 1e-9
+    equilibrium_iterations: int = 60
+    #: rigid contact (zero gap) of both wheels: tolerance on the gap
+    rigid_abs: float = 1e-11
+
+
+TOL = Tolerances()
