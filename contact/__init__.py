@@ -1,7 +1,72 @@
-"""Wheel-rail contact on ANCF rail surfaces (not yet implemented).
+"""Wheel-rail contact on ANCF rail surfaces: wheel profiles, contact search, normal contact.
 
-Conventions: SI units (m, N, kg, s, rad); profiles are ``(n, 2)`` arrays of ``(y, z)`` in
-the rail or wheel profile frame, ``y`` towards the field side, ``z`` up.
+Conventions
+-----------
+Units
+    SI inside (m, N, Pa, rad); profile files in mm are converted on load.
+Profiles
+    ``(n, 2)`` arrays of ``(y, z)`` in the rail or wheel profile frame, ``y`` towards the
+    field side, ``z`` up; wheel origin at the taping line (rolling radius ``r0 - z``).
+Track and wheelset
+    Poses are relative to the track frame ``A(u) = [t, j, k]`` at the station ``u``
+    (``j`` to the left, ``k`` up); each rail is searched in its own profile frame.
+Curvatures
+    Principal curvatures are convex positive; index 0 the rolling direction, 1 lateral.
+
+Wheels (:mod:`contact.wheels`)
+------------------------------
+WheelProfile -- S1002 (EN 13715, analytic), ``.prw`` and two-column files, conical wheels
+Wheelset, WheelsetPose -- two profiles on an axle, back-to-back, radii, pose (*contract*)
+s1002_height -- the analytic S1002 profile
+
+Contact search (:mod:`contact.search`)
+--------------------------------------
+TrackSection, RailSection -- the rail cross-sections and track frame at a station
+wheelset_contacts -- every gap minimum of both wheels (contact locus; planar at zero yaw)
+search_3d -- full 3D common-normal solution on the rail surfaces
+ContactSet -- contact points of one wheel
+
+Normal contact and equilibrium (:mod:`contact.hertz`, :mod:`contact.equilibrium`)
+--------------------------------------------------------------------------------
+Material, normal_contact, rigid_contact, equilibrium -- Hertz loads shared by penetration
+
+Tables (:mod:`contact.conicity`)
+--------------------------------
+rolling_radius_table -- Delta r, contact angles and positions over lateral shift
+equivalent_conicity -- EN 15302 Annex B
+
+Errors (:mod:`contact.errors`)
+------------------------------
+ContactError and its subclasses ProfileError, WheelsetError, NoContactError, MaterialError,
+LoadError, ConvergenceError
 """
 
-__all__: list[str] = []
+from contact.conicity import RollingRadiusTable, equivalent_conicity, rolling_radius_table
+from contact.equilibrium import (
+    Equilibrium,
+    Material,
+    NormalContact,
+    equilibrium,
+    normal_contact,
+    rigid_contact,
+)
+from contact.errors import (
+    ContactError,
+    ConvergenceError,
+    LoadError,
+    MaterialError,
+    NoContactError,
+    ProfileError,
+    WheelsetError,
+)
+from contact.search import ContactSet, RailSection, TrackSection, search_3d, wheelset_contacts
+from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
+
+__all__ = [
+    "WheelProfile", "Wheelset", "WheelsetPose", "s1002_height",
+    "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
+    "Material", "NormalContact", "Equilibrium", "normal_contact", "rigid_contact",
+    "equilibrium", "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
+    "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
+    "LoadError", "ConvergenceError",
+]

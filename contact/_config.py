@@ -34,10 +34,10 @@ class Tolerances:
     newton_abs: float = 1e-12
     newton_iterations: int = 30
     #: wheelset equilibrium: force residual relative to the load
-    equilibrium_rel: float = 1e-9
+    equilibrium_rel: float = 1e-6
     equilibrium_iterations: int = 60
     #: rigid contact (zero gap) of both wheels: tolerance on the gap
-    rigid_abs: float = 1e-11
+    rigid_abs: float = 1e-9
 
 
 TOL = Tolerances()

@@ -173,7 +173,8 @@ def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
     cand = np.empty(n, dtype=np.int64)
     nc = 0
     for i in range(1, n - 1):
-        if g[i] < g[i - 1] and g[i] <= g[i + 1] and g[i] < np.inf:
+        # (a minimum next to the end of the rail section is the section's edge, not a contact)
+        if g[i] < g[i - 1] and g[i] <= g[i + 1] and g[i - 1] < np.inf and g[i + 1] < np.inf:
             cand[nc] = i
             nc += 1
     if nc == 0:

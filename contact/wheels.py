@@ -551,11 +551,10 @@ class Wheelset:
             raise WheelsetError(f"radius {self.radius!r}: expected one or two positive radii "
                                 "in m")
         rl, rr = (float(r[0]), float(r[-1]))
+        if not -0.2 < fb < 0.0:
+            raise WheelsetError(f"flange_back {fb} m: expected the flange back at -0.2 ... 0 m "
+                                "from the taping line")
         for side, prof in (("left", self.left), ("right", self.right)):
-            lo, hi = prof.graph_range
-            if not lo <= fb < hi:
-                raise WheelsetError(f"flange_back {fb} m outside the {side} profile "
-                                    f"[{lo}, {hi}] m")
             if float(np.max(-prof.points[:, 1])) >= min(rl, rr):
                 raise WheelsetError(f"radius {min(rl, rr)} m smaller than the {side} flange")
         if not isinstance(self.pose, WheelsetPose):

@@ -460,6 +460,49 @@ class RailProfile(PlaneProfile):
                               options={"xatol": 1e-10})
         return float(res.x), float(res.fun)
 
+    def highest_point(self) -> NDArray[np.float64]:
+        """(2,) float: the highest point ``(y, z)`` of the profile (m), from the spline."""
+        lo, hi = self.graph_range
+        i = int(np.argmax(self._points[:, 1]))
+        s0 = self._s[max(i - 1, 0)]
+        s1 = self._s[min(i + 1, len(self._s) - 1)]
+        res = minimize_scalar(lambda s: -float(self._spline(s)[1]), bounds=(s0, s1),
+                              method="bounded", options={"xatol": 1e-12})
+        return self._spline(res.x)
+
+    def gauge_point(self, depth: float = 0.014) -> NDArray[np.float64]:
+        """(2,) float: the gauge-side point ``depth`` m below the highest point (EN 13848-1
+        measures the track gauge between these points, 14 mm below the running surface)."""
+        depth = float(depth)
+        if not np.isfinite(depth) or depth <= 0.0:
+            raise GeometryError(f"gauge depth {depth!r}: expected a positive length in m")
+        top = self.highest_point()
+        z_target = top[1] - depth
+        s_top = float(self.s_of_y(top[0]))
+        s = np.linspace(0.0, s_top, 4001)
+        z = self._spline(s)[:, 1] - z_target
+        above = np.flatnonzero((z[:-1] < 0.0) & (z[1:] >= 0.0))
+        if above.size == 0:
+            raise GeometryError(f"the profile does not reach {depth} m below its top on the "
+                                "gauge side")
+        k = int(above[-1])
+        from scipy.optimize import brentq
+
+        sg = brentq(lambda t: float(self._spline(t)[1]) - z_target, s[k], s[k + 1],
+                    xtol=1e-14)
+        return self._spline(sg)
+
+    def placed_for_gauge(self, gauge: float = 1.435, rail_head_distance: float = 1.5,
+                         depth: float = 0.014) -> RailProfile:
+        """The profile translated so that its highest point is at ``z = 0`` and its gauge
+        point (:meth:`gauge_point`) at ``y = (gauge - rail_head_distance) / 2``: mounted on a
+        rail curve of a :class:`~track.rails.RailPair` with that rail head distance, the two
+        rails' gauge points are ``gauge`` apart."""
+        g = float(self.gauge_point(depth)[0])
+        top = self.highest_point()
+        y_target = 0.5 * (float(gauge) - float(rail_head_distance))
+        return self.translated(y_target - g, -float(top[1]))
+
     # ------------------------------------------------------------------ constructors
     @classmethod
     def from_file(cls, path: PathLike, **kwargs) -> RailProfile:

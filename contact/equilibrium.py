@@ -1,0 +1,292 @@
+r"""Wheelset position on the rails: rigid contact and elastic equilibrium under vertical loads.
+
+Rigid contact (:func:`rigid_contact`): the axle height and roll at which each wheel touches
+its rail (smallest gap zero on both wheels), for a prescribed lateral shift and yaw.
+
+Elastic equilibrium (:func:`equilibrium`): the axle height and roll at which the vertical
+components of the normal forces of each wheel carry its vertical load.  The surfaces are
+rigid for the search; the overlap of each contact point is taken as its elastic Hertz approach
+(the *rigid search plus Hertz approach* hypothesis of multi-Hertzian contact models,
+Pascal & Sauvage, VSD 22 1993; Piotrowski & Chollet, VSD 43 2005, §3), so the load of a
+wheel is shared between its contact points by their penetrations:
+
+.. math:: N_i = N_H(A_i, B_i, \delta_i),\qquad \sum_i N_i \cos\delta_{c,i} = Q_w,
+
+:math:`N_H` the load of :func:`contact.hertz.load_from_approach`, :math:`\delta_{c,i}` the
+contact angle.  The unknowns are the vertical displacements of the two wheels
+:math:`v_{L,R} = z \pm e\,\phi` (height ``z`` and roll ``phi`` of the axle), solved by
+Newton's method on :math:`F^{2/3} - Q^{2/3}` (nearly linear in the approach).
+
+Conformal contacts (flange root on the gauge corner) can have a lateral relative curvature
+``B <= 0``, outside Hertz theory; the lateral curvature sum is then floored at
+``CURVATURE_FLOOR`` (a stated approximation: such patches are non-Hertzian).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from contact import hertz
+from contact._config import TOL
+from contact.errors import ConvergenceError, LoadError, MaterialError
+from contact.search import SIDES, ContactSet, TrackSection, wheelset_contacts
+from contact.wheels import Wheelset, WheelsetPose
+
+__all__ = ["Material", "NormalContact", "Equilibrium", "normal_contact", "rigid_contact",
+           "equilibrium", "CURVATURE_FLOOR"]
+
+#: smallest lateral curvature sum k_wheel + k_rail (1/m) used for Hertz (conformal contacts)
+CURVATURE_FLOOR = 2.0
+
+
+@dataclass(frozen=True)
+class Material:
+    """Elastic constants of wheel (1) and rail (2): Young's moduli (Pa), Poisson ratios."""
+
+    E1: float = 2.1e11
+    nu1: float = 0.28
+    E2: float = 2.1e11
+    nu2: float = 0.28
+
+    def __post_init__(self) -> None:
+        for name in ("E1", "E2"):
+            v = float(getattr(self, name))
+            if not np.isfinite(v) or v <= 0.0:
+                raise MaterialError(f"{name}={v} Pa: expected a positive Young's modulus")
+        for name in ("nu1", "nu2"):
+            v = float(getattr(self, name))
+            if not np.isfinite(v) or not -1.0 < v < 0.5:
+                raise MaterialError(f"{name}={v}: expected a Poisson ratio in (-1, 0.5)")
+
+    @classmethod
+    def from_shear(cls, G: float, nu: float) -> Material:
+        """Both bodies with shear modulus ``G`` (Pa) and Poisson ratio ``nu``:
+        ``E = 2 G (1 + nu)``."""
+        m = cls(E1=1.0, nu1=nu, E2=1.0, nu2=nu)  # validates nu
+        G = float(G)
+        if not np.isfinite(G) or G <= 0.0:
+            raise MaterialError(f"G={G} Pa: expected a positive shear modulus")
+        E = 2.0 * G * (1.0 + float(nu))
+        return replace(m, E1=E, E2=E)
+
+
+@dataclass(frozen=True)
+class NormalContact:
+    """Normal contact of one wheel: its contact points and their Hertz ellipses.
+
+    Attributes
+    ----------
+    contacts : ContactSet
+    N : (k,) float
+        Normal force per contact (N), 0 where the contact does not penetrate.
+    a, b, pmax : (k,) float
+        Hertz semi-axes (m, ``a`` rolling direction) and peak pressure (Pa); 0 when unloaded.
+    A, B : (k,) float
+        Relative curvatures used (1/m).
+    """
+
+    contacts: ContactSet
+    N: NDArray[np.float64]
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    pmax: NDArray[np.float64]
+    A: NDArray[np.float64]
+    B: NDArray[np.float64]
+
+    @property
+    def vertical_force(self) -> float:
+        """Sum of the vertical components ``N cos(delta)`` (N)."""
+        return float(np.sum(self.N * np.cos(self.contacts.contact_angle)))
+
+    @property
+    def lateral_force(self) -> float:
+        """Sum of ``N sin(delta)`` on the wheel (N), positive towards the track centre."""
+        return float(np.sum(self.N * np.sin(self.contacts.contact_angle)))
+
+
+def _relative_curvatures(cs: ContactSet, yaw: float) -> tuple[NDArray, NDArray]:
+    kw = cs.wheel_curvatures.copy()
+    kr = cs.rail_curvatures.copy()
+    lat = kw[:, 1] + kr[:, 1]
+    kr[:, 1] = np.where(lat < CURVATURE_FLOOR, CURVATURE_FLOOR - kw[:, 1], kr[:, 1])
+    return hertz.combined_curvatures(kw, kr, angle=abs(float(yaw)))
+
+
+def normal_contact(contacts: ContactSet, material: Material = Material(), yaw: float = 0.0
+                   ) -> NormalContact:
+    """Hertz normal forces and ellipses of the penetrating contacts of one wheel.
+
+    Parameters
+    ----------
+    contacts : ContactSet
+    material : Material
+    yaw : float
+        Wheelset yaw (rad), the angle between the wheel's and the rail's principal axes.
+
+    Returns
+    -------
+    NormalContact
+    """
+    k = len(contacts)
+    A, B = (np.zeros(0), np.zeros(0)) if k == 0 else _relative_curvatures(contacts, yaw)
+    N = np.zeros(k)
+    a = np.zeros(k)
+    b = np.zeros(k)
+    p = np.zeros(k)
+    pen = contacts.penetration
+    on = pen > 0.0
+    if np.any(on):
+        m = material
+        N[on] = hertz.load_from_approach(A[on], B[on], pen[on], m.E1, m.nu1, m.E2, m.nu2)
+        el = hertz.ellipse(A[on], B[on], N[on], m.E1, m.nu1, m.E2, m.nu2)
+        a[on], b[on], p[on] = el.a, el.b, el.pmax
+    return NormalContact(contacts=contacts, N=N, a=a, b=b, pmax=p, A=A, B=B)
+
+
+def _moved(pose: WheelsetPose, vl: float, vr: float, e: float) -> WheelsetPose:
+    return replace(pose, z=0.5 * (vl + vr), roll=float(np.arcsin((vl - vr) / (2.0 * e))))
+
+
+def _v(pose: WheelsetPose, e: float) -> tuple[float, float]:
+    d = e * np.sin(pose.roll)
+    return pose.z + d, pose.z - d
+
+
+def rigid_contact(wheelset: Wheelset, section: TrackSection, pose: WheelsetPose | None = None,
+                  roll: bool = True, tol=TOL) -> tuple[WheelsetPose, dict[str, ContactSet]]:
+    """Height (and roll) of the wheelset at which both wheels just touch their rails.
+
+    Parameters
+    ----------
+    wheelset : Wheelset
+    section : TrackSection
+    pose : WheelsetPose, optional
+        Lateral shift, yaw, pitch and station (height and roll are solved for).
+    roll : bool
+        ``True``: solve the roll so both wheels touch; ``False``: keep the given roll and
+        lower each wheel to its own contact (the EN 15302 procedure, returns the left wheel's
+        height).
+
+    Returns
+    -------
+    pose : WheelsetPose
+    contacts : dict
+        ``{"left": ContactSet, "right": ContactSet}`` at that pose.
+    """
+    pose = wheelset.pose if pose is None else pose
+    e = wheelset.taping_line_offset
+    vl, vr = _v(pose, e)
+    cs = wheelset_contacts(wheelset, section, pose)
+    for _ in range(tol.equilibrium_iterations):
+        gl = float(cs["left"].gap.min())
+        gr = float(cs["right"].gap.min())
+        if not roll:
+            pose = replace(pose, z=pose.z - gl)
+            return pose, wheelset_contacts(wheelset, section, pose)
+        if max(abs(gl), abs(gr)) < tol.rigid_abs:
+            return pose, cs
+        vl -= gl
+        vr -= gr
+        pose = _moved(pose, vl, vr, e)
+        cs = wheelset_contacts(wheelset, section, pose)
+    raise ConvergenceError(f"rigid contact did not converge: gaps {gl}, {gr} m",
+                           residual=max(abs(gl), abs(gr)))
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """Wheelset in vertical equilibrium: its pose and the normal contact of each wheel."""
+
+    pose: WheelsetPose
+    left: NormalContact
+    right: NormalContact
+    iterations: int
+    residual: float
+
+    def __getitem__(self, side: str) -> NormalContact:
+        return self.left if side == "left" else self.right
+
+
+def equilibrium(wheelset: Wheelset, section: TrackSection, loads: tuple[float, float],
+                pose: WheelsetPose | None = None, material: Material = Material(),
+                tol=TOL) -> Equilibrium:
+    """Axle height and roll for given vertical wheel loads (elastic contact points).
+
+    Parameters
+    ----------
+    wheelset : Wheelset
+    section : TrackSection
+    loads : (float, float)
+        Vertical load of the left and right wheel (N, > 0).
+    pose : WheelsetPose, optional
+        Lateral shift, yaw, pitch and station (height and roll are solved for).
+    material : Material
+
+    Returns
+    -------
+    Equilibrium
+
+    Raises
+    ------
+    LoadError
+        A load that is not positive and finite.
+    ConvergenceError
+        No equilibrium within ``TOL.equilibrium_iterations`` Newton steps.
+    """
+    Q = np.array([float(x) for x in loads])
+    if Q.shape != (2,) or not np.all(np.isfinite(Q)) or np.any(Q <= 0.0):
+        raise LoadError(f"loads {list(map(float, np.ravel(loads)))}: expected two positive "
+                        "vertical wheel loads in N")
+    pose, _ = rigid_contact(wheelset, section, pose, roll=True, tol=tol)
+    e = wheelset.taping_line_offset
+    yaw = pose.yaw
+    q23 = Q ** (2.0 / 3.0)
+
+    def residual(v):
+        p = _moved(pose, v[0], v[1], e)
+        cs = wheelset_contacts(wheelset, section, p)
+        nc = [normal_contact(cs[s], material, yaw) for s in SIDES]
+        F = np.array([n.vertical_force for n in nc])
+        return np.maximum(F, 0.0) ** (2.0 / 3.0) - q23, nc, p
+
+    # start: lower both wheels by the Hertz approach of a single contact of the wheel
+    v = np.array(_v(pose, e))
+    cs0 = wheelset_contacts(wheelset, section, pose)
+    for i, s in enumerate(SIDES):
+        c = cs0[s]
+        k = c.lowest
+        A, B = _relative_curvatures(c, yaw)
+        m = material
+        d0 = float(hertz.ellipse(A[k], B[k], Q[i], m.E1, m.nu1, m.E2, m.nu2).approach)
+        v[i] -= d0 * np.cos(c.contact_angle[k])
+    r, nc, p = residual(v)
+    h = 1e-7
+    for it in range(1, tol.equilibrium_iterations + 1):
+        if np.all(np.abs(r) <= tol.equilibrium_rel * q23):
+            return Equilibrium(pose=p, left=nc[0], right=nc[1], iterations=it,
+                               residual=float(np.max(np.abs(r) / q23)))
+        J = np.empty((2, 2))
+        for j in range(2):
+            dv = np.zeros(2)
+            dv[j] = h
+            J[:, j] = (residual(v - dv)[0] - r) / h  # lowering increases the force
+        try:
+            step = np.linalg.solve(J, r)
+        except np.linalg.LinAlgError:
+            step = np.zeros(2)
+        if not np.all(np.isfinite(step)) or np.any(np.diag(J) <= 0.0):
+            step = np.where(r < 0.0, -2e-5, 1e-5)  # a wheel without force: lower it
+        step = np.clip(step, -1e-4, 1e-4)
+        # damped update (v decreases when lowering)
+        for damp in (1.0, 0.5, 0.25, 0.125):
+            v_new = v + damp * step
+            r_new, nc_new, p_new = residual(v_new)
+            if np.max(np.abs(r_new)) < np.max(np.abs(r)) or damp == 0.125:
+                break
+        v, r, nc, p = v_new, r_new, nc_new, p_new
+    raise ConvergenceError(
+        f"wheelset equilibrium did not converge: relative residual "
+        f"{float(np.max(np.abs(r) / q23))}", residual=float(np.max(np.abs(r) / q23)))

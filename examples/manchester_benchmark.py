@@ -1,0 +1,127 @@
+"""Manchester contact benchmark, case A-2.2: S1002 wheels on UIC60 rails inclined 1:40.
+
+Shackleton & Iwnicki, "Comparison of wheel-rail contact codes for railway vehicle simulation:
+an introduction to the Manchester Contact Benchmark and initial results", Vehicle System
+Dynamics 46(1-2), 2008.  Gauge 1435 mm measured 14 mm below the top of each rail, back-to-back
+1360 mm (flange backs 70 mm from the taping lines), wheel radius 460 mm, 10 kN vertical load per
+wheel, lateral shift 0 ... 10 mm in 0.5 mm steps with a yaw of 2.4 mrad per mm of shift.
+G = 82 GPa, nu = 0.28 for both bodies.
+
+For each shift the wheelset's height and roll are solved so that each wheel carries 10 kN, the
+load of a wheel being shared between its contact points by their elastic penetration (rigid
+search plus Hertz approach, :mod:`contact.equilibrium`).
+
+Conventions of the output (the benchmark's): ``y_mm`` positive towards the right rail (whose
+flange engages at large shifts), ``yaw_mrad`` the benchmark's yaw (2.4 mrad/mm times the shift;
+a rotation about the downward axis of the benchmark's frame, x forward, y to the right, z down,
+i.e. ``-yaw`` about the track's upward axis), ``delta_r_mm`` the rolling radius difference right
+minus left (of the contact with the largest normal force on each wheel).  Each contact:
+``wheel_y_mm`` from the taping line, positive towards the field side; ``rail_y_mm`` from the
+highest point of the inclined rail, positive towards the track centre; ``contact_angle_deg``
+positive when the rail normal leans towards the track centre; contacts ordered from the field
+side (tread first); only loaded contacts are listed.
+
+Run ``python examples/manchester_benchmark.py [--json PATH]``; ``main()`` returns the cases.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import tempfile
+
+import numpy as np
+
+from contact.equilibrium import Material, equilibrium
+from contact.search import TrackSection
+from contact.wheels import WheelProfile, Wheelset, WheelsetPose
+from track.alignment import Alignment, Line
+from track.profiles import RailProfile
+from track.rails import RailPair
+from track.surface import rail_surfaces
+
+STATION = 5.0
+
+
+def setup(gauge: float = 1.435, radius: float = 0.46):
+    """The benchmark's wheelset and the rails at the station, and the rail's highest point."""
+    rails = RailPair(Alignment([Line(10.0)]))
+    rail = RailProfile.uic60("1:40").placed_for_gauge(gauge, 2 * rails.left.half_gauge)
+    section = TrackSection(rail_surfaces(rails, rail), STATION)
+    wheel = WheelProfile.s1002()
+    ws = Wheelset(wheel, wheel, back_to_back=1.360, flange_back=-0.070, radius=radius,
+                  pose=WheelsetPose(station=STATION))
+    return ws, section, float(rail.highest_point()[0])
+
+
+def _contacts(nc, y_top: float) -> list[dict]:
+    cs = nc.contacts
+    out = []
+    for k in range(len(cs)):
+        if nc.N[k] <= 0.0:
+            continue
+        out.append({"wheel_y_mm": float(cs.wheel_y[k] * 1e3),
+                    "rail_y_mm": float(-(cs.rail_y[k] - y_top) * 1e3),
+                    "contact_angle_deg": float(np.degrees(cs.contact_angle[k])),
+                    "N": float(nc.N[k]), "a_mm": float(nc.a[k] * 1e3),
+                    "b_mm": float(nc.b[k] * 1e3), "pmax_MPa": float(nc.pmax[k] * 1e-6)})
+    return out
+
+
+def main(shifts_mm=np.arange(0.0, 10.01, 0.5), yaw_per_mm: float = 2.4e-3,
+         load: float = 1.0e4, G: float = 82e9, nu: float = 0.28) -> dict:
+    """Run case A-2.2; returns ``{"cases": [...], "jump_y_mm": float}``."""
+    ws, section, y_top = setup()
+    mat = Material.from_shear(G, nu)
+    cases = []
+    for yb in np.asarray(shifts_mm, dtype=float):
+        yaw_b = yaw_per_mm * yb
+        pose = WheelsetPose(station=STATION, y=-yb * 1e-3, yaw=-yaw_b)
+        eq = equilibrium(ws, section, (load, load), pose, mat)
+        rr = {s: float(eq[s].contacts.rolling_radius[np.argmax(eq[s].N)]) for s in
+              ("left", "right")}
+        cases.append({"y_mm": float(yb), "yaw_mrad": float(yaw_b * 1e3),
+                      "delta_r_mm": (rr["right"] - rr["left"]) * 1e3,
+                      "roll_mrad": float(eq.pose.roll * 1e3),
+                      "left": _contacts(eq.left, y_top), "right": _contacts(eq.right, y_top)})
+    # flange contact: the first shift with a right-wheel contact on the flange (angle > 30 deg)
+    jump = next((c["y_mm"] for c in cases
+                 if any(p["contact_angle_deg"] > 30.0 for p in c["right"])), None)
+    return {"cases": cases, "jump_y_mm": jump}
+
+
+def _write_json(path: str, data: dict) -> None:
+    d = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=d, suffix=".tmp")
+    with os.fdopen(fd, "w") as fh:
+        json.dump({"cases": data["cases"]}, fh, indent=1)
+    os.replace(tmp, path)
+
+
+def _print(res: dict) -> None:
+    print("y [mm] yaw [mrad] roll [mrad] dr [mm] | wheel y, rail y [mm], angle [deg], N [kN], "
+          "a x b [mm], pmax [MPa] per contact (L | R)")
+    for c in res["cases"]:
+        def fmt(lst):
+            return "; ".join(f"{p['wheel_y_mm']:6.2f} {p['rail_y_mm']:6.2f} "
+                             f"{p['contact_angle_deg']:5.1f} {p['N'] / 1e3:5.2f} "
+                             f"{p['a_mm']:4.1f}x{p['b_mm']:4.1f} {p['pmax_MPa']:5.0f}"
+                             for p in lst)
+        print(f"{c['y_mm']:5.1f} {c['yaw_mrad']:6.1f} {c['roll_mrad']:7.3f} "
+              f"{c['delta_r_mm']:7.3f} | {fmt(c['left'])} | {fmt(c['right'])}")
+    print(f"contact jumps to the flange at y = {res['jump_y_mm']} mm")
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--json", metavar="PATH", help="write the cases as JSON to PATH")
+    ap.add_argument("--yaw-per-mm", type=float, default=2.4,
+                    help="yaw per mm of lateral shift, mrad/mm (default 2.4)")
+    ap.add_argument("--load", type=float, default=10.0, help="vertical load per wheel, kN "
+                    "(default 10)")
+    args = ap.parse_args()
+    res = main(yaw_per_mm=args.yaw_per_mm * 1e-3, load=args.load * 1e3)
+    _print(res)
+    if args.json:
+        _write_json(args.json, res)
