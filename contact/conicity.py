@@ -20,10 +20,11 @@ relation :math:`\tan\gamma_e = 4\pi^2 e_0 r_0 / \lambda^2` (independent of :math
 Annex B was chosen over the harmonic linearisation (Annex C regression) because it uses the
 nonlinear :math:`\Delta r` function itself, without a fitted linear law, and is the method
 of the standard's reference results (Annex E cases).  :math:`S` is the trapezoidal integral
-of :math:`\Delta r` from its interpolated zero :math:`y_0`; the period integral uses
-:math:`\int_a^b dy/\psi = (b-a)\,2/(\psi_a + \psi_b)`, exact for
-:math:`\psi \propto \sqrt{y - y_1}` at the turning points, on a fine grid between the exact
-turning points.
+of :math:`\Delta r` from its interpolated zero :math:`y_0` (as the standard's step b), its
+cubic spline replaces the standard's resampling to 0.01 mm, the turning points are roots of
+that spline, and the period integral is taken in the angle :math:`t` of
+:math:`y = \bar y - \hat y \cos t`, where its integrand is smooth (midpoint rule; exact for
+a linear :math:`\Delta r`).
 """
 
 from __future__ import annotations
@@ -118,13 +119,13 @@ def rolling_radius_table(wheelset: Wheelset, section: TrackSection, y: ArrayLike
 
 
 def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
-                        resample: float = 1e-5, n_period: int = 4000) -> NDArray[np.float64]:
+                        resample: float = 1e-5, n_period: int = 256) -> NDArray[np.float64]:
     """Equivalent conicity :math:`\\tan\\gamma_e(\\hat y)` by EN 15302 Annex B.
 
     Parameters
     ----------
     y : (n,) float
-        Increasing lateral shifts (m), at most 1 mm apart.
+        Increasing lateral shifts (m).
     delta_r : (n,) float
         Rolling radius difference at ``y`` (m), increasing through one zero (``y`` and
         :math:`\\Delta r` in the same sign convention: positive ``y`` towards the side whose
@@ -132,9 +133,13 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     amplitudes : (m,) float
         Amplitudes :math:`\\hat y` (m, > 0).
     resample : float
-        Step (m) of the cubic resampling of :math:`S(y)` (0.01 mm, as the standard).
+        Step (m) at which the cubic spline of :math:`S(y)` is sampled to bracket the turning
+        points (0.01 mm, as the standard resamples); the turning points are then roots of
+        the spline itself.
     n_period : int
-        Intervals of the period integral between the turning points.
+        Midpoint-rule nodes of the period integral in the angle :math:`t` of
+        :math:`y = \\bar y - \\hat y\\cos t` (the integrand is smooth there; exact for a
+        linear :math:`\\Delta r`).
 
     Returns
     -------
@@ -145,10 +150,11 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     --------
     >>> y = np.linspace(-0.01, 0.01, 201)
     >>> lam = equivalent_conicity(y, 2 * 0.05 * y, [0.002, 0.006])
-    >>> np.round(lam, 6).tolist()
+    >>> np.round(lam, 9).tolist()
     [0.05, 0.05]
     """
     from scipy.interpolate import CubicSpline
+    from scipy.optimize import brentq
 
     yy = np.asarray(y, dtype=np.float64).reshape(-1)
     dr = np.asarray(delta_r, dtype=np.float64).reshape(-1)
@@ -173,43 +179,41 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     t = -dr[i0] / (dr[i0 + 1] - dr[i0])
     y0 = yy[i0] + t * (yy[i0 + 1] - yy[i0])
     trap = np.r_[0.0, np.cumsum(0.5 * (dr[1:] + dr[:-1]) * np.diff(yy))]
-    S0 = trap[i0] + 0.5 * (dr[i0] + 0.0) * (y0 - yy[i0])
-    S = trap - S0
+    S = trap - (trap[i0] + 0.5 * dr[i0] * (y0 - yy[i0]))
+    spline = CubicSpline(yy, S)
     fine = np.arange(yy[0], yy[-1], resample)
-    Sf = CubicSpline(yy, S)(fine)
+    Sf = spline(fine)
     j0 = int(np.argmin(Sf))
-    left_y, left_S = fine[: j0 + 1][::-1], Sf[: j0 + 1][::-1]  # increasing S outwards
-    right_y, right_S = fine[j0:], Sf[j0:]
-    # S must increase outwards on both sides (monotone envelope)
-    left_S = np.maximum.accumulate(left_S)
-    right_S = np.maximum.accumulate(right_S)
-    Smin = Sf[j0]
-    Cmax = min(left_S[-1], right_S[-1])
+    # S rising outwards on each side (running maximum: the first crossing of a level counts)
+    left_y, left_S = fine[: j0 + 1][::-1], np.maximum.accumulate(Sf[: j0 + 1][::-1])
+    right_y, right_S = fine[j0:], np.maximum.accumulate(Sf[j0:])
+    Smin, Cmax = Sf[j0], min(left_S[-1], right_S[-1])
 
     def turning(C):
-        y1 = np.interp(C, left_S, left_y)
-        y2 = np.interp(C, right_S, right_y)
-        return y1, y2
+        return np.interp(C, left_S, left_y), np.interp(C, right_S, right_y)
 
+    def root(C, ys, Ss):
+        k = int(np.clip(np.searchsorted(Ss, C), 1, ys.size - 1))
+        a, b = sorted((ys[k - 1], ys[k]))
+        return brentq(lambda v: float(spline(v)) - C, a, b, xtol=1e-15, rtol=1e-15)
+
+    tt = (np.arange(n_period) + 0.5) * np.pi / n_period
     out = np.full(amp.size, np.nan)
     for k, a in enumerate(amp):
-        lo, hi = Smin, Cmax
-        y1, y2 = turning(hi)
+        y1, y2 = turning(Cmax)
         if 0.5 * (y2 - y1) < a:
             continue
-        for _ in range(80):
+        lo, hi = Smin, Cmax
+        for _ in range(60):
             C = 0.5 * (lo + hi)
             y1, y2 = turning(C)
-            if 0.5 * (y2 - y1) < a:
-                lo = C
-            else:
-                hi = C
+            lo, hi = (C, hi) if 0.5 * (y2 - y1) < a else (lo, C)
         C = 0.5 * (lo + hi)
-        y1, y2 = turning(C)
-        yg = np.linspace(y1, y2, n_period + 1)
-        psi = np.sqrt(np.maximum(C - np.interp(yg, fine, Sf), 0.0))  # times 1/sqrt(e0 r0)
-        psi[0] = psi[-1] = 0.0
-        half = np.sum(2.0 * np.diff(yg) / (psi[1:] + psi[:-1]))  # times sqrt(e0 r0)
+        y1, y2 = root(C, left_y, left_S), root(C, right_y, right_S)
+        half_amp, mid = 0.5 * (y2 - y1), 0.5 * (y1 + y2)
+        yg = mid - half_amp * np.cos(tt)
+        psi = np.sqrt(np.maximum(C - spline(yg), 1e-300))  # times 1/sqrt(e0 r0)
+        half = np.sum(half_amp * np.sin(tt) / psi) * np.pi / n_period  # times sqrt(e0 r0)
         # lambda = 2 half sqrt(e0 r0); tan g = 4 pi^2 e0 r0 / lambda^2 = pi^2 / half^2
         out[k] = (np.pi / half) ** 2
     return out

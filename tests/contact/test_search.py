@@ -145,16 +145,16 @@ def test_yaw_moves_the_contact_along_the_rail(conical_case):
     psi = 0.01
     c = wheelset_contacts(ws, sec, WheelsetPose(station=STATION, yaw=psi))
     e = ws.taping_line_offset
-    # each wheel centre moves by -+e sin(psi) along the rail; on the wheel the locus point
-    # sits at theta = asin(z_w' tan psi) from the bottom (wheel normal perpendicular to the
-    # rail), i.e. rho sin(theta) further along the wheel's rolling direction
+    # the wheel point (rho sin th, +-(e + y_w), -rho cos th) of the body frame yawed by psi;
+    # on the wheel the locus point sits at theta = asin(z_w' tan psi) from the bottom (wheel
+    # normal perpendicular to the rail)
     for side, sgn in (("left", 1.0), ("right", -1.0)):
         cs = c[side]
         th = np.arcsin(TAPER * np.tan(psi))
         assert_allclose(cs.theta, sgn * th, rtol=1e-6)
-        x_centre = -sgn * e * np.sin(psi)
-        assert_allclose(cs.longitudinal - x_centre,
-                        cs.rolling_radius * np.sin(sgn * th) * np.cos(psi), rtol=1e-3)
+        expect = (cs.rolling_radius * np.sin(sgn * th) * np.cos(psi)
+                  - sgn * (e + cs.wheel_y) * np.sin(psi))
+        assert_allclose(cs.longitudinal, expect, rtol=1e-9, atol=1e-12)
 
 
 def test_two_contact_points_at_the_flange_root(s1002_case):

@@ -1,0 +1,115 @@
+"""Tests of contact.equilibrium: rigid contact, Hertz loads shared by penetration.
+
+References: the Hertz approach of a single contact (contact.hertz, elliptic integrals) for the
+load N = Q / cos(delta); force balance per wheel; symmetry of a centred symmetric wheelset;
+the Manchester benchmark geometry (S1002 on UIC60 1:40) for two-point contact.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from contact import hertz
+from contact.equilibrium import Material, equilibrium, normal_contact, rigid_contact
+from contact.errors import LoadError, MaterialError
+from contact.search import wheelset_contacts
+from contact.wheels import WheelProfile, Wheelset, WheelsetPose
+from tests.contact.test_search import STATION, TAPER, crown_rail, section_for
+
+
+@pytest.fixture(scope="module")
+def conical():
+    ws = Wheelset(WheelProfile.conical(TAPER), WheelProfile.conical(TAPER), radius=0.46,
+                  pose=WheelsetPose(station=STATION))
+    return ws, section_for(crown_rail(half_width=0.035))
+
+
+def test_rigid_contact_touches_both_wheels(conical):
+    ws, sec = conical
+    pose, cs = rigid_contact(ws, sec, WheelsetPose(station=STATION, y=0.003))
+    for side in ("left", "right"):
+        assert_allclose(cs[side].gap.min(), 0.0, atol=2e-9)
+    # the left wheel rolls on the larger radius: the axle tilts up to the left by about
+    # Delta r / (2 e)
+    assert_allclose(pose.roll, (2 * TAPER * 0.003) / (2 * ws.taping_line_offset), rtol=0.1)
+
+
+@pytest.mark.parametrize("y, Q", [(0.0, 1e4), (0.002, (8e3, 12e3))])
+def test_single_contact_equilibrium_matches_hertz(conical, y, Q):
+    ws, sec = conical
+    loads = (Q, Q) if np.isscalar(Q) else Q
+    mat = Material(E1=2.1e11, nu1=0.3, E2=2.1e11, nu2=0.3)
+    eq = equilibrium(ws, sec, loads, WheelsetPose(station=STATION, y=y), mat)
+    for side, q in zip(("left", "right"), loads):
+        nc = eq[side]
+        on = nc.N > 0
+        assert on.sum() == 1
+        assert_allclose(nc.vertical_force, q, rtol=2e-6)
+        c = nc.contacts
+        N = q / np.cos(c.contact_angle[on][0])
+        # wheel: cone (1/r_roll cos delta, 0); rail: crown (0, 1/R)
+        kw = [np.cos(np.arctan(TAPER)) / c.rolling_radius[on][0], 0.0]
+        A, B = hertz.combined_curvatures(kw, [0.0, 1 / 0.3])
+        ref = hertz.ellipse(A, B, N, 2.1e11, 0.3, 2.1e11, 0.3)
+        assert_allclose(c.penetration[on][0], ref.approach, rtol=1e-5)
+        assert_allclose(nc.a[on][0], ref.a, rtol=1e-5)
+        assert_allclose(nc.pmax[on][0], ref.pmax, rtol=1e-5)
+    if y == 0.0 and np.isscalar(Q):
+        assert abs(eq.pose.roll) < 1e-9
+
+
+@pytest.fixture(scope="module")
+def manchester():
+    from track.alignment import Alignment, Line
+    from track.profiles import RailProfile
+    from track.rails import RailPair
+    from track.surface import rail_surfaces
+
+    from contact.search import TrackSection
+
+    rail = RailProfile.uic60("1:40").placed_for_gauge(1.435, 1.5)
+    sec = TrackSection(rail_surfaces(RailPair(Alignment([Line(10.0)])), rail), STATION)
+    w = WheelProfile.s1002()
+    return Wheelset(w, w, radius=0.46, pose=WheelsetPose(station=STATION)), sec
+
+
+def test_two_point_contact_shares_the_load(manchester):
+    ws, sec = manchester
+    mat = Material.from_shear(82e9, 0.28)
+    eq = equilibrium(ws, sec, (1e4, 1e4), WheelsetPose(station=STATION, y=-0.005, yaw=-0.012),
+                     mat)
+    nc = eq["right"]
+    on = nc.N > 0
+    assert on.sum() == 2  # tread and flange root both carry load
+    assert_allclose(nc.vertical_force, 1e4, rtol=2e-6)
+    assert_allclose(eq["left"].vertical_force, 1e4, rtol=2e-6)
+    c = nc.contacts
+    # each contact's load is the Hertz load of its own penetration
+    A, B = nc.A[on], nc.B[on]
+    N = hertz.load_from_approach(A, B, c.penetration[on], mat.E1, mat.nu1, mat.E2, mat.nu2)
+    assert_allclose(nc.N[on], N, rtol=1e-12)
+    # the flange-root contact is steeper than the tread contact
+    assert c.contact_angle[on][-1] > c.contact_angle[on][0] + np.radians(5.0)
+
+
+def test_bad_loads_and_materials(conical):
+    ws, sec = conical
+    with pytest.raises(LoadError, match="-1"):
+        equilibrium(ws, sec, (1e4, -1.0))
+    with pytest.raises(LoadError):
+        equilibrium(ws, sec, (np.nan, 1e4))
+    with pytest.raises(MaterialError, match="0.6"):
+        Material(nu1=0.6)
+    with pytest.raises(MaterialError):
+        Material(E2=0.0)
+    with pytest.raises(MaterialError):
+        Material.from_shear(82e9, -1.0)
+
+
+def test_unloaded_contacts_have_zero_force(conical):
+    ws, sec = conical
+    cs = wheelset_contacts(ws, sec, WheelsetPose(station=STATION, z=0.01))  # lifted
+    nc = normal_contact(cs["left"])
+    assert np.all(nc.N == 0.0) and nc.vertical_force == 0.0
