@@ -1,43 +1,19 @@
-r"""Rail surfaces: the rail profile swept along a rail curve in its profile frame.
+r"""Rail surfaces: the rail profile swept along any rail in its profile frame.
 
-For a rail curve :math:`r(u)` with profile frame :math:`P(u) = [T, j_p, k_p]`
-(:mod:`track.rails`) and a profile :math:`(y(s), z(s))` (:mod:`track.profiles`, ``y`` to the
-field side, ``z`` up, chord-length parameter ``s``), the rail surface is
+For a rail sweep (:class:`track.rails.RailSweep`: rail point :math:`r(u)` and profile frame
+:math:`P(u) = [T, j_p, k_p]`) and a profile :math:`(y(s), z(s))` (:mod:`track.profiles`, ``y``
+to the field side, ``z`` up, chord-length parameter ``s``) the rail surface is
 
 .. math:: S(u, s) = r(u) + Y(s)\, j_p(u) + z(s)\, k_p(u), \qquad Y = \pm y
 
-(``+`` on the left rail, where the field side is :math:`+j`, ``-`` on the right rail).
-Its derivatives are analytic:
-
-.. math::
-
-    S_u = r' + Y j_p' + z k_p', \quad S_s = Y' j_p + z' k_p, \\
-    S_{uu} = r'' + Y j_p'' + z k_p'', \quad S_{us} = Y' j_p' + z' k_p', \quad
-    S_{ss} = Y'' j_p + z'' k_p,
-
-the outward unit normal is :math:`n = \pm S_u \times S_s / |S_u \times S_s|` (up on the crown
-of both rails), and the principal curvatures are the roots of
-:math:`\det(\mathrm{II} - \kappa\,\mathrm{I}) = 0` with the fundamental forms
-:math:`\mathrm{I} = [[E, F], [F, G]]` (:math:`E = S_u\cdot S_u`, ...) and
-:math:`\mathrm{II} = [[L, M], [M, N]]` (:math:`L = S_{uu}\cdot n`, ...), do Carmo,
-*Differential Geometry of Curves and Surfaces*, §3-3.  They are reported **positive where the
-surface is convex** (bends away from the outward normal), the sign used by Hertz theory, so
-the crown of a straight 60E1 rail gives ``(0, 1/0.3)``.  Index 0 is the principal direction
-closer to the rail tangent (longitudinal, rolling direction), index 1 the transverse one.
-
-:class:`BSplineSurface` is a plain tensor-product B-spline surface (knots u and v, degrees,
-control net ``(nu, nv, 3)``, optional weights), the form ``ancf.cad`` writes.
-:meth:`RailSurface.to_bspline` builds one that is exact across the profile (the profile
-spline's own basis: by the partition of unity
-:math:`S = \sum_j B_j(s)\,[r + Y_j j_p + z_j k_p]` with the profile's control points
-:math:`(Y_j, z_j)`) and interpolates the control curves along the rail with clamped cubic splines
-between joints (C0 at every joint, never smoother than the rail).  At a kink of the rail
-(the ends of a linear cant ramp) the profile frame turns by the kink angle, so the exact sweep
-steps by :math:`|z|` times that angle (about 29 um at the foot of the head, 0 on the crown for a
-0.75 mrad kink); the C0 B-spline surface takes the value before the joint and stays within
-that step.
-
-The same profile (``y`` to the field side) serves both rails: :func:`rail_surfaces`.
+(``+`` on the left rail, ``-`` on the right), with analytic derivatives, the outward unit
+normal :math:`n = \pm S_u \times S_s / |S_u \times S_s|` and the principal curvatures from the
+fundamental forms (do Carmo, *Differential Geometry of Curves and Surfaces*, 1976, §3-3),
+**positive where the surface is convex** (the sign of Hertz theory); index 0 longitudinal,
+1 transverse.  :meth:`RailSurface.locate` inverts it (Piegl & Tiller, *The NURBS Book*, 2nd
+ed., §6.1); :meth:`RailSurface.to_bspline` gives an :class:`ancf.BSplineSurface` (re-exported
+here), :meth:`RailSurface.to_trimesh` a triangle mesh.  Derivations, the behaviour at kinks
+and measured accuracy: ``docs/rail_geometry.md``.
 """
 
 from __future__ import annotations
@@ -47,138 +23,46 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import BSpline, make_interp_spline
+from scipy.spatial import cKDTree
 
+import ancf
+from ancf.bspline_surface import BSplineSurface
 from track.alignment import station_array
 from track.errors import GeometryError
 from track.profiles import RailProfile
-from track.rails import RailCurve, RailPair
-
-__all__ = ["BSplineSurface", "RailSurface", "SurfacePoint", "rail_surfaces"]
+from track.rails import AncfRailSweep, RailCurve, RailPair, RailSweep
 
 
-# ------------------------------------------------------------------------------ B-spline
 @dataclass(frozen=True)
-class BSplineSurface:
-    """A tensor-product B-spline surface (optionally rational).
+class SurfaceTolerances:
+    """Named tolerances of :mod:`track.surface`."""
 
-    Parameters
-    ----------
-    knots_u : (nu + degree_u + 1,) float
-        Clamped, non-decreasing knot vector in the first parameter.
-    knots_v : (nv + degree_v + 1,) float
-        The same in the second parameter.
-    degree_u, degree_v : int
-    control : (nu, nv, 3) float
-        Control net (Cartesian points; for a rational surface the *Cartesian* control
-        points, the weights apart).
-    weights : (nu, nv) float or None
-        Positive weights of a NURBS surface; ``None`` for a polynomial surface.
+    #: station spacing (m) of the centreline samples that seed :meth:`RailSurface.locate`
+    seed_step: float = 0.5
+    #: number of profile samples that seed :meth:`RailSurface.locate`
+    seed_profile: int = 2001
+    #: projections of a point on the rail tangent that refine the seed station
+    seed_projections: int = 2
+    #: Newton iterations of :meth:`RailSurface.locate`
+    newton_iterations: int = 40
+    #: a Newton step shorter than this, relative to max(1 m, |p|), ends the iteration
+    newton_step: float = 1e-15
+    #: tangential offset (relative to max(1 m, |p|)) of a closest point at a parameter bound
+    #: above which the point is off the surface
+    off_surface: float = 1e-11
+    #: distance (m, station) from a kink of the sweep within which :meth:`RailSurface.locate`
+    #: also tries the piece on the other side (the sweep folds there by |z| x kink angle)
+    kink_band: float = 0.01
+    #: relative distance (to max(1 m, |u|)) an interior piece end is kept inside the piece by
+    #: the Newton iteration of :meth:`RailSurface.locate` (the sweep is evaluated from the
+    #: right at a breakpoint)
+    piece_end: float = 1e-12
 
-    Notes
-    -----
-    :math:`S(u, v) = \\sum_{ij} N_i(u) M_j(v) w_{ij} P_{ij} / \\sum_{ij} N_i(u) M_j(v) w_{ij}`
-    (Piegl & Tiller, *The NURBS Book*, eq. 4.15), ``w = 1`` without weights.
-    """
 
-    knots_u: NDArray[np.float64]
-    knots_v: NDArray[np.float64]
-    degree_u: int
-    degree_v: int
-    control: NDArray[np.float64]
-    weights: NDArray[np.float64] | None = None
+SURFACE_TOL = SurfaceTolerances()
 
-    def __post_init__(self) -> None:
-        tu = np.asarray(self.knots_u, dtype=np.float64)
-        tv = np.asarray(self.knots_v, dtype=np.float64)
-        c = np.asarray(self.control, dtype=np.float64)
-        if c.ndim != 3 or c.shape[2] != 3:
-            raise GeometryError(f"control net must have shape (nu, nv, 3), got {c.shape}")
-        for name, t, k, n in (("u", tu, self.degree_u, c.shape[0]),
-                              ("v", tv, self.degree_v, c.shape[1])):
-            if int(k) != k or k < 1:
-                raise GeometryError(f"degree_{name} {k!r}: expected a positive integer")
-            if t.ndim != 1 or t.size != n + int(k) + 1:
-                raise GeometryError(
-                    f"knots_{name} has {t.size} values, expected n + degree + 1 = {n + int(k) + 1}"
-                )
-            if not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
-                raise GeometryError(f"knots_{name} must be finite and non-decreasing")
-        if not np.all(np.isfinite(c)):
-            raise GeometryError("control net contains NaN or inf")
-        w = None
-        if self.weights is not None:
-            w = np.asarray(self.weights, dtype=np.float64)
-            if w.shape != c.shape[:2] or not np.all(np.isfinite(w)) or np.any(w <= 0):
-                raise GeometryError(f"weights must be positive with shape {c.shape[:2]}")
-        object.__setattr__(self, "knots_u", tu)
-        object.__setattr__(self, "knots_v", tv)
-        object.__setattr__(self, "degree_u", int(self.degree_u))
-        object.__setattr__(self, "degree_v", int(self.degree_v))
-        object.__setattr__(self, "control", c)
-        object.__setattr__(self, "weights", w)
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        """(int, int): size ``(nu, nv)`` of the control net."""
-        return self.control.shape[:2]
-
-    @property
-    def domain(self) -> tuple[tuple[float, float], tuple[float, float]]:
-        """Parameter ranges ``((u0, u1), (v0, v1))``."""
-        ku, kv = self.degree_u, self.degree_v
-        return ((float(self.knots_u[ku]), float(self.knots_u[-ku - 1])),
-                (float(self.knots_v[kv]), float(self.knots_v[-kv - 1])))
-
-    def _basis(self, which: str, x: NDArray, der: int) -> NDArray:
-        t, k, n = ((self.knots_u, self.degree_u, self.shape[0]) if which == "u"
-                   else (self.knots_v, self.degree_v, self.shape[1]))
-        (lo, hi) = self.domain[0 if which == "u" else 1]
-        eps = 1e-12 * max(1.0, abs(hi - lo))
-        if np.any(x < lo - eps) or np.any(x > hi + eps) or not np.all(np.isfinite(x)):
-            raise GeometryError(f"{which} parameter outside the surface domain [{lo}, {hi}]")
-        return BSpline(t, np.eye(n), k, extrapolate=False)(np.clip(x, lo, hi), nu=der)
-
-    def __call__(self, u: ArrayLike, v: ArrayLike, du: int = 0, dv: int = 0
-                 ) -> NDArray[np.float64]:
-        """Points (or partial derivatives, polynomial surfaces only) at pairs ``(u, v)``.
-
-        Parameters
-        ----------
-        u, v : (m,) float
-            Parameter pairs (broadcast together).
-        du, dv : int
-            Derivative orders.
-
-        Returns
-        -------
-        (m, 3) float
-        """
-        uu, vv = np.broadcast_arrays(np.asarray(u, dtype=np.float64),
-                                     np.asarray(v, dtype=np.float64))
-        shape = uu.shape
-        uu, vv = uu.reshape(-1), vv.reshape(-1)
-        Nu = self._basis("u", uu, du)
-        Nv = self._basis("v", vv, dv)
-        if self.weights is None:
-            out = np.einsum("mi,mj,ijk->mk", Nu, Nv, self.control)
-        else:
-            if du or dv:
-                raise GeometryError("derivatives of rational surfaces are not implemented")
-            w = self.weights
-            num = np.einsum("mi,mj,ijk->mk", Nu, Nv, self.control * w[..., None])
-            out = num / np.einsum("mi,mj,ij->m", Nu, Nv, w)[:, None]
-        return out.reshape(shape + (3,))
-
-    def grid(self, u: ArrayLike, v: ArrayLike) -> NDArray[np.float64]:
-        """Points on the grid ``u x v``, shape ``(mu, mv, 3)``."""
-        uu = np.asarray(u, dtype=np.float64).reshape(-1)
-        vv = np.asarray(v, dtype=np.float64).reshape(-1)
-        Nu, Nv = self._basis("u", uu, 0), self._basis("v", vv, 0)
-        if self.weights is None:
-            return np.einsum("ai,bj,ijk->abk", Nu, Nv, self.control)
-        w = self.weights
-        num = np.einsum("ai,bj,ijk->abk", Nu, Nv, self.control * w[..., None])
-        return num / np.einsum("ai,bj,ij->ab", Nu, Nv, w)[..., None]
+__all__ = ["BSplineSurface", "RailSurface", "SurfacePoint", "rail_surfaces",
+           "ancf_surface_errors", "SurfaceTolerances", "SURFACE_TOL"]
 
 
 # ------------------------------------------------------------------------------ rail surface
@@ -212,11 +96,14 @@ def _dot(a: NDArray, b: NDArray) -> NDArray:
 
 
 class RailSurface:
-    """The surface of one rail: a profile swept along the rail curve in its profile frame.
+    """The surface of one rail: a profile swept along a rail in its profile frame.
 
     Parameters
     ----------
-    rail : track.rails.RailCurve
+    rail : RailSweep
+        Any object with the public sweep protocol (:class:`track.rails.RailSweep`): the exact
+        :class:`~track.rails.RailCurve`, an :class:`~track.rails.AncfRailSweep` (the rail as
+        an ANCF mesh) or a :class:`~track.rails.BSplineRailSweep`.
     profile : track.profiles.RailProfile
         In the profile frame (``y`` to the field side); include any rail inclination
         (:meth:`RailProfile.inclined`).
@@ -233,14 +120,22 @@ class RailSurface:
     [0.0, 3.333]
     """
 
-    def __init__(self, rail: RailCurve, profile: RailProfile):
-        if not isinstance(rail, RailCurve):
-            raise GeometryError(f"rail must be a RailCurve, got {type(rail).__name__}")
+    def __init__(self, rail: RailSweep, profile: RailProfile):
+        if isinstance(rail, ancf.CableMesh):
+            raise GeometryError("a CableMesh alone has no track frame: wrap it as "
+                                "track.rails.AncfRailSweep(mesh, rail_curve)")
+        if isinstance(rail, BSpline):
+            raise GeometryError("a BSpline alone has no track frame: wrap it as "
+                                "track.rails.BSplineRailSweep(spline, rail_curve)")
+        if not isinstance(rail, RailSweep):
+            raise GeometryError(f"rail must offer the rail sweep protocol (track.rails.RailSweep:"
+                                f" a RailCurve, AncfRailSweep, ...), got {type(rail).__name__}")
         if not isinstance(profile, RailProfile):
             raise GeometryError(f"profile must be a RailProfile, got {type(profile).__name__}")
         self.rail = rail
         self.profile = profile
-        self.sign = rail.sign
+        self.sign = float(rail.sign)
+        self._locate_cache: dict = {}
 
     def __repr__(self) -> str:
         return f"RailSurface({self.rail.side}, {self.profile.name!r})"
@@ -261,15 +156,37 @@ class RailSurface:
     def point(self, u: ArrayLike, s: ArrayLike) -> NDArray[np.float64]:
         """Surface points :math:`S(u, s)`, shape ``(m, 3)`` (``u``, ``s`` broadcast)."""
         uu, ss, shape = self._pairs(u, s)
-        P = self.rail.profile_frame(uu).reshape(-1, 3, 3)
-        r = self.rail.position(uu).reshape(-1, 3)
-        Y, Z = self._profile(ss, 0)
-        out = r + Y[:, None] * P[:, :, 1] + Z[:, None] * P[:, :, 2]
-        return out.reshape(shape + (3,))
+        return self._forms(uu, ss, 0)[0].reshape(shape + (3,))
 
     def normal(self, u: ArrayLike, s: ArrayLike) -> NDArray[np.float64]:
         """Outward unit normals, shape ``(m, 3)``."""
         return self.evaluate(u, s, curvatures=False).normal
+
+    def _forms(self, uu: NDArray, ss: NDArray, order: int) -> tuple[NDArray, ...]:
+        """``S`` and its partial derivatives up to ``order`` (0, 1 or 2) at flat pairs:
+        ``(S,)``, ``(S, S_u, S_s)`` or ``(S, S_u, S_s, S_uu, S_us, S_ss, r_u)``."""
+        smp = self.rail.sweep(uu, order)
+        P0 = smp.frame.reshape(-1, 3, 3)
+        Y0, Z0 = self._profile(ss, 0)
+        j0, k0 = P0[:, :, 1], P0[:, :, 2]
+        S = smp.position.reshape(-1, 3) + Y0[:, None] * j0 + Z0[:, None] * k0
+        if order == 0:
+            return (S,)
+        P1 = smp.frame_u.reshape(-1, 3, 3)
+        r1 = smp.position_u.reshape(-1, 3)
+        Y1, Z1 = self._profile(ss, 1)
+        j1, k1 = P1[:, :, 1], P1[:, :, 2]
+        Su = r1 + Y0[:, None] * j1 + Z0[:, None] * k1
+        Ss = Y1[:, None] * j0 + Z1[:, None] * k0
+        if order == 1:
+            return S, Su, Ss
+        P2 = smp.frame_uu.reshape(-1, 3, 3)
+        Y2, Z2 = self._profile(ss, 2)
+        j2, k2 = P2[:, :, 1], P2[:, :, 2]
+        Suu = smp.position_uu.reshape(-1, 3) + Y0[:, None] * j2 + Z0[:, None] * k2
+        Sus = Y1[:, None] * j1 + Z1[:, None] * k1
+        Sss = Y2[:, None] * j0 + Z2[:, None] * k0
+        return S, Su, Ss, Suu, Sus, Sss, r1
 
     def evaluate(self, u: ArrayLike, s: ArrayLike, curvatures: bool = True) -> SurfacePoint:
         """Point, outward normal, tangents and principal curvatures at ``(u, s)``.
@@ -281,7 +198,7 @@ class RailSurface:
         s : (m,) float
             Profile parameters (chord length of the profile, ``profile.s_of_y(y)``).
         curvatures : bool
-            Compute curvatures and directions (else they are NaN-free zeros of the shape).
+            Compute curvatures and directions (else they are zeros of the shape).
 
         Returns
         -------
@@ -289,16 +206,8 @@ class RailSurface:
             Arrays with the broadcast shape of ``u`` and ``s`` in front.
         """
         uu, ss, shape = self._pairs(u, s)
-        rail = self.rail
-        uu, _ = rail._stations(uu)
-        (r0, r1, r2), (P0, P1, P2) = rail._sweep(uu)
-        Y0, Z0 = self._profile(ss, 0)
-        Y1, Z1 = self._profile(ss, 1)
-        j0, k0 = P0[:, :, 1], P0[:, :, 2]
-        j1, k1 = P1[:, :, 1], P1[:, :, 2]
-        point = r0 + Y0[:, None] * j0 + Z0[:, None] * k0
-        Su = r1 + Y0[:, None] * j1 + Z0[:, None] * k1
-        Ss = Y1[:, None] * j0 + Z1[:, None] * k0
+        f = self._forms(uu, ss, 2 if curvatures else 1)
+        point, Su, Ss = f[:3]
         cr = self.sign * np.cross(Su, Ss)
         area = np.linalg.norm(cr, axis=1)
         if np.any(area == 0.0):
@@ -308,11 +217,7 @@ class RailSurface:
         kap = np.zeros((m, 2))
         dirs = np.zeros((m, 2, 3))
         if curvatures:
-            Y2, Z2 = self._profile(ss, 2)
-            j2, k2 = P2[:, :, 1], P2[:, :, 2]
-            Suu = r2 + Y0[:, None] * j2 + Z0[:, None] * k2
-            Sus = Y1[:, None] * j1 + Z1[:, None] * k1
-            Sss = Y2[:, None] * j0 + Z2[:, None] * k0
+            Suu, Sus, Sss, r1 = f[3:]
             kap, dirs = _principal(Su, Ss, Suu, Sus, Sss, n, r1)
         out = SurfacePoint(point=point, normal=n, s_u=Su, s_s=Ss, curvatures=kap,
                            directions=dirs)
@@ -325,6 +230,206 @@ class RailSurface:
         inside ``profile.graph_range``)."""
         return self.evaluate(u, self.profile.s_of_y(y), curvatures)
 
+    # -------------------------------------------------------------- inverse
+    def _seeds(self) -> tuple:
+        """Centreline samples and profile samples (with KD-trees) for :meth:`locate`."""
+        if not self._locate_cache:
+            lo, hi = self.rail.station_range
+            bp = np.asarray(self.rail.breakpoints, dtype=np.float64)
+            parts = [np.linspace(a, b, max(2, int(np.ceil((b - a) / SURFACE_TOL.seed_step)) + 1))
+                     for a, b in zip(bp[:-1], bp[1:]) if b > a]
+            ug = np.unique(np.clip(np.concatenate(parts), lo, hi))
+            rg = self.rail.sweep(ug, 0).position.reshape(-1, 3)
+            sg = np.linspace(0.0, self.profile.length, SURFACE_TOL.seed_profile)
+            pg = self.profile.evaluate(sg) * np.array([self.sign, 1.0])
+            self._locate_cache.update(u=ug, tree_u=cKDTree(rg), s=sg, tree_s=cKDTree(pg))
+        c = self._locate_cache
+        return c["u"], c["tree_u"], c["s"], c["tree_s"]
+
+    def _newton(self, p: NDArray, u: NDArray, s: NDArray, k: NDArray, bp: NDArray,
+                scale: float, switch: bool) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+        """Closest-point Newton iteration of :meth:`locate` inside the sweep's smooth pieces.
+
+        Each point iterates inside its piece ``[bp[k], bp[k + 1])`` (the sweep takes the right
+        limit at a breakpoint, so an interior right end is kept ``SURFACE_TOL.piece_end``
+        inside); with ``switch`` a point whose iterate stops at a piece end moving outwards
+        continues in the neighbouring piece, unless it came from there (its closest point is
+        on the crease between the two).  Returns ``u, s, k`` and a convergence mask;
+        non-converged points raise with ``switch``.
+        """
+        tol = SURFACE_TOL
+        L = self.profile.length
+        npc = bp.size - 1
+        m = p.shape[0]
+        prev = np.full(m, -1)
+        done = np.zeros(m, dtype=bool)
+        for _ in range(tol.newton_iterations):
+            act = np.flatnonzero(~done)
+            if act.size == 0:
+                break
+            ua, sa, pa, ka = u[act], s[act], p[act], k[act]
+            S, Su, Ss, Suu, Sus, Sss, _r1 = self._forms(ua, sa, 2)
+            d = S - pa
+            g0, g1 = _dot(Su, d), _dot(Ss, d)
+            E, F, G = _dot(Su, Su), _dot(Su, Ss), _dot(Ss, Ss)
+            h11, h12, h22 = E + _dot(Suu, d), F + _dot(Sus, d), G + _dot(Sss, d)
+            det = h11 * h22 - h12 * h12
+            gn = (det <= 1e-3 * (E * G - F * F)) | (h11 <= 0) | (h22 <= 0)
+            h11, h12, h22 = np.where(gn, E, h11), np.where(gn, F, h12), np.where(gn, G, h22)
+            det = h11 * h22 - h12 * h12
+            du = -(h22 * g0 - h12 * g1) / det
+            ds = -(h11 * g1 - h12 * g0) / det
+            a_k, b_k = bp[ka], bp[ka + 1]
+            b_k = np.where(ka < npc - 1, b_k - tol.piece_end * np.maximum(1.0, np.abs(b_k)), b_k)
+            un = np.clip(ua + du, a_k, b_k)
+            sn = np.clip(sa + ds, 0.0, L)
+            moved = np.abs(un - ua) * np.sqrt(E) + np.abs(sn - sa) * np.sqrt(G)
+            conv = moved <= tol.newton_step * scale
+            step = np.zeros(act.size, dtype=np.int64)
+            if switch:
+                step[conv & (un <= a_k) & (du < 0) & (ka > 0)] = -1
+                step[conv & (un >= b_k) & (du > 0) & (ka < npc - 1)] = 1
+                step[(step != 0) & (ka + step == prev[act])] = 0
+                prev[act] = np.where(step != 0, ka, prev[act])
+            k[act] = ka + step
+            u[act], s[act] = un, sn
+            done[act] = conv & (step == 0)
+        else:
+            act = np.flatnonzero(~done)
+            if act.size and switch:
+                raise GeometryError(f"locate did not converge for point {int(act[0])} "
+                                    f"{p[act[0]].tolist()} after {tol.newton_iterations} "
+                                    "Newton iterations")
+        return u, s, k, done
+
+    def locate(self, points: ArrayLike, max_distance: float | None = None
+               ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        r"""Surface parameters ``(u, s)`` of the closest surface point to each point (*contract*).
+
+        The inverse of :meth:`point` for points on the surface, the orthogonal projection for
+        points near it.
+
+        Parameters
+        ----------
+        points : (m, 3) float or (3,) float
+            Points in m.
+        max_distance : float, optional
+            Largest accepted distance (m) of a point from the surface.
+
+        Returns
+        -------
+        u : (m,) float
+            Stations in m (shape of the leading axes of ``points``).
+        s : (m,) float
+            Profile parameters.
+
+        Raises
+        ------
+        GeometryError
+            A point whose closest point lies beyond the station range or the profile's ends
+            (off the surface), farther than ``max_distance``, non-finite points, or no
+            convergence.
+
+        Notes
+        -----
+        Seeds: the station of the nearest centreline sample (spacing
+        ``SURFACE_TOL.seed_step``), refined by projecting on the rail's tangent, and the
+        nearest profile sample to the point's ``(y, z)`` in that station's profile frame.
+        Then Newton's method on the closest-point conditions
+        :math:`S_u\cdot(S - p) = S_s\cdot(S - p) = 0` with the Hessian
+        :math:`[[S_u\cdot S_u + S_{uu}\cdot d, S_u\cdot S_s + S_{us}\cdot d],
+        [\cdot, S_s\cdot S_s + S_{ss}\cdot d]]`, :math:`d = S - p` (Gauss-Newton where it is
+        not positive definite), steps kept inside the parameter box, all points at once
+        (Piegl & Tiller, *The NURBS Book*, 2nd ed., §6.1, point inversion).
+
+        Examples
+        --------
+        >>> from track.alignment import Alignment, Arc
+        >>> from track.rails import RailPair
+        >>> from track.profiles import RailProfile
+        >>> surf = RailSurface(RailPair(Alignment([Arc(30.0, 1 / 300)])).right,
+        ...                    RailProfile.uic60())
+        >>> u, s = surf.locate(surf.point([3.0, 17.5], [0.01, 0.05]))
+        >>> u.round(12).tolist(), s.round(12).tolist()
+        ([3.0, 17.5], [0.01, 0.05])
+        """
+        try:
+            p = np.array(points, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise GeometryError(f"points {points!r:.80}: expected an (m, 3) array of floats"
+                                ) from None
+        if p.ndim == 0 or p.shape[-1] != 3:
+            raise GeometryError(f"points must have shape (m, 3), got {p.shape}")
+        shape = p.shape[:-1]
+        p = p.reshape(-1, 3)
+        if not np.all(np.isfinite(p)):
+            bad = int(np.argwhere(~np.isfinite(p))[0, 0])
+            raise GeometryError(f"point {bad} is not finite: {p[bad].tolist()}")
+        if max_distance is not None:
+            max_distance = float(max_distance)
+            if not max_distance > 0.0:
+                raise GeometryError(f"max_distance {max_distance}: expected a positive length")
+        m = p.shape[0]
+        lo, hi = self.rail.station_range
+        L = self.profile.length
+        tol = SURFACE_TOL
+        ug, tree_u, sg, tree_s = self._seeds()
+        u = ug[tree_u.query(p)[1]] if m else np.zeros(0)
+        for _ in range(tol.seed_projections):  # project on the rail curve
+            smp = self.rail.sweep(u, 1)
+            r1 = smp.position_u
+            u = np.clip(u + _dot(p - smp.position, r1) / _dot(r1, r1), lo, hi)
+        smp = self.rail.sweep(u, 0)
+        d = p - smp.position
+        yz = np.stack([_dot(d, smp.frame[:, :, 1]), _dot(d, smp.frame[:, :, 2])], axis=1)
+        s = sg[tree_s.query(yz)[1]] if m else np.zeros(0)
+
+        scale = max(1.0, float(np.abs(p).max()) if m else 1.0)
+        bp = np.asarray(self.rail.breakpoints, dtype=np.float64)
+        k = np.clip(np.searchsorted(bp, u, side="right") - 1, 0, bp.size - 2)
+        u, s, k, _ = self._newton(p, u, s, k, bp, scale, switch=True)
+        # at a kink the sweep folds: the pieces on both sides overlap by |z| times the kink
+        # angle, so a point there may lie on either; keep the closer of the two solutions
+        kinks = bp[1:-1][np.asarray(self.rail.breakpoint_continuity)[1:-1] <= 0]
+        if kinks.size and m:
+            near = np.abs(u[:, None] - kinks[None, :]).min(axis=1) <= tol.kink_band
+            i = np.flatnonzero(near)
+            if i.size:
+                kj = kinks[np.abs(u[i, None] - kinks[None, :]).argmin(axis=1)]
+                k2 = np.where(u[i] < kj, k[i] + 1, k[i] - 1)
+                k2 = np.clip(k2, 0, bp.size - 2)
+                u2 = np.clip(u[i], bp[k2], bp[k2 + 1])
+                u2, s2, k2, ok = self._newton(p[i], u2, s[i].copy(), k2, bp, scale,
+                                              switch=False)
+                d1 = np.linalg.norm(self._forms(u[i], s[i], 0)[0] - p[i], axis=1)
+                d2 = np.linalg.norm(self._forms(u2, s2, 0)[0] - p[i], axis=1)
+                better = ok & (d2 < d1)
+                u[i[better]], s[i[better]] = u2[better], s2[better]
+        if m == 0:
+            return u.reshape(shape), s.reshape(shape)
+        S, Su, Ss = self._forms(u, s, 1)
+        d = S - p
+        dist = np.linalg.norm(d, axis=1)
+        # at an end of the parameter box the closest-point condition fails: off the surface
+        gu = np.abs(_dot(Su, d)) / np.linalg.norm(Su, axis=1)
+        gs = np.abs(_dot(Ss, d)) / np.linalg.norm(Ss, axis=1)
+        lim = tol.off_surface * scale
+        off_u = (gu > lim) & ((u <= lo) | (u >= hi))
+        off_s = (gs > lim) & ((s <= 0.0) | (s >= L))
+        if np.any(off_u | off_s):
+            i = int(np.flatnonzero(off_u | off_s)[0])
+            where = (f"station {float(u[i])} m at the end of the range [{lo}, {hi}] m"
+                     if off_u[i] else f"profile end s = {float(s[i])} m of [0, {L}] m")
+            raise GeometryError(
+                f"point {i} {p[i].tolist()} is off the {self.rail.side} rail surface: its "
+                f"closest surface point lies beyond the {where} ({float(max(gu[i], gs[i]))} m "
+                "tangential offset)")
+        if max_distance is not None and np.any(dist > max_distance):
+            i = int(np.argmax(dist > max_distance))
+            raise GeometryError(f"point {i} {p[i].tolist()} is {float(dist[i])} m from the "
+                                f"surface, more than max_distance {max_distance} m")
+        return u.reshape(shape), s.reshape(shape)
+
     # -------------------------------------------------------------- representations
     def to_bspline(self, element_length: float = 5.0) -> BSplineSurface:
         """A cubic tensor-product B-spline surface of the rail surface.
@@ -332,8 +437,9 @@ class RailSurface:
         Parameters
         ----------
         element_length : float
-            Node spacing along the rail (station, m); every joint of the rail
-            (:attr:`RailCurve.joints`) is a node and a C0 break of the surface.
+            Node spacing along the rail (station, m); every breakpoint of the sweep
+            (:attr:`RailSweep.breakpoints`: design joints of an exact rail, nodes of a mesh)
+            is a node and a C0 break of the surface.
 
         Returns
         -------
@@ -343,12 +449,18 @@ class RailSurface:
             control curves at the nodes between joints, end slopes from the exact sweep
             (error ~ h^4).
         """
-        if not np.isfinite(element_length) or element_length <= 0.0:
-            raise GeometryError(f"element_length {element_length!r}: expected a positive length")
+        try:
+            h = float(element_length)
+        except (TypeError, ValueError):
+            raise GeometryError(f"element_length {element_length!r}: expected a positive "
+                                "length in m") from None
+        if not np.isfinite(h) or h <= 0.0:
+            raise GeometryError(f"element_length {h}: expected a positive length in m")
+        element_length = h
         prof = self.profile._spline
         cy = self.sign * prof.c[:, 0]
         cz = prof.c[:, 1]
-        joints = self.rail.joints
+        joints = np.asarray(self.rail.breakpoints, dtype=np.float64)
         t_parts: list[NDArray] = []
         c_parts: list[NDArray] = []
         for a, b in zip(joints[:-1], joints[1:]):
@@ -359,7 +471,8 @@ class RailSurface:
             inner = b < joints[-1]
             d = 1e-6 * (b - a)
             ue = np.concatenate([un[:-1], [b - d, b - 2 * d]]) if inner else un
-            (r, r1, _), (P, P1, _) = self.rail._sweep(ue)
+            smp = self.rail.sweep(ue, 1)
+            r, r1, P, P1 = smp.position, smp.position_u, smp.frame, smp.frame_u
             if inner:
                 r, r1, P, P1 = (np.concatenate([x[:-2], 2 * x[-2:-1] - x[-1:]])
                                 for x in (r, r1, P, P1))
@@ -444,6 +557,62 @@ def rail_surfaces(rails: RailPair, profile: RailProfile,
     return {"left": RailSurface(rails.left, profile),
             "right": RailSurface(rails.right, profile if right_profile is None
                                  else right_profile)}
+
+
+def ancf_surface_errors(rail: RailCurve, profile: RailProfile, element_lengths: ArrayLike,
+                        order: int = 3, c2: bool = True, n_samples: int = 2000,
+                        seed: int = 0) -> dict[str, NDArray[np.float64] | dict[str, float]]:
+    """How the surface swept along the rail's ANCF mesh converges to the exact surface.
+
+    Parameters
+    ----------
+    rail : RailCurve
+        The exact rail; its meshes are ``rail.to_ancf(h, order, c2)`` (arc-length parameter).
+    profile : RailProfile
+    element_lengths : (n,) float
+        Target element lengths in m.
+    order, c2
+        As :meth:`RailCurve.to_ancf`.
+    n_samples : int
+        Random ``(u, s)`` pairs, uniform over the stations and the profile parameter.
+    seed : int
+        Seed of ``numpy.random.default_rng``.
+
+    Returns
+    -------
+    dict
+        Arrays over ``element_lengths``: ``"h"`` (longest element, m), ``"position"`` (m),
+        ``"normal"`` (norm of the unit-normal difference), ``"curvature_long"`` and
+        ``"curvature_trans"`` (principal curvatures, 1/m), each the maximum over the samples
+        of the surface swept along the mesh (:class:`~track.rails.AncfRailSweep`) against the
+        exact surface at the same ``(u, s)``; ``"order"``: the slopes of ``log(error)``
+        against ``log(h)`` (``np.polyfit``), keys as the errors.
+    """
+    hs = np.asarray(element_lengths, dtype=np.float64).reshape(-1)
+    if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs <= 0):
+        raise GeometryError(f"element_lengths {hs.tolist()}: expected positive lengths")
+    rng = np.random.default_rng(seed)
+    lo, hi = rail.station_range
+    u = rng.uniform(lo, hi, int(n_samples))
+    s = rng.uniform(0.0, profile.length, int(n_samples))
+    exact = RailSurface(rail, profile).evaluate(u, s)
+    keys = ("position", "normal", "curvature_long", "curvature_trans")
+    rows = []
+    h_max = []
+    for h in hs:
+        sweep = AncfRailSweep.from_rail(rail, float(h), order=order, c2=c2)
+        h_max.append(float(sweep.mesh.element_lengths.max()))
+        ev = RailSurface(sweep, profile).evaluate(u, s)
+        dk = np.abs(ev.curvatures - exact.curvatures).max(axis=0)
+        rows.append([np.linalg.norm(ev.point - exact.point, axis=1).max(),
+                     np.linalg.norm(ev.normal - exact.normal, axis=1).max(), dk[0], dk[1]])
+    err = np.array(rows)
+    out: dict = {"h": np.array(h_max)}
+    out.update({k: err[:, i] for i, k in enumerate(keys)})
+    out["order"] = {k: (float(np.polyfit(np.log(out["h"]), np.log(err[:, i]), 1)[0])
+                        if hs.size >= 2 and np.all(err[:, i] > 0) else float("nan"))
+                    for i, k in enumerate(keys)}
+    return out
 
 
 def _principal(Su, Ss, Suu, Sus, Sss, n, r1):
