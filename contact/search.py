@@ -82,8 +82,9 @@ class RailSection:
         """Sample ``surface`` (a :class:`track.surface.RailSurface`) at ``station``.
 
         The profile's graph range is sampled every ``step`` m with the surface's public
-        ``evaluate(u, s)``; points and tangents are projected on the rail's profile frame
-        ``surface.rail.profile_frame(u)`` at ``surface.rail.position(u)``; the second
+        ``evaluate(u, s)``; points and tangents are projected on the rail's profile frame at
+        the rail point (``surface.rail.sweep(u)``, the rail sweep protocol of
+        :mod:`track.rails`: exact, ANCF or B-spline rail); the second
         derivative follows from the transverse principal curvature,
         :math:`z'' = -\\kappa_t (1 + z'^2)^{3/2}`.
         """
@@ -97,8 +98,9 @@ class RailSection:
         s = prof.s_of_y(yp)
         try:
             ev = surface.evaluate(np.full(n, u), s)
-            r = np.asarray(surface.rail.position(u), dtype=np.float64).reshape(3)
-            F = np.asarray(surface.rail.profile_frame(u), dtype=np.float64).reshape(3, 3)
+            sw = surface.rail.sweep(u, der=0)
+            r = np.asarray(sw.position, dtype=np.float64).reshape(3)
+            F = np.asarray(sw.frame, dtype=np.float64).reshape(3, 3)
         except ValueError as exc:  # track errors are ValueErrors
             raise ContactError(f"rail surface at station {u}: {exc}") from None
         sign = float(surface.sign)
@@ -142,7 +144,7 @@ class TrackSection:
         self.surfaces = surfaces
         self.rails = {side: RailSection.from_surface(surfaces[side], station, step)
                       for side in SIDES}
-        al = surfaces["left"].rail.alignment
+        al = _alignment(surfaces["left"].rail)
         self.A = np.asarray(al.frame(self.station), dtype=np.float64).reshape(3, 3)
         self.R = np.asarray(al.position(self.station), dtype=np.float64).reshape(3)
         self._Q = {}
@@ -171,6 +173,15 @@ class TrackSection:
             o = c @ Q.T + self._q0[side]
             out[side] = (np.ascontiguousarray(M), np.ascontiguousarray(o))
         return out
+
+
+def _alignment(sweep):
+    """The alignment behind a rail sweep (the exact rail's, or the one the mesh stands for)."""
+    for obj in (sweep, getattr(sweep, "rail", None)):
+        al = getattr(obj, "alignment", None)
+        if al is not None:
+            return al
+    raise ContactError(f"rail sweep {type(sweep).__name__} has no alignment (track frame)")
 
 
 # ---------------------------------------------------------------------- results
@@ -401,7 +412,7 @@ def search_3d(wheelset: Wheelset, section: TrackSection, pose: WheelsetPose | No
             ev = surf.evaluate(x[2], x[3])
             nr = ev.normal
             gap_n = float((W - ev.point) @ nr)
-            F = np.asarray(surf.rail.profile_frame(x[2])).reshape(3, 3)
+            F = np.asarray(surf.rail.sweep(x[2], der=0).frame).reshape(3, 3)
             nl = F.T @ nr
             delta = float(np.arctan2(-surf.sign * nl[1], nl[2]))
             z = float(prof.z(0.0)) * 0 + float(wheelset.profile(side).z(x[0]))

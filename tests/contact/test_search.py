@@ -192,3 +192,32 @@ def test_no_contact_raises(conical_case):
     ws, sec = conical_case
     with pytest.raises(NoContactError, match="does not reach"):
         wheelset_contacts(ws, sec, WheelsetPose(station=STATION, y=0.2))
+
+
+def test_search_on_ancf_rail_surface_converges_to_exact():
+    from track.rails import AncfRailSweep
+    from track.surface import RailSurface
+
+    from track.alignment import Spiral
+
+    rails = RailPair(Alignment([Spiral(60.0, 0.0, 1 / 250.0), Arc(40.0, 1 / 250.0)]))
+    rail = RailProfile.uic60("1:40").placed_for_gauge(1.435, 1.5)
+    w = WheelProfile.s1002()
+    ws = Wheelset(w, w, radius=0.46)
+    u = 37.3
+    pose = WheelsetPose(station=u, y=-0.003, yaw=0.002, z=-5e-5)
+
+    def contacts(sweeps):
+        sec = TrackSection({s: RailSurface(sweeps[s], rail) for s in ("left", "right")}, u)
+        return wheelset_contacts(ws, sec, pose)
+
+    exact = contacts({"left": rails.left, "right": rails.right})
+    hs, err = [20.0, 10.0, 5.0, 2.5], []
+    for h in hs:
+        c = contacts({s: AncfRailSweep.from_rail(getattr(rails, s), h) for s in
+                      ("left", "right")})
+        err.append(max(np.abs(c[s].penetration - exact[s].penetration).max()
+                       for s in ("left", "right")))
+    order = np.polyfit(np.log(hs), np.log(err), 1)[0]
+    assert order > 3.0  # C2 cubic rail mesh: surface error ~h^4
+    assert err[-1] < 1e-9
