@@ -1,35 +1,116 @@
-"""Wheel-rail contact on ANCF rail surfaces.
+"""Wheel-rail contact on ANCF rail surfaces: wheel profiles, contact search, normal and
+tangential contact.
 
-Conventions: SI units (m, N, kg, s, rad); profiles are ``(n, 2)`` arrays of ``(y, z)`` in
-the rail or wheel profile frame, ``y`` towards the field side, ``z`` up.
+Conventions
+-----------
+Units
+    SI inside (m, N, Pa, rad); profile files in mm are converted on load.
+Profiles
+    ``(n, 2)`` arrays of ``(y, z)`` in the rail or wheel profile frame, ``y`` towards the
+    field side, ``z`` up; wheel origin at the taping line (rolling radius ``r0 - z``).
+Track and wheelset
+    Poses are relative to the track frame ``A(u) = [t, j, k]`` at the station ``u``
+    (``j`` to the left, ``k`` up); each rail is searched in its own profile frame.
+Curvatures
+    Principal curvatures are convex positive; index 0 the rolling direction, 1 lateral.
+Forces
+    On the wheel, in the contact frame ``[t, l, n]``, with the sign of Kalker's linear theory
+    (``Fx = -G c^2 C11 xi``).
 
-Normal and tangential contact
------------------------------
-- :mod:`contact.hertz` - ``combined_curvatures``, ``ellipse`` (:class:`HertzEllipse`),
-  ``load_from_approach``, ``effective_modulus``.
-- :mod:`contact.kalker` - Kalker's creep coefficients ``coefficients`` and ``linear_forces``.
-- :mod:`contact.creep` - ``fastsim``, ``shen_hedrick_elkins``, ``polach``, ``flexibilities``,
-  ``to_track``, ``y_over_q``, ``nadal_limit``.
-- :mod:`contact.creepage` - ``contact_frames``, ``creepages``, ``wheelset_velocity``,
-  ``rolling_moment``, ``solve_pitch_rate``.
+Wheels (:mod:`contact.wheels`)
+------------------------------
+WheelProfile -- S1002 (EN 13715, analytic), ``.prw`` and two-column files, conical wheels
+Wheelset, WheelsetPose -- two profiles on an axle, back-to-back, radii, pose (*contract*)
+s1002_height -- the analytic S1002 profile
 
-Forces are on the wheel, in the contact frame ``[t, l, n]``, with the sign of Kalker's linear
-theory (``Fx = -G c^2 C11 xi``).
+Contact search (:mod:`contact.search`)
+--------------------------------------
+TrackSection, RailSection -- the rail cross-sections and track frame at a station
+wheelset_contacts -- every gap minimum of both wheels (contact locus; planar at zero yaw)
+search_3d -- full 3D common-normal solution on the rail surfaces
+ContactSet -- contact points of one wheel
+
+Normal contact and equilibrium (:mod:`contact.hertz`, :mod:`contact.equilibrium`)
+--------------------------------------------------------------------------------
+HertzEllipse, combined_curvatures, ellipse, load_from_approach, effective_modulus -- Hertz
+Material, normal_contact, rigid_contact, equilibrium -- Hertz loads shared by penetration
+
+Tangential contact (:mod:`contact.kalker`, :mod:`contact.creep`, :mod:`contact.creepage`)
+----------------------------------------------------------------------------------------
+CreepCoefficients, coefficients, linear_forces -- Kalker's creep coefficients, linear theory
+CreepForces, fastsim, flexibilities, shen_hedrick_elkins, polach -- creep force laws
+to_track, y_over_q, nadal_limit -- forces in the track frame, derailment quotient
+Creepages, contact_frames, creepages, wheelset_velocity, rolling_moment, solve_pitch_rate
+
+Tables (:mod:`contact.conicity`)
+--------------------------------
+rolling_radius_table -- Delta r, contact angles and positions over lateral shift
+equivalent_conicity -- EN 15302 Annex B
+
+Errors (:mod:`contact.errors`)
+------------------------------
+ContactError and its subclasses ProfileError, WheelsetError, NoContactError, MaterialError,
+LoadError, CreepError, ConvergenceError, ConformalContactError
 """
 
+from contact.conicity import RollingRadiusTable, equivalent_conicity, rolling_radius_table
 from contact.creep import (
-    CreepForces, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins, to_track,
+    CreepForces,
+    fastsim,
+    flexibilities,
+    nadal_limit,
+    polach,
+    shen_hedrick_elkins,
+    to_track,
     y_over_q,
 )
 from contact.creepage import (
-    Creepages, contact_frames, creepages, rolling_moment, solve_pitch_rate, wheelset_velocity,
+    Creepages,
+    contact_frames,
+    creepages,
+    rolling_moment,
+    solve_pitch_rate,
+    wheelset_velocity,
 )
-from contact.hertz import HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach
+from contact.equilibrium import (
+    Equilibrium,
+    Material,
+    NormalContact,
+    equilibrium,
+    normal_contact,
+    rigid_contact,
+)
+from contact.errors import (
+    ConformalContactError,
+    ContactError,
+    ConvergenceError,
+    CreepError,
+    LoadError,
+    MaterialError,
+    NoContactError,
+    ProfileError,
+    WheelsetError,
+)
+from contact.hertz import (
+    HertzEllipse,
+    combined_curvatures,
+    effective_modulus,
+    ellipse,
+    load_from_approach,
+)
 from contact.kalker import CreepCoefficients, coefficients, linear_forces
+from contact.search import ContactSet, RailSection, TrackSection, search_3d, wheelset_contacts
+from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
 
-__all__: list[str] = [
-    # normal contact (Hertz)
+__all__ = [
+    # wheels
+    "WheelProfile", "Wheelset", "WheelsetPose", "s1002_height",
+    # contact search
+    "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
+    # normal contact (Hertz) and equilibrium
     "HertzEllipse", "combined_curvatures", "effective_modulus", "ellipse", "load_from_approach",
+    "Material", "NormalContact", "Equilibrium", "normal_contact", "rigid_contact",
+    "equilibrium",
     # Kalker's linear theory
     "CreepCoefficients", "coefficients", "linear_forces",
     # creep force laws, frames, derailment
@@ -38,4 +119,9 @@ __all__: list[str] = [
     # creepages
     "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",
     "solve_pitch_rate",
+    # tables
+    "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
+    # errors
+    "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
+    "LoadError", "CreepError", "ConvergenceError", "ConformalContactError",
 ]
