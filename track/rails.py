@@ -27,7 +27,7 @@ from typing import Literal, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline, make_interp_spline
+from scipy.interpolate import BSpline
 
 import ancf
 from track.alignment import Alignment, station_array
@@ -846,7 +846,7 @@ class RailCurve:
         order : {3, 5}
             Cubic ``Cable3`` or quintic ``Cable5`` elements.
         c2 : bool
-            Cubic only: C2 within each chain between C1 / C0 joints (:func:`ancf.fit`).
+            Cubic only: C2 within each chain between C1 / C0 joints (:func:`ancf.interpolate`).
         parameter : {"arc_length", "station"}
             Mesh parameter: the rail's arc length (default; :math:`|r_x| = 1`, stress-free
             reference) or the station ``u``.
@@ -860,6 +860,10 @@ class RailCurve:
         Returns
         -------
         ancf.CableMesh
+            Built by :func:`ancf.interpolate`, so it records its continuity
+            (:attr:`ancf.CableMesh.continuity`, :attr:`~ancf.CableMesh.c1_nodes`): C0 at kinks
+            and tears, C1 at the rail's C1 breakpoints, C2 elsewhere (``c2=True`` or
+            ``order=5``).
 
         Raises
         ------
@@ -903,21 +907,13 @@ class RailCurve:
                     left = right = 0.5 * (left + right)
                 vals[der][rep] = left
                 vals[der][rep + 1] = right
-        if c2:
-            # clamped cubic spline slopes inside each chain between joints (C2 there), the
-            # chain-end slopes from the rail: the mesh is the spline interpolant of the nodes
-            cuts = np.union1d(rep + 1, breaks)
-            bounds = np.concatenate([[0], cuts, [x.size]])
-            for a, b in zip(bounds[:-1], bounds[1:]):
-                b_incl = b + 1 if b < x.size and b in breaks else b
-                xc = x[a:b_incl]
-                if xc.size < 3:
-                    continue
-                spl = make_interp_spline(
-                    xc, vals[0][a:b_incl], k=3,
-                    bc_type=([(1, vals[1][a])], [(1, vals[1][b_incl - 1])]))
-                vals[1][a + 1 : b_incl - 1] = spl(xc[1:-1], 1)
-        return ancf.CableMesh(x, *vals)
+        # the rail's C1 breakpoints, recorded in the mesh (a C1 node of the cubic, where a
+        # c2=True chain ends; a C1 joint of the quintic); kinks and tears are joints
+        j = self.breakpoints
+        xj = self.arc_length(j) if parameter == "arc_length" else j.copy()
+        cont = self.joint_continuity(parameter)
+        c1 = xj[1:-1][cont[1:-1] == 1]
+        return ancf.interpolate(x, *vals, c2=c2, c1_at=c1 if c1.size else None)
 
     def _one_sided(self, xj: NDArray, step: NDArray, der: int, parameter: Parameter
                    ) -> NDArray[np.float64]:
@@ -1071,6 +1067,7 @@ class _CurveSweep:
                 f"{rail.side} rail's {parameter.replace('_', ' ')} runs over [0.0, {hi!r}] m"
             )
         self._x_range = (x0, x1)
+        self._break_cache: tuple[NDArray, NDArray] | None = None
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.side}, parameter={self.parameter!r})"
@@ -1086,18 +1083,43 @@ class _CurveSweep:
     def _nodes(self) -> tuple[NDArray, NDArray]:  # pragma: no cover - abstract
         raise NotImplementedError
 
+    def _breaks(self) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        """Breakpoints and continuity: the curve's nodes merged with the rail's breakpoints."""
+        if self._break_cache is None:
+            x, cx = self._nodes()
+            rail = self.rail
+            ux = x if self.parameter == "station" else rail.station(np.clip(x, 0.0,
+                                                                           rail.length))
+            ux = np.clip(ux, *self.station_range)
+            # the track frame (and the station map) lose smoothness at the rail's breakpoints,
+            # so the sweep is at most as smooth as the exact rail there
+            ub, cb = rail.breakpoints, rail.breakpoint_continuity
+            tol = RAIL_TOL.sweep_range * max(1.0, float(rail.alignment.length))
+            u = list(ux)
+            c = list(cx)
+            for ui, ci in zip(ub.tolist(), cb.tolist()):
+                k = int(np.argmin(np.abs(ux - ui)))
+                if abs(ux[k] - ui) <= tol:
+                    u[k], c[k] = ui, min(c[k], ci)
+                else:
+                    u.append(ui)
+                    c.append(ci)
+            order = np.argsort(u, kind="stable")
+            self._break_cache = (np.asarray(u)[order], np.asarray(c, dtype=np.int64)[order])
+        return self._break_cache
+
     @property
     def breakpoints(self) -> NDArray[np.float64]:
-        """(n,) float: stations of the curve's distinct nodes (knots), ends included."""
-        x, _ = self._nodes()
-        u = x if self.parameter == "station" else self.rail.station(np.clip(x, 0.0,
-                                                                            self.rail.length))
-        return np.clip(u, *self.station_range)
+        """(n,) float: stations of the curve's distinct nodes (knots) and of the rail's
+        breakpoints, ends included."""
+        return self._breaks()[0].copy()
 
     @property
     def breakpoint_continuity(self) -> NDArray[np.int64]:
-        """(n,) int: continuity of the curve at each breakpoint (2 at the ends)."""
-        return self._nodes()[1]
+        """(n,) int: continuity of the sweep's rail point at each breakpoint: the lower of the
+        curve's (recorded by the mesh, or the element's own) and the exact rail's (2 at the
+        ends)."""
+        return self._breaks()[1].copy()
 
     def _map(self, uu: NDArray, der: int) -> tuple[dict, list[NDArray]]:
         """Exact track kinematics at ``uu`` and ``x, x', x''`` (up to ``der``)."""
@@ -1213,10 +1235,18 @@ class AncfRailSweep(_CurveSweep):
         return self.mesh.evaluate(x, der)
 
     def _nodes(self) -> tuple[NDArray, NDArray]:
+        """Distinct node parameters and the mesh's continuity there: its record
+        (:attr:`ancf.CableMesh.continuity`) or, without one, the element's own (C1 for
+        ``Cable3``, C2 for ``Cable5``, C0 at joints)."""
         x = self.mesh.x
         xu = np.unique(x)
-        cont = np.full(xu.size, 2 if self.mesh.order == 5 else 1, dtype=np.int64)
-        cont[np.isin(xu, x[self.mesh.joints])] = 0
+        cont = np.full(xu.size, 2, dtype=np.int64)
+        rec = self.mesh.continuity
+        if rec is not None:
+            cont[1:-1] = np.minimum(np.asarray(rec, dtype=np.int64), 2)
+        else:
+            cont[1:-1] = 2 if self.mesh.order == 5 else 1
+            cont[np.isin(xu, x[self.mesh.joints])] = 0
         cont[[0, -1]] = 2
         return xu, cont
 

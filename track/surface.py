@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline, make_interp_spline
+from scipy.interpolate import BSpline
 from scipy.spatial import cKDTree
 
 import ancf
@@ -57,6 +57,12 @@ class SurfaceTolerances:
     #: the Newton iteration of :meth:`RailSurface.locate` (the sweep is evaluated from the
     #: right at a breakpoint)
     piece_end: float = 1e-12
+    #: largest probe step (m) for one-sided limits of the sweep at C0 nodes of
+    #: :meth:`RailSurface.to_bspline`
+    one_sided_step: float = 1e-4
+    #: a jump (of the unit frame axes) above this at a C0 node is a step of the swept
+    #: surface, kept local by :meth:`RailSurface.to_bspline`
+    frame_step: float = 1e-12
 
 
 SURFACE_TOL = SurfaceTolerances()
@@ -439,15 +445,23 @@ class RailSurface:
         element_length : float
             Node spacing along the rail (station, m); every breakpoint of the sweep
             (:attr:`RailSweep.breakpoints`: design joints of an exact rail, nodes of a mesh)
-            is a node and a C0 break of the surface.
+            is a node.
 
         Returns
         -------
-        BSplineSurface
-            First parameter the station ``u``, second the profile parameter ``s``. Exact
-            across the profile; along the rail, clamped cubic spline interpolation of the
-            control curves at the nodes between joints, end slopes from the exact sweep
-            (error ~ h^4).
+        ancf.BSplineSurface
+            First parameter the station ``u``, second the profile parameter ``s``.  Exact
+            across the profile (the profile spline's own basis and control points
+            :math:`(Y_j, z_j)`: :math:`S = \\sum_j B_j(s)\\,[r + Y_j j_p + z_j k_p]`).  Along
+            the rail the curves :math:`r`, :math:`j_p`, :math:`k_p` are interpolated by
+            :func:`ancf.interpolate` (nodal values and exact station derivatives, ``c2=True``)
+            and converted by :func:`ancf.to_bspline`, with the continuity the surface has:
+            C2 between breakpoints, C1 where the sweep is C2 (its frame, which follows the
+            tangent, is then C1), C0 where it is C1 or less (a double, triple knot).  At a
+            kink the exact surface steps by :math:`|z|` times the kink angle; the B-spline
+            takes the midpoint of the step there, and its C2 chains end one node before and
+            after (double knots), so the step stays in the two elements next to the kink.
+            Error ~ h^4 elsewhere.
         """
         try:
             h = float(element_length)
@@ -456,45 +470,67 @@ class RailSurface:
                                 "length in m") from None
         if not np.isfinite(h) or h <= 0.0:
             raise GeometryError(f"element_length {h}: expected a positive length in m")
-        element_length = h
+        bp = np.asarray(self.rail.breakpoints, dtype=np.float64)
+        cont = np.asarray(self.rail.breakpoint_continuity, dtype=np.int64)
+        nodes: list[NDArray] = [bp[:1]]
+        joint_at: list[float] = []
+        c1_at: list[float] = []
+        for i in range(1, bp.size):
+            a, b = bp[i - 1], bp[i]
+            n = max(1, int(np.ceil((b - a) / h - 1e-9)))
+            nodes.append(np.linspace(a, b, n + 1)[1:])
+            if i < bp.size - 1:
+                if cont[i] <= 1:  # the frame jumps in its slope (or value): a C0 joint
+                    nodes.append(bp[i : i + 1])
+                    joint_at.append(float(b))
+                else:
+                    c1_at.append(float(b))
+        x = np.concatenate(nodes)
+        smp = self.rail.sweep(x, 1)
+        curves = [[smp.position.copy(), smp.position_u.copy()],
+                  [smp.frame[:, :, 1].copy(), smp.frame_u[:, :, 1].copy()],
+                  [smp.frame[:, :, 2].copy(), smp.frame_u[:, :, 2].copy()]]
+        rep = np.flatnonzero(np.diff(x) == 0.0)
+        if rep.size:
+            # left limits at joints (the sweep is evaluated from the right): quadratic
+            # extrapolation 3 f(x-d) - 3 f(x-2d) + f(x-3d) from inside the element before
+            dl = np.minimum(SURFACE_TOL.one_sided_step, 0.01 * (x[rep] - x[rep - 1]))
+            lim = [self.rail.sweep(x[rep] - k * dl, 1) for k in (1, 2, 3)]
+
+            def left(get):
+                return 3.0 * get(lim[0]) - 3.0 * get(lim[1]) + get(lim[2])
+
+            getters = [(lambda q: q.position, lambda q: q.position_u),
+                       (lambda q: q.frame[:, :, 1], lambda q: q.frame_u[:, :, 1]),
+                       (lambda q: q.frame[:, :, 2], lambda q: q.frame_u[:, :, 2])]
+            step = np.zeros(rep.size)
+            for (val, der), (gv, gd) in zip(curves, getters):
+                lv = left(gv)
+                step = np.maximum(step, np.linalg.norm(lv - val[rep + 1], axis=1))
+                val[rep] = val[rep + 1] = 0.5 * (lv + val[rep + 1])  # the midpoint of a step
+                der[rep] = left(gd)
+            # where the sweep steps (a kink of the frame), the nodal values at the joint
+            # miss both sides: end the C2 chains one node away so the miss stays in the two
+            # elements next to the joint
+            jumped = rep[step > SURFACE_TOL.frame_step]
+            for i in np.concatenate([jumped - 1, jumped + 2]).tolist():
+                if 0 < i < x.size - 1 and x[i - 1] < x[i] < x[i + 1]:
+                    c1_at.append(float(x[i]))
+        c1 = np.unique(c1_at) if c1_at else None
+        splines = [ancf.to_bspline(ancf.interpolate(x, v, d, c2=True, c1_at=c1))
+                   for v, d in curves]
+        t = splines[0].t
+        if any(sp.t.shape != t.shape or np.any(sp.t != t) for sp in splines[1:]):
+            raise GeometryError("the rail and frame curves of the surface got different knot "
+                                "vectors")
         prof = self.profile._spline
         cy = self.sign * prof.c[:, 0]
         cz = prof.c[:, 1]
-        joints = np.asarray(self.rail.breakpoints, dtype=np.float64)
-        t_parts: list[NDArray] = []
-        c_parts: list[NDArray] = []
-        for a, b in zip(joints[:-1], joints[1:]):
-            n = max(3, int(np.ceil((b - a) / element_length - 1e-9)))
-            un = np.linspace(a, b, n + 1)
-            # an interior joint b belongs to the next segment for the alignment: take the
-            # limit from the left by linear extrapolation from b - d, b - 2d (error ~d^2)
-            inner = b < joints[-1]
-            d = 1e-6 * (b - a)
-            ue = np.concatenate([un[:-1], [b - d, b - 2 * d]]) if inner else un
-            smp = self.rail.sweep(ue, 1)
-            r, r1, P, P1 = smp.position, smp.position_u, smp.frame, smp.frame_u
-            if inner:
-                r, r1, P, P1 = (np.concatenate([x[:-2], 2 * x[-2:-1] - x[-1:]])
-                                for x in (r, r1, P, P1))
-            ctrl = (r[:, None, :] + cy[None, :, None] * P[:, None, :, 1]
-                    + cz[None, :, None] * P[:, None, :, 2])
-            # end slopes of the control curves from the exact sweep: clamped cubic spline
-            dctrl = (r1[:, None, :] + cy[None, :, None] * P1[:, None, :, 1]
-                     + cz[None, :, None] * P1[:, None, :, 2])
-            m = cy.size * 3
-            spl = make_interp_spline(un, ctrl.reshape(un.size, m), k=3,
-                                     bc_type=([(1, dctrl[0].reshape(m))],
-                                              [(1, dctrl[-1].reshape(m))]))
-            cc = spl.c.reshape(-1, cy.size, 3)
-            if t_parts:
-                t_parts.append(spl.t[4:-1])
-                c_parts.append(cc[1:])
-            else:
-                t_parts.append(spl.t[:-1])
-                c_parts.append(cc)
-        tu = np.concatenate(t_parts + [[joints[-1]]])
-        return BSplineSurface(knots_u=tu, knots_v=prof.t.copy(), degree_u=3, degree_v=prof.k,
-                              control=np.concatenate(c_parts, axis=0))
+        cr, cj, ck = (sp.c for sp in splines)
+        control = (cr[:, None, :] + cy[None, :, None] * cj[:, None, :]
+                   + cz[None, :, None] * ck[:, None, :])
+        return BSplineSurface(knots_u=t, knots_v=prof.t.copy(), degree_u=3,
+                              degree_v=prof.k, control=control)
 
     def to_trimesh(self, u: ArrayLike, s: ArrayLike | None = None, n_profile: int = 60):
         """A ``trimesh.Trimesh`` of the surface on the grid ``u x s``.

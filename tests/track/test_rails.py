@@ -603,3 +603,29 @@ def test_untorn_rails_report_no_gap(ramp_rails):
     res = ancf_rail_errors(ramp_rails, [20.0, 10.0])
     assert res["left"]["gap"] == 0.0 and res["right"]["gap"] == 0.0
     assert np.all(ramp_rails.left.joint_continuity() >= 0)
+
+
+def test_ancf_rail_records_its_continuity_and_the_bspline_has_the_real_knots():
+    # Line(40) - Arc(50, R 250) - Line(30), left rail, 8 m elements: C1 at the two curvature
+    # jumps, C2 elsewhere; the C2 cubic mesh is a cubic B-spline with simple knots except a
+    # double knot at each C1 node: n_elements + 3 + 2 control points
+    from track.alignment import CurvatureJumpWarning
+
+    with pytest.warns(CurvatureJumpWarning):
+        al = Alignment([Line(40.0), Arc(50.0, 1 / 250.0), Line(30.0)])
+    rail = RailPair(al).left
+    mesh = rail.to_ancf(8.0)
+    xj = rail.arc_length([40.0, 90.0])
+    assert_allclose(mesh.x[mesh.c1_nodes], xj, atol=0)
+    assert mesh.n_elements == 5 + 7 + 4
+    expected = np.full(mesh.n_elements - 1, 2)
+    expected[np.isin(mesh.x[1:-1], xj)] = 1
+    assert mesh.continuity.tolist() == expected.tolist()
+    spl = rail.to_bspline(8.0)
+    assert spl.c.shape[0] == mesh.n_elements + 3 + 2 == 21
+    x = np.linspace(0.0, rail.length, 997)
+    assert_allclose(spl(x), mesh.evaluate(x), atol=1e-9)
+    # a quintic mesh: C1 joints (repeated nodes with one slope) recorded as C1
+    m5 = rail.to_ancf(8.0, order=5)
+    assert_allclose(m5.x[m5.joints], xj, atol=0)
+    assert sorted(set(m5.continuity.tolist())) == [1, 2]

@@ -424,3 +424,35 @@ def test_locate_shapes_and_bad_input(uic60):
         surf.locate([1.0, 2.0])
     with pytest.raises(GeometryError):
         surf.locate("points")
+
+
+@pytest.mark.parametrize("kind", ["exact", "ancf3"])
+def test_rail_bspline_surface_knots_follow_the_sweep_continuity(uic60, kind, rng):
+    # interior knots: simple inside the pieces, double where the sweep is C2 (the frame C1),
+    # triple where it is C1 or a kink (the frame's slope or value jumps)
+    al = TRACKS["spiral"]
+    rail = RailPair(al).right
+    surf = RailSurface(_sweep(rail, kind), uic60)
+    bs = surf.to_bspline(2.0)
+    t = bs.knots_u[4:-4]
+    knots, mult = np.unique(t, return_counts=True)
+    bp, cont = surf.rail.breakpoints[1:-1], surf.rail.breakpoint_continuity[1:-1]
+    for b, c in zip(bp, cont):
+        k = np.flatnonzero(np.abs(knots - b) < 1e-9)
+        assert k.size == 1
+        assert mult[k[0]] == (2 if c == 2 else 3), (b, c)
+    # the C2 chains end one node before and after each kink (a double knot), which keeps the
+    # surface step there local; every other knot is simple
+    kinks = bp[cont <= 0]
+    at_bp = np.min(np.abs(knots[:, None] - bp[None, :]), axis=1) < 1e-9
+    ik = np.flatnonzero(np.min(np.abs(knots[:, None] - kinks[None, :]), axis=1) < 1e-9)
+    near = np.zeros(knots.size, dtype=bool)
+    near[np.r_[ik - 1, ik + 1]] = True
+    near &= ~at_bp
+    assert np.all(mult[near] == 2)
+    assert np.all(mult[~at_bp & ~near] == 1)
+    # and the surface is close to the swept one beyond the two elements next to the kinks
+    u = rng.uniform(0.0, al.length, 500)
+    u = u[np.min(np.abs(u[:, None] - kinks), axis=1) > 2.0]
+    s = rng.uniform(0.0, uic60.length, u.size)
+    assert np.linalg.norm(bs(u, s) - surf.point(u, s), axis=1).max() < 1e-7
