@@ -75,6 +75,9 @@ class RailTolerances:
     #: relative mismatch (to the rail length) allowed between the parameter range of a mesh
     #: or B-spline and the rail's arc length (or station) range it stands for
     sweep_range: float = 1e-6
+    #: longest panel (m) of the quintic Hermite station-to-arc-length map of the mesh and
+    #: B-spline sweeps
+    map_panel: float = 2.0
 
 
 RAIL_TOL = RailTolerances()
@@ -288,6 +291,68 @@ def zero_yaw_frame(T: tuple[NDArray, ...], j: tuple[NDArray, ...]) -> tuple[NDAr
     return tuple(np.stack([T[i], jp[i], kp[i]], axis=2) for i in range(d + 1))
 
 
+class _StationMap:
+    r"""The rail's arc length :math:`x(u)` as a piecewise quintic Hermite interpolant.
+
+    On panels of at most ``RAIL_TOL.map_panel`` between the rail's breakpoints, from the exact
+    :math:`x`, :math:`x' = |r_u|` and :math:`x'' = r_u\cdot r_{uu}/|r_u|` at both panel ends
+    (one-sided at breakpoints): error :math:`O(h^6 x^{(6)})`, far below rounding on railway
+    alignments, and the same nodal values as :meth:`RailCurve.arc_length` at every
+    breakpoint.  A cheap map for the sweeps along meshes and splines (the quadrature of
+    :meth:`RailCurve.arc_length` needs 12 rail evaluations per station).
+    """
+
+    # monomial coefficients (rows t^0..t^5) of the quintic Hermite basis for
+    # (x0, h x0', h^2 x0'', x1, h x1', h^2 x1'')
+    _M = np.array([[1, 0, 0, -10, 15, -6], [0, 1, 0, -6, 8, -3],
+                   [0, 0, 0.5, -1.5, 1.5, -0.5], [0, 0, 0, 10, -15, 6],
+                   [0, 0, 0, -4, 7, -3], [0, 0, 0, 0.5, -1, 0.5]], dtype=np.float64)
+
+    def __init__(self, rail: "RailCurve"):
+        bp = rail._breaks
+        edges = [bp[:1]]
+        for a, b in zip(bp[:-1], bp[1:]):
+            n = max(1, int(np.ceil((b - a) / RAIL_TOL.map_panel)))
+            edges.append(np.linspace(a, b, n + 1)[1:])
+        e = np.concatenate(edges)
+        a, b = e[:-1], e[1:]
+        h = b - a
+
+        def rates(kin):
+            sig = _norm(kin["r1"])
+            return sig, _dot(kin["r1"], kin["r2"]) / sig
+
+        x = rail._arc(e)
+        s0, s1 = rates(rail._kinematics(a))
+        # left limits at the panel ends by quadratic extrapolation from inside the panel
+        d = np.minimum(RAIL_TOL.one_sided_step, 0.01 * h)
+        ks = [rates(rail._kinematics(b - k * d)) for k in (1, 2, 3)]
+        e0 = 3 * ks[0][0] - 3 * ks[1][0] + ks[2][0]
+        e1 = 3 * ks[0][1] - 3 * ks[1][1] + ks[2][1]
+        data = np.stack([x[:-1], h * s0, h * h * s1, x[1:], h * e0, h * h * e1], axis=1)
+        self._edges = e
+        self._h = h
+        self._coef = data @ self._M  # (panels, 6): coefficients of t^0..t^5
+
+    def evaluate(self, uu: NDArray, der: int) -> tuple[NDArray, ...]:
+        """``x``, and up to ``der`` of ``x'``, ``x''`` at validated stations."""
+        e = self._edges
+        p = np.clip(np.searchsorted(e, uu, side="right") - 1, 0, e.size - 2)
+        h = self._h[p]
+        t = (uu - e[p]) / h
+        c = self._coef[p]
+        x = c[:, 0] + t * (c[:, 1] + t * (c[:, 2] + t * (c[:, 3] + t * (c[:, 4] + t * c[:, 5]))))
+        out = [x]
+        if der >= 1:
+            d1 = c[:, 1] + t * (2 * c[:, 2] + t * (3 * c[:, 3] + t * (4 * c[:, 4]
+                                                                     + t * 5 * c[:, 5])))
+            out.append(d1 / h)
+        if der >= 2:
+            d2 = 2 * c[:, 2] + t * (6 * c[:, 3] + t * (12 * c[:, 4] + t * 20 * c[:, 5]))
+            out.append(d2 / (h * h))
+        return tuple(out)
+
+
 # ----------------------------------------------------------------------------- rail curve
 class RailCurve:
     r"""One rail of an alignment: position, exact derivatives, tangent, profile frame.
@@ -315,11 +380,18 @@ class RailCurve:
         self._breaks = _breakpoints(alignment)
         self._build_arc_length()
         self._continuity: dict[str, NDArray[np.int64]] | None = None
+        self._map_cache: _StationMap | None = None
 
     def __repr__(self) -> str:
         return f"RailCurve({self.side}, length={self.length:.6f} m)"
 
     # ------------------------------------------------------------------ stations
+    def _station_map(self) -> _StationMap:
+        """The cached quintic Hermite interpolant of :meth:`arc_length` (:class:`_StationMap`)."""
+        if self._map_cache is None:
+            self._map_cache = _StationMap(self)
+        return self._map_cache
+
     def _stations(self, u: ArrayLike) -> tuple[NDArray[np.float64], tuple[int, ...]]:
         uu, shape = station_array(u, "rail station")
         L = float(self.alignment.length)
@@ -1122,19 +1194,14 @@ class _CurveSweep:
         return self._breaks()[1].copy()
 
     def _map(self, uu: NDArray, der: int) -> tuple[dict, list[NDArray]]:
-        """Exact track kinematics at ``uu`` and ``x, x', x''`` (up to ``der``)."""
+        """Track frame derivatives at ``uu`` and ``x, x', x''`` (up to ``der``)."""
         rail = self.rail
-        kin = rail._kinematics(uu, der) if self.parameter == "station" or der == 0 else \
-            rail._kinematics(uu, max(der, 1))
+        A = rail._frame_derivatives(uu, der)
+        kin = {f"A{k}" if k else "A": A[k] for k in range(der + 1)}
         if self.parameter == "station":
             xs = [uu, np.ones_like(uu), np.zeros_like(uu)]
         else:
-            x = rail._arc(uu)
-            xs = [x]
-            if der >= 1:
-                sig = _norm(kin["r1"])
-                xs.append(sig)
-                xs.append(_dot(kin["r1"], kin["r2"]) / sig if der >= 2 else None)
+            xs = list(rail._station_map().evaluate(uu, der))
         xs[0] = np.clip(xs[0], *self._x_range)
         return kin, xs[: der + 1]
 
