@@ -402,8 +402,10 @@ class RailCurve:
         return np.clip(uu, 0.0, L), shape
 
     # ------------------------------------------------------------------ kinematics
-    def _frame_derivatives(self, uu: NDArray, order: int = 2) -> tuple[NDArray, ...]:
-        r"""A and its station derivatives up to ``order`` (each (m, 3, 3)).
+    def _frame_derivatives(self, uu: NDArray, order: int = 2, omega: bool = False
+                           ) -> tuple[NDArray, ...]:
+        r"""A and its station derivatives up to ``order`` (each (m, 3, 3)); with ``omega``
+        (and ``order=2``) also :math:`\omega` and :math:`\omega'` (each (m, 3)).
 
         With the angular velocity per station of the Euler-angle frame (Rathod & Shabana
         2006)
@@ -439,32 +441,16 @@ class RailCurve:
         w1 = (d2[:, :1] * ez - d2[:, 1:2] * ey - (d1[:, 1] * d1[:, 0])[:, None] * ezxey
               + d2[:, 2:3] * t + d1[:, 2:3] * c1[0])
         A2 = np.stack([np.cross(w1, c) + np.cross(w, dc) for c, dc in zip(cols, c1)], axis=2)
-        return A, A1, A2
-
-    def _omega(self, uu: NDArray) -> tuple[NDArray, NDArray]:
-        """Angular velocity of the track frame per station and its station derivative."""
-        al = self.alignment
-        psi, theta, _ = al.euler(uu, 0).reshape(-1, 3).T
-        d1 = al.euler(uu, 1).reshape(-1, 3)
-        d2 = al.euler(uu, 2).reshape(-1, 3)
-        cp, sp = np.cos(psi), np.sin(psi)
-        ct, st = np.cos(theta), np.sin(theta)
-        z = np.zeros_like(psi)
-        t = np.stack([ct * cp, ct * sp, st], axis=1)
-        ez = np.stack([z, z, z + 1.0], axis=1)
-        ey = np.stack([-sp, cp, z], axis=1)
-        ezxey = np.stack([-cp, -sp, z], axis=1)
-        w = d1[:, :1] * ez - d1[:, 1:2] * ey + d1[:, 2:3] * t
-        w1 = (d2[:, :1] * ez - d2[:, 1:2] * ey - (d1[:, 1] * d1[:, 0])[:, None] * ezxey
-              + d2[:, 2:3] * t + d1[:, 2:3] * np.cross(w, t))
-        return w, w1
+        return (A, A1, A2, w, w1) if omega else (A, A1, A2)
 
     def _kinematics(self, uu: NDArray, order: int = 2) -> dict[str, NDArray]:
         """Track frame, its derivatives and the rail's station derivatives up to ``order``."""
-        frames = self._frame_derivatives(uu, order)
+        frames = self._frame_derivatives(uu, order, omega=order == 2)
         al = self.alignment
         sb = self.sign * self.half_gauge
         kin: dict[str, NDArray] = {}
+        if order == 2:
+            kin["w"], kin["w1"] = frames[3], frames[4]
         for k in range(order + 1):
             kin[f"A{k}" if k else "A"] = frames[k]
             kin[f"r{k}"] = al.position(uu, k).reshape(-1, 3) + sb * frames[k][:, :, 1]
@@ -605,7 +591,7 @@ class RailCurve:
         r = (kin["r0"], kin["r1"], kin["r2"]) if der else (kin["r0"],)
         if der == 0:
             return r[:1], (P0,)
-        w, w1 = self._omega(uu)
+        w, w1 = kin["w"], kin["w1"]
         j = kin["A"][:, :, 1]
         kb = P0[:, :, 2]
         cols = (P0[:, :, 0], P0[:, :, 1], kb)
