@@ -6,10 +6,13 @@ is interpolated on the same nodes three ways: cubic ANCF with nodal slopes from 
 node), and quintic ANCF with r_xx nodes (C2 by raising the order). Each mesh is converted to
 a scipy BSpline exactly; the C2 cubic mesh becomes a cubic B-spline with simple knots.
 
-Run ``python examples/c2_cubic_rail.py``; ``main()`` returns the key numbers.
+Run ``python examples/c2_cubic_rail.py [--length 120] [--radius 600] [--elements 12]``;
+``main()`` returns the key numbers.
 """
 
 from __future__ import annotations
+
+import argparse
 
 import numpy as np
 from scipy.special import fresnel
@@ -18,6 +21,8 @@ import ancf
 
 
 def clothoid(A: float):
+    """The clothoid of parameter A (curvature s / A^2) as a curve ``curve(s, nu)``: the call
+    signature of ``scipy.interpolate.BSpline`` that :func:`ancf.fit` expects."""
     k = np.sqrt(np.pi) * A
 
     def curve(s, nu=0):
@@ -65,7 +70,14 @@ def main(length: float = 120.0, radius: float = 600.0, n_elements: int = 12) -> 
 
 
 if __name__ == "__main__":
-    res = main()
+    ap = argparse.ArgumentParser(description="C1 cubic, C2 cubic and quintic ANCF of a clothoid")
+    ap.add_argument("--length", type=float, default=120.0,
+                    help="clothoid length in m (default 120)")
+    ap.add_argument("--radius", type=float, default=600.0,
+                    help="radius at the end of the clothoid in m (default 600)")
+    ap.add_argument("--elements", type=int, default=12, help="number of elements (default 12)")
+    args = ap.parse_args()
+    res = main(args.length, args.radius, args.elements)
     print(f"{'mesh':<10} {'pos err [m]':>11} {'kappa err [1/m]':>15} {'kappa jump':>10} "
           f"{'B-spline':>10} {'|spline-mesh|':>13} {'coords':>6}")
     for name, r in res.items():
