@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.interpolate import bisplev
 
 from track.alignment import Alignment, Arc, Cant, Grade, Line, Spiral, VerticalCurve
@@ -456,3 +458,26 @@ def test_rail_bspline_surface_knots_follow_the_sweep_continuity(uic60, kind, rng
     u = u[np.min(np.abs(u[:, None] - kinks), axis=1) > 2.0]
     s = rng.uniform(0.0, uic60.length, u.size)
     assert np.linalg.norm(bs(u, s) - surf.point(u, s), axis=1).max() < 1e-7
+
+
+@settings(max_examples=12, deadline=None)
+@given(length=st.floats(20.0, 120.0), k_end=st.floats(-1 / 150.0, 1 / 150.0),
+       grade=st.floats(-0.03, 0.03), h_end=st.floats(0.0, 0.18),
+       side=st.sampled_from(["left", "right"]), ancf_rail=st.booleans(),
+       seed=st.integers(0, 2**31 - 1))
+def test_locate_inverts_evaluate_on_random_spirals(length, k_end, grade, h_end, side,
+                                                   ancf_rail, seed):
+    from track.rails import AncfRailSweep
+
+    al = Alignment([Spiral(length, 0.0, k_end)], vertical=[Grade(length, grade)],
+                   cant=[Cant.superelevation(length, 0.0, h_end, side="right")])
+    rail = RailPair(al).rail(side)
+    prof = RailProfile.uic60(inclination="1:20")
+    surf = RailSurface(AncfRailSweep.from_rail(rail, 6.0) if ancf_rail else rail, prof)
+    rng = np.random.default_rng(seed)
+    u, s = rng.uniform(0.0, length, 60), rng.uniform(0.0, prof.length, 60)
+    p = surf.point(u, s)
+    ul, sl = surf.locate(p)
+    assert_allclose(surf.point(ul, sl), p, rtol=0, atol=1e-10)
+    assert_allclose(ul, u, rtol=0, atol=1e-9)
+    assert_allclose(sl, s, rtol=0, atol=1e-9)
