@@ -27,7 +27,7 @@ from typing import Literal, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline, make_interp_spline
+from scipy.interpolate import BSpline
 
 import ancf
 from track.alignment import Alignment, station_array
@@ -75,6 +75,9 @@ class RailTolerances:
     #: relative mismatch (to the rail length) allowed between the parameter range of a mesh
     #: or B-spline and the rail's arc length (or station) range it stands for
     sweep_range: float = 1e-6
+    #: longest panel (m) of the quintic Hermite station-to-arc-length map of the mesh and
+    #: B-spline sweeps
+    map_panel: float = 2.0
 
 
 RAIL_TOL = RailTolerances()
@@ -288,6 +291,68 @@ def zero_yaw_frame(T: tuple[NDArray, ...], j: tuple[NDArray, ...]) -> tuple[NDAr
     return tuple(np.stack([T[i], jp[i], kp[i]], axis=2) for i in range(d + 1))
 
 
+class _StationMap:
+    r"""The rail's arc length :math:`x(u)` as a piecewise quintic Hermite interpolant.
+
+    On panels of at most ``RAIL_TOL.map_panel`` between the rail's breakpoints, from the exact
+    :math:`x`, :math:`x' = |r_u|` and :math:`x'' = r_u\cdot r_{uu}/|r_u|` at both panel ends
+    (one-sided at breakpoints): error :math:`O(h^6 x^{(6)})`, far below rounding on railway
+    alignments, and the same nodal values as :meth:`RailCurve.arc_length` at every
+    breakpoint.  A cheap map for the sweeps along meshes and splines (the quadrature of
+    :meth:`RailCurve.arc_length` needs 12 rail evaluations per station).
+    """
+
+    # monomial coefficients (rows t^0..t^5) of the quintic Hermite basis for
+    # (x0, h x0', h^2 x0'', x1, h x1', h^2 x1'')
+    _M = np.array([[1, 0, 0, -10, 15, -6], [0, 1, 0, -6, 8, -3],
+                   [0, 0, 0.5, -1.5, 1.5, -0.5], [0, 0, 0, 10, -15, 6],
+                   [0, 0, 0, -4, 7, -3], [0, 0, 0, 0.5, -1, 0.5]], dtype=np.float64)
+
+    def __init__(self, rail: "RailCurve"):
+        bp = rail._breaks
+        edges = [bp[:1]]
+        for a, b in zip(bp[:-1], bp[1:]):
+            n = max(1, int(np.ceil((b - a) / RAIL_TOL.map_panel)))
+            edges.append(np.linspace(a, b, n + 1)[1:])
+        e = np.concatenate(edges)
+        a, b = e[:-1], e[1:]
+        h = b - a
+
+        def rates(kin):
+            sig = _norm(kin["r1"])
+            return sig, _dot(kin["r1"], kin["r2"]) / sig
+
+        x = rail._arc(e)
+        s0, s1 = rates(rail._kinematics(a))
+        # left limits at the panel ends by quadratic extrapolation from inside the panel
+        d = np.minimum(RAIL_TOL.one_sided_step, 0.01 * h)
+        ks = [rates(rail._kinematics(b - k * d)) for k in (1, 2, 3)]
+        e0 = 3 * ks[0][0] - 3 * ks[1][0] + ks[2][0]
+        e1 = 3 * ks[0][1] - 3 * ks[1][1] + ks[2][1]
+        data = np.stack([x[:-1], h * s0, h * h * s1, x[1:], h * e0, h * h * e1], axis=1)
+        self._edges = e
+        self._h = h
+        self._coef = data @ self._M  # (panels, 6): coefficients of t^0..t^5
+
+    def evaluate(self, uu: NDArray, der: int) -> tuple[NDArray, ...]:
+        """``x``, and up to ``der`` of ``x'``, ``x''`` at validated stations."""
+        e = self._edges
+        p = np.clip(np.searchsorted(e, uu, side="right") - 1, 0, e.size - 2)
+        h = self._h[p]
+        t = (uu - e[p]) / h
+        c = self._coef[p]
+        x = c[:, 0] + t * (c[:, 1] + t * (c[:, 2] + t * (c[:, 3] + t * (c[:, 4] + t * c[:, 5]))))
+        out = [x]
+        if der >= 1:
+            d1 = c[:, 1] + t * (2 * c[:, 2] + t * (3 * c[:, 3] + t * (4 * c[:, 4]
+                                                                     + t * 5 * c[:, 5])))
+            out.append(d1 / h)
+        if der >= 2:
+            d2 = 2 * c[:, 2] + t * (6 * c[:, 3] + t * (12 * c[:, 4] + t * 20 * c[:, 5]))
+            out.append(d2 / (h * h))
+        return tuple(out)
+
+
 # ----------------------------------------------------------------------------- rail curve
 class RailCurve:
     r"""One rail of an alignment: position, exact derivatives, tangent, profile frame.
@@ -315,11 +380,18 @@ class RailCurve:
         self._breaks = _breakpoints(alignment)
         self._build_arc_length()
         self._continuity: dict[str, NDArray[np.int64]] | None = None
+        self._map_cache: _StationMap | None = None
 
     def __repr__(self) -> str:
         return f"RailCurve({self.side}, length={self.length:.6f} m)"
 
     # ------------------------------------------------------------------ stations
+    def _station_map(self) -> _StationMap:
+        """The cached quintic Hermite interpolant of :meth:`arc_length` (:class:`_StationMap`)."""
+        if self._map_cache is None:
+            self._map_cache = _StationMap(self)
+        return self._map_cache
+
     def _stations(self, u: ArrayLike) -> tuple[NDArray[np.float64], tuple[int, ...]]:
         uu, shape = station_array(u, "rail station")
         L = float(self.alignment.length)
@@ -330,8 +402,10 @@ class RailCurve:
         return np.clip(uu, 0.0, L), shape
 
     # ------------------------------------------------------------------ kinematics
-    def _frame_derivatives(self, uu: NDArray, order: int = 2) -> tuple[NDArray, ...]:
-        r"""A and its station derivatives up to ``order`` (each (m, 3, 3)).
+    def _frame_derivatives(self, uu: NDArray, order: int = 2, omega: bool = False
+                           ) -> tuple[NDArray, ...]:
+        r"""A and its station derivatives up to ``order`` (each (m, 3, 3)); with ``omega``
+        (and ``order=2``) also :math:`\omega` and :math:`\omega'` (each (m, 3)).
 
         With the angular velocity per station of the Euler-angle frame (Rathod & Shabana
         2006)
@@ -367,32 +441,16 @@ class RailCurve:
         w1 = (d2[:, :1] * ez - d2[:, 1:2] * ey - (d1[:, 1] * d1[:, 0])[:, None] * ezxey
               + d2[:, 2:3] * t + d1[:, 2:3] * c1[0])
         A2 = np.stack([np.cross(w1, c) + np.cross(w, dc) for c, dc in zip(cols, c1)], axis=2)
-        return A, A1, A2
-
-    def _omega(self, uu: NDArray) -> tuple[NDArray, NDArray]:
-        """Angular velocity of the track frame per station and its station derivative."""
-        al = self.alignment
-        psi, theta, _ = al.euler(uu, 0).reshape(-1, 3).T
-        d1 = al.euler(uu, 1).reshape(-1, 3)
-        d2 = al.euler(uu, 2).reshape(-1, 3)
-        cp, sp = np.cos(psi), np.sin(psi)
-        ct, st = np.cos(theta), np.sin(theta)
-        z = np.zeros_like(psi)
-        t = np.stack([ct * cp, ct * sp, st], axis=1)
-        ez = np.stack([z, z, z + 1.0], axis=1)
-        ey = np.stack([-sp, cp, z], axis=1)
-        ezxey = np.stack([-cp, -sp, z], axis=1)
-        w = d1[:, :1] * ez - d1[:, 1:2] * ey + d1[:, 2:3] * t
-        w1 = (d2[:, :1] * ez - d2[:, 1:2] * ey - (d1[:, 1] * d1[:, 0])[:, None] * ezxey
-              + d2[:, 2:3] * t + d1[:, 2:3] * np.cross(w, t))
-        return w, w1
+        return (A, A1, A2, w, w1) if omega else (A, A1, A2)
 
     def _kinematics(self, uu: NDArray, order: int = 2) -> dict[str, NDArray]:
         """Track frame, its derivatives and the rail's station derivatives up to ``order``."""
-        frames = self._frame_derivatives(uu, order)
+        frames = self._frame_derivatives(uu, order, omega=order == 2)
         al = self.alignment
         sb = self.sign * self.half_gauge
         kin: dict[str, NDArray] = {}
+        if order == 2:
+            kin["w"], kin["w1"] = frames[3], frames[4]
         for k in range(order + 1):
             kin[f"A{k}" if k else "A"] = frames[k]
             kin[f"r{k}"] = al.position(uu, k).reshape(-1, 3) + sb * frames[k][:, :, 1]
@@ -533,7 +591,7 @@ class RailCurve:
         r = (kin["r0"], kin["r1"], kin["r2"]) if der else (kin["r0"],)
         if der == 0:
             return r[:1], (P0,)
-        w, w1 = self._omega(uu)
+        w, w1 = kin["w"], kin["w1"]
         j = kin["A"][:, :, 1]
         kb = P0[:, :, 2]
         cols = (P0[:, :, 0], P0[:, :, 1], kb)
@@ -846,7 +904,7 @@ class RailCurve:
         order : {3, 5}
             Cubic ``Cable3`` or quintic ``Cable5`` elements.
         c2 : bool
-            Cubic only: C2 within each chain between C1 / C0 joints (:func:`ancf.fit`).
+            Cubic only: C2 within each chain between C1 / C0 joints (:func:`ancf.interpolate`).
         parameter : {"arc_length", "station"}
             Mesh parameter: the rail's arc length (default; :math:`|r_x| = 1`, stress-free
             reference) or the station ``u``.
@@ -860,6 +918,10 @@ class RailCurve:
         Returns
         -------
         ancf.CableMesh
+            Built by :func:`ancf.interpolate`, so it records its continuity
+            (:attr:`ancf.CableMesh.continuity`, :attr:`~ancf.CableMesh.c1_nodes`): C0 at kinks
+            and tears, C1 at the rail's C1 breakpoints, C2 elsewhere (``c2=True`` or
+            ``order=5``).
 
         Raises
         ------
@@ -903,21 +965,13 @@ class RailCurve:
                     left = right = 0.5 * (left + right)
                 vals[der][rep] = left
                 vals[der][rep + 1] = right
-        if c2:
-            # clamped cubic spline slopes inside each chain between joints (C2 there), the
-            # chain-end slopes from the rail: the mesh is the spline interpolant of the nodes
-            cuts = np.union1d(rep + 1, breaks)
-            bounds = np.concatenate([[0], cuts, [x.size]])
-            for a, b in zip(bounds[:-1], bounds[1:]):
-                b_incl = b + 1 if b < x.size and b in breaks else b
-                xc = x[a:b_incl]
-                if xc.size < 3:
-                    continue
-                spl = make_interp_spline(
-                    xc, vals[0][a:b_incl], k=3,
-                    bc_type=([(1, vals[1][a])], [(1, vals[1][b_incl - 1])]))
-                vals[1][a + 1 : b_incl - 1] = spl(xc[1:-1], 1)
-        return ancf.CableMesh(x, *vals)
+        # the rail's C1 breakpoints, recorded in the mesh (a C1 node of the cubic, where a
+        # c2=True chain ends; a C1 joint of the quintic); kinks and tears are joints
+        j = self.breakpoints
+        xj = self.arc_length(j) if parameter == "arc_length" else j.copy()
+        cont = self.joint_continuity(parameter)
+        c1 = xj[1:-1][cont[1:-1] == 1]
+        return ancf.interpolate(x, *vals, c2=c2, c1_at=c1 if c1.size else None)
 
     def _one_sided(self, xj: NDArray, step: NDArray, der: int, parameter: Parameter
                    ) -> NDArray[np.float64]:
@@ -1071,6 +1125,7 @@ class _CurveSweep:
                 f"{rail.side} rail's {parameter.replace('_', ' ')} runs over [0.0, {hi!r}] m"
             )
         self._x_range = (x0, x1)
+        self._break_cache: tuple[NDArray, NDArray] | None = None
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.side}, parameter={self.parameter!r})"
@@ -1086,33 +1141,53 @@ class _CurveSweep:
     def _nodes(self) -> tuple[NDArray, NDArray]:  # pragma: no cover - abstract
         raise NotImplementedError
 
+    def _breaks(self) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        """Breakpoints and continuity: the curve's nodes merged with the rail's breakpoints."""
+        if self._break_cache is None:
+            x, cx = self._nodes()
+            rail = self.rail
+            ux = x if self.parameter == "station" else rail.station(np.clip(x, 0.0,
+                                                                           rail.length))
+            ux = np.clip(ux, *self.station_range)
+            # the track frame (and the station map) lose smoothness at the rail's breakpoints,
+            # so the sweep is at most as smooth as the exact rail there
+            ub, cb = rail.breakpoints, rail.breakpoint_continuity
+            tol = RAIL_TOL.sweep_range * max(1.0, float(rail.alignment.length))
+            u = list(ux)
+            c = list(cx)
+            for ui, ci in zip(ub.tolist(), cb.tolist()):
+                k = int(np.argmin(np.abs(ux - ui)))
+                if abs(ux[k] - ui) <= tol:
+                    u[k], c[k] = ui, min(c[k], ci)
+                else:
+                    u.append(ui)
+                    c.append(ci)
+            order = np.argsort(u, kind="stable")
+            self._break_cache = (np.asarray(u)[order], np.asarray(c, dtype=np.int64)[order])
+        return self._break_cache
+
     @property
     def breakpoints(self) -> NDArray[np.float64]:
-        """(n,) float: stations of the curve's distinct nodes (knots), ends included."""
-        x, _ = self._nodes()
-        u = x if self.parameter == "station" else self.rail.station(np.clip(x, 0.0,
-                                                                            self.rail.length))
-        return np.clip(u, *self.station_range)
+        """(n,) float: stations of the curve's distinct nodes (knots) and of the rail's
+        breakpoints, ends included."""
+        return self._breaks()[0].copy()
 
     @property
     def breakpoint_continuity(self) -> NDArray[np.int64]:
-        """(n,) int: continuity of the curve at each breakpoint (2 at the ends)."""
-        return self._nodes()[1]
+        """(n,) int: continuity of the sweep's rail point at each breakpoint: the lower of the
+        curve's (recorded by the mesh, or the element's own) and the exact rail's (2 at the
+        ends)."""
+        return self._breaks()[1].copy()
 
     def _map(self, uu: NDArray, der: int) -> tuple[dict, list[NDArray]]:
-        """Exact track kinematics at ``uu`` and ``x, x', x''`` (up to ``der``)."""
+        """Track frame derivatives at ``uu`` and ``x, x', x''`` (up to ``der``)."""
         rail = self.rail
-        kin = rail._kinematics(uu, der) if self.parameter == "station" or der == 0 else \
-            rail._kinematics(uu, max(der, 1))
+        A = rail._frame_derivatives(uu, der)
+        kin = {f"A{k}" if k else "A": A[k] for k in range(der + 1)}
         if self.parameter == "station":
             xs = [uu, np.ones_like(uu), np.zeros_like(uu)]
         else:
-            x = rail._arc(uu)
-            xs = [x]
-            if der >= 1:
-                sig = _norm(kin["r1"])
-                xs.append(sig)
-                xs.append(_dot(kin["r1"], kin["r2"]) / sig if der >= 2 else None)
+            xs = list(rail._station_map().evaluate(uu, der))
         xs[0] = np.clip(xs[0], *self._x_range)
         return kin, xs[: der + 1]
 
@@ -1213,10 +1288,18 @@ class AncfRailSweep(_CurveSweep):
         return self.mesh.evaluate(x, der)
 
     def _nodes(self) -> tuple[NDArray, NDArray]:
+        """Distinct node parameters and the mesh's continuity there: its record
+        (:attr:`ancf.CableMesh.continuity`) or, without one, the element's own (C1 for
+        ``Cable3``, C2 for ``Cable5``, C0 at joints)."""
         x = self.mesh.x
         xu = np.unique(x)
-        cont = np.full(xu.size, 2 if self.mesh.order == 5 else 1, dtype=np.int64)
-        cont[np.isin(xu, x[self.mesh.joints])] = 0
+        cont = np.full(xu.size, 2, dtype=np.int64)
+        rec = self.mesh.continuity
+        if rec is not None:
+            cont[1:-1] = np.minimum(np.asarray(rec, dtype=np.int64), 2)
+        else:
+            cont[1:-1] = 2 if self.mesh.order == 5 else 1
+            cont[np.isin(xu, x[self.mesh.joints])] = 0
         cont[[0, -1]] = 2
         return xu, cont
 
