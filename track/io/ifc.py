@@ -154,7 +154,13 @@ def _horizontal(layout, ls: float, angs: float, ios):
         pt = dp.StartPoint
         if pt is None:
             raise FormatError(f"{src}: StartPoint is missing")
-        xy = tuple(float(c) * ls for c in pt.Coordinates[:2])
+        coords = getattr(pt, "Coordinates", None)
+        if (not pt.is_a("IfcCartesianPoint") or coords is None or len(coords) < 2
+                or not all(isinstance(c, (int, float)) and math.isfinite(c) and abs(c) <= 1e12
+                           for c in coords[:2])):
+            raise FormatError(f"{src}: StartPoint {_src(pt)} is not a 2D point of finite"
+                              f" coordinates: {plain(coords)}")
+        xy = tuple(float(c) * ls for c in coords[:2])
         heading = _num(dp.StartDirection, "StartDirection", src) * angs
         hcg = dp.GravityCenterLineHeight
         recs.append((HorizontalRecord(kind, length, k0, k1, law, xy, None, heading, None, src),

@@ -59,6 +59,11 @@ ROTATION_POINTS: dict[str, str] = {
 MAX_QUANTUM_LENGTH = 1e-3
 MAX_QUANTUM_ANGLE = 2e-5
 
+#: largest magnitude of a coordinate, station, elevation, direction or cant read from a file
+#: (lengths and radii excepted: they meet the size limits and the element checks); float64
+#: spacing there is 1e-4 m.
+MAX_MAGNITUDE = 1e12
+
 #: rail head distance minus gauge (UIC: 1.500 m for 1.435 m gauge).
 HEAD_MINUS_GAUGE = 0.065
 
@@ -137,7 +142,7 @@ def _float(el: ET.Element, attr: str, src: str, default=None) -> float | None:
             return default
         return None
     raw = raw.strip()
-    if raw.upper() == "INF":
+    if raw.upper() == "INF" and attr.startswith("radius"):
         return math.inf
     try:
         v = float(raw)
@@ -145,6 +150,9 @@ def _float(el: ET.Element, attr: str, src: str, default=None) -> float | None:
         raise FormatError(f"{src}: attribute {attr}={plain(raw)} is not a number") from None
     if math.isnan(v):
         raise FormatError(f"{src}: attribute {attr} is NaN")
+    if attr != "length" and not attr.startswith("radius") and not abs(v) <= MAX_MAGNITUDE:
+        raise FormatError(f"{src}: attribute {attr}={plain(raw)} is beyond {MAX_MAGNITUDE:g}"
+                          " in magnitude")
     return v
 
 
@@ -162,6 +170,9 @@ def _numbers(text: str | None, src: str, what: str) -> list[float]:
         raise FormatError(f"{src}: <{what}> text {plain(text)} is not a list of numbers") from None
     if any(not math.isfinite(v) for v in vals):
         raise FormatError(f"{src}: <{what}> has a non-finite value: {plain(text)}")
+    if any(abs(v) > MAX_MAGNITUDE for v in vals):
+        raise FormatError(f"{src}: <{what}> has a value beyond {MAX_MAGNITUDE:g} in magnitude:"
+                          f" {plain(text)}")
     return vals
 
 
@@ -498,7 +509,7 @@ def read_records(path: str | os.PathLike, name: str | None = None, *, direction=
                               f" {plain(rail_head_distance)}")
     try:
         tree = ET.parse(os.fspath(path))
-    except ET.ParseError as exc:
+    except (ET.ParseError, LookupError, ValueError) as exc:  # LookupError: unknown encoding
         raise FormatError(f"{plain(os.fspath(path))} is not well-formed XML: {exc}") from exc
     except OSError as exc:
         raise FormatError(f"cannot read LandXML file {plain(os.fspath(path))}: {exc}") from exc

@@ -20,6 +20,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from track import alignment as al
+from track._config import LIMITS
 from track.segments import real_number
 from track import units
 from track.errors import FormatError, LimitError, TrackError, UnitError, plain
@@ -319,6 +320,15 @@ def end_state(r: HorizontalRecord, start: Sequence[float], heading: float
     ((x, y), psi)
     """
     seg = build_segment(r)
+    x0, y0, h0 = float(start[0]), float(start[1]), float(heading)
+    if r.kind in ("line", "arc") and seg.length <= 100.0 * LIMITS.max_table:
+        # closed forms (those of the alignment); longer ones raise the alignment's LimitError
+        k = 0.0 if r.kind == "line" else seg.curvature
+        half = 0.5 * k * seg.length
+        chord = seg.length if k == 0.0 else 2.0 * math.sin(half) / k
+        end = (x0 + chord * math.cos(h0 + half), y0 + chord * math.sin(h0 + half))
+        if all(map(math.isfinite, end)):
+            return end, h0 + 2.0 * half
     try:
         a = al.Alignment([seg], start=(float(start[0]), float(start[1]), 0.0),
                          heading=float(heading), check_curvature=False)
