@@ -819,3 +819,22 @@ def test_joints_merge_round_off_duplicates():
     assert_allclose(a.joints, [0.0, 0.1, 0.3], atol=1e-15)
     assert a.joints[-1] == a.length
     assert all(j.c2 for j in a.joint_continuity())
+
+
+def test_given_start_headings_kink_the_chain():
+    """Alignment(headings=...): a segment started at a given heading turns the chain there;
+    positions stay continuous, the heading jump is the given one (joint_continuity), it is
+    warned, and the segment's end is the closed form from its own start heading."""
+    with pytest.warns(ContinuityWarning, match=r"joint 1 at station 10.0.*\+0.1 rad"):
+        a = Alignment([Line(10.0), Arc(20.0, 0.02)], headings=[None, 0.1])
+    j = a.joint_continuity(10.0)
+    assert_allclose(j.jumps["heading"], 0.1, rtol=1e-12)
+    assert j.jumps["position"] < 1e-12
+    psi0, R = 0.1, 50.0
+    end = np.array([10.0, 0.0]) + R * np.array([math.sin(psi0 + 0.4) - math.sin(psi0),
+                                                 math.cos(psi0) - math.cos(psi0 + 0.4)])
+    assert_allclose(a.position(30.0)[:2], end, atol=1e-12)
+    with pytest.raises(SegmentError, match="headings has 1 entries for 2"):
+        Alignment([Line(10.0), Line(5.0)], headings=[0.0])
+    with pytest.raises(SegmentError, match=r"headings\[1\].*str"):
+        Alignment([Line(10.0), Line(5.0)], headings=[None, "0.1"])

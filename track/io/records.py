@@ -73,9 +73,6 @@ class HorizontalRecord:
     tol, heading_tol : float or None
         How far (m, rad) the element built from its stated start may miss its stated end: the
         file's precision (see :func:`anchor_to_file`).
-    start_heading : float or None
-        The start heading imposed when the alignment is built (``None``: the chain's); set by
-        :func:`anchor_to_file`.
     """
 
     kind: str
@@ -90,7 +87,6 @@ class HorizontalRecord:
     source: str = ""
     tol: float | None = None
     heading_tol: float | None = None
-    start_heading: float | None = None
 
 
 @dataclass(frozen=True)
@@ -196,7 +192,6 @@ def build_alignment(record: AlignmentRecord):
         If a segment is rejected; the message names the element it came from.
     """
     horizontal = [build_segment(r) for r in record.horizontal]
-    headings = [r.start_heading for r in record.horizontal]
     vertical = []
     for r in record.vertical:
         try:
@@ -222,7 +217,6 @@ def build_alignment(record: AlignmentRecord):
             start=record.start,
             heading=record.heading,
             rail_head_distance=record.rail_head_distance,
-            headings=None if all(h is None for h in headings) else headings,
         )
     except LimitError as exc:
         raise LimitError(f"alignment {plain(record.name)}: {exc}") from exc
@@ -400,19 +394,19 @@ def anchor_to_file(record: AlignmentRecord, check_tol: float | None = None,
        (:data:`UNAMBIGUOUS`) must reach its stated end within ``tol`` (m) and its stated end
        direction within ``heading_tol`` (rad); otherwise :class:`~track.errors.FormatError`
        names the element and the miss.
-    2. *Anchoring.* Built from the chain (the end of the elements before), where the chain's
-       heading differs from the stated start direction by more than ``heading_tol`` the stated
-       direction is imposed (a kink of the file's size). Then an element of another law, or one
-       whose chained end misses the stated end by more than ``tol``, is turned about the
-       chain point :math:`P` by :math:`\delta = \arg(T - P) - \arg(E - P)` (:math:`E` built
-       end, :math:`T` stated end) so that its chord points at the stated end. Lengths, and so
-       the file's stations that the profile and cant use, are kept: what is left is the
-       difference :math:`||T - P| - |E - P||` of the chord lengths (at most 1.1 mm for the
-       geoviite sample's biquadratic spirals, whose ends are missed by up to 0.106 m
-       otherwise). A misfit above ``tol`` of a spiral of unstated formula is warned
-       (:class:`MisfitWarning`) with the miss and the turn; :math:`|\delta|` above
-       :data:`FIT_LIMIT` rad, or chords differing by more than ``FIT_LIMIT`` times the
-       length (and ``tol``), are refused: the file's numbers contradict each other.
+    2. *Anchoring.* Chained (from the end of the elements before), a spiral of another law,
+       whose formula the file does not state (LandXML names the spiral family, not its
+       equation), that misses its stated end by more than ``tol`` or its stated end direction
+       by more than ``heading_tol`` gets its end curvatures fitted (Newton on the lateral miss
+       across the stated chord and the end-direction miss; the length and so the file's
+       stations, which the profile and cant use, are kept), and a :class:`MisfitWarning`
+       names the element, both misses and the curvatures. The alignment stays C1 (no gaps or
+       kinks, which would tear offset rails); the end curvatures may jump (warned by the
+       alignment). A fit that needs a curvature change above :data:`FIT_LIMIT` (relative) is
+       refused: the file's numbers contradict each other. What is left is the along-track
+       miss and the rounding that the chain accumulates (5.4 mm over the 19 km geoviite
+       sample, whose biquadratic spirals otherwise miss their ends by up to 0.106 m and the
+       chain drifts 3.47 m).
 
     Parameters
     ----------
@@ -427,7 +421,7 @@ def anchor_to_file(record: AlignmentRecord, check_tol: float | None = None,
     Returns
     -------
     AlignmentRecord
-        The records to build (``start_heading`` set where the direction is imposed).
+        The records to build (fitted end curvatures where a spiral was anchored).
 
     Raises
     ------
