@@ -15,17 +15,21 @@ and prints stations/s and the ratio, plus the agreement of the positions on the 
 stations (ifcopenshell's frames inside cant transitions are known to be off in ifcopenshell 0.9, so
 only positions are compared).
 
-Run: ``python benchmarks/bench_ifc.py [N] [N_IFC]``.
+Run: ``python benchmarks/bench_ifc.py [--stations N] [--ifc-stations N_IFC]``.
 """
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 def build(target_length: float = 20_000.0):
@@ -152,5 +156,10 @@ def main(n: int = 1_000_000, n_ifc: int = 1_000_000) -> dict[str, float]:
 
 
 if __name__ == "__main__":
-    args = [int(float(v)) for v in sys.argv[1:3]]
-    main(*args)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--stations", type=int, default=1_000_000,
+                    help="stations of the ancf-rail evaluation (count, default 1000000)")
+    ap.add_argument("--ifc-stations", type=int, default=1_000_000,
+                    help="stations of the ifcopenshell evaluation (count, default 1000000)")
+    args = ap.parse_args()
+    main(args.stations, args.ifc_stations)
