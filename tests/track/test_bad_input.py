@@ -183,7 +183,7 @@ def test_readers_check_what_files_state(tmp_path, name, call, exc, match):
         call(tmp_path)
 
 
-BAD_TOLERANCES = [math.nan, -1e-3, math.inf, "0.001", True, None.__class__]
+BAD_TOLERANCES = [math.nan, -1e-3, math.inf, "0.001", True, type(None)]
 
 
 @pytest.mark.parametrize("tol", BAD_TOLERANCES, ids=repr)
@@ -209,7 +209,8 @@ def test_an_explicit_check_tol_is_used(tmp_path):
 
 # ------------------------------------------------------------------ rule 3: types
 BAD_VALUES = [True, None, "5", "abc", 1 + 2j, [1.0, [2.0]], object()]
-_A = Alignment([Line(10.0), Arc(10.0, 0.01)], cant=[Cant(20.0, 0.0, 0.05, 0.0, 0.0)])
+_A = Alignment([Line(10.0), Arc(10.0, 0.01)], cant=[Cant(20.0, 0.0, 0.05, 0.0, 0.0)],
+               check_curvature=False)
 
 # (name, callable of one value): every real-number parameter of the public API
 NUMBER_PARAMETERS = [

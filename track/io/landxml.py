@@ -16,8 +16,7 @@ from typing import Sequence
 
 import numpy as np
 
-from track.errors import FormatError, SegmentError, UnitError
-from track.errors import plain
+from track.errors import FormatError, SegmentError, UnitError, plain
 from track.io.records import (
     anchor_to_file,
     build_alignment,
