@@ -37,6 +37,8 @@ from track.io.landxml import landxml_records, read_landxml
 from track.io.records import (
     UNIT_ALIASES,
     AlignmentRecord,
+    MisfitWarning,
+    anchor_to_file,
     CantRecord,
     HorizontalRecord,
     VerticalRecord,
@@ -62,6 +64,8 @@ __all__ = [
     "build_alignment",
     "build_segment",
     "element_misfits",
+    "anchor_to_file",
+    "MisfitWarning",
     "read",
     "READERS",
     "EXTENSIONS",
