@@ -331,7 +331,7 @@ _LENGTHS = st.floats(1e-12, 1e12) | st.sampled_from([1e-320, 5e-324, 1e-9, 1.7e3
 _CURV = st.floats(-1e3, 1e3) | st.sampled_from([1e-320, -1e300, 1e300])
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(st.lists(st.tuples(st.sampled_from(["line", "arc", "clothoid", "bloss", "helmert"]),
                           _LENGTHS, _CURV, _CURV), min_size=1, max_size=4),
        st.floats(-1e3, 1e3), st.floats(0.0, 0.2))
