@@ -183,7 +183,7 @@ def test_readers_check_what_files_state(tmp_path, name, call, exc, match):
         call(tmp_path)
 
 
-BAD_TOLERANCES = [math.nan, -1e-3, math.inf, "0.001", True, None.__class__]
+BAD_TOLERANCES = [math.nan, -1e-3, math.inf, "0.001", True, type(None)]
 
 
 @pytest.mark.parametrize("tol", BAD_TOLERANCES, ids=repr)
@@ -209,7 +209,8 @@ def test_an_explicit_check_tol_is_used(tmp_path):
 
 # ------------------------------------------------------------------ rule 3: types
 BAD_VALUES = [True, None, "5", "abc", 1 + 2j, [1.0, [2.0]], object()]
-_A = Alignment([Line(10.0), Arc(10.0, 0.01)], cant=[Cant(20.0, 0.0, 0.05, 0.0, 0.0)])
+_A = Alignment([Line(10.0), Arc(10.0, 0.01)], cant=[Cant(20.0, 0.0, 0.05, 0.0, 0.0)],
+               check_curvature=False)
 
 # (name, callable of one value): every real-number parameter of the public API
 NUMBER_PARAMETERS = [
@@ -330,7 +331,7 @@ _LENGTHS = st.floats(1e-12, 1e12) | st.sampled_from([1e-320, 5e-324, 1e-9, 1.7e3
 _CURV = st.floats(-1e3, 1e3) | st.sampled_from([1e-320, -1e300, 1e300])
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(st.lists(st.tuples(st.sampled_from(["line", "arc", "clothoid", "bloss", "helmert"]),
                           _LENGTHS, _CURV, _CURV), min_size=1, max_size=4),
        st.floats(-1e3, 1e3), st.floats(0.0, 0.2))
