@@ -229,6 +229,14 @@ def rolling_moment(
     -------
     float
         N m.
+
+    Examples
+    --------
+    A braking force of 1 kN at 0.46 m below the centre:
+
+    >>> F = contact_frames([[0.0, 0.0, 1.0]], np.eye(3))
+    >>> rolling_moment([[0.0, 0.75, 0.0]], F, [0.0, 0.75, 0.46], [0, 1.0, 0], [-1e3], [0.0])
+    460.0
     """
     P = _array("points", points, (3,))
     F = _array("frames", frames, (3, 3))
@@ -279,6 +287,18 @@ def solve_pitch_rate(
     ``V / r_mean`` (``r_mean`` the mean distance of the contacts from the axle), widened
     until the moment changes sign (as the Manchester benchmark prescribes the pitch rate:
     Shackleton & Iwnicki 2008).
+
+    Examples
+    --------
+    Two contacts at rolling radii 0.463 and 0.455 m with linear theory:
+
+    >>> from contact.kalker import linear_forces
+    >>> F = contact_frames([[0, 0, 1.0], [0, 0, 1.0]], np.eye(3))
+    >>> P = [[0, 0.75, -0.003], [0, -0.75, 0.005]]
+    >>> rate, cr = solve_pitch_rate(P, F, [0, 0, 0.46], [10.0, 0, 0], [0, 0, 0], [0, 1.0, 0],
+    ...                             lambda xi, eta, phi: linear_forces(xi, eta, phi, 6e-3, 5e-3))
+    >>> round(rate, 4), round(10.0 * (0.463 + 0.455) / (0.463**2 + 0.455**2), 4)
+    (21.7848, 21.7848)
     """
     P = _array("points", points, (3,))
     ax = _array("axle", axle, (3,))
