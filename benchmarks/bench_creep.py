@@ -21,7 +21,7 @@ import time
 import numpy as np
 
 from contact._creep_kernels import _fastsim_all, _fastsim_one
-from contact.creep import fastsim, flexibilities
+from contact.creep import contact_creep, fastsim, flexibilities
 from contact.kalker import KALKER_TABLE
 from contact.creepage import contact_frames, creepages, wheelset_velocity
 from contact.hertz import combined_curvatures, ellipse
@@ -119,9 +119,19 @@ def _chain(inp, grid, naive):
                           L2[i], L3[i], grid, grid, False) for i in range(h.a.size)]
 
 
+def _fused(inp, grid):
+    A, B = combined_curvatures(inp["k_wheel"], inp["k_rail"])
+    h = ellipse(A, B, inp["N"], E1=2 * G * (1 + NU), nu1=NU)
+    v, w = wheelset_velocity(np.eye(3), inp["V"], lateral_rate=0.01, yaw_rate=0.005,
+                             pitch_rate=inp["V"] / inp["r0"])
+    return contact_creep(inp["P"], inp["n"], np.eye(3), inp["c"], v, w, h.a, h.b, h.N, 0.3, G,
+                         NU, nx=grid)[2]
+
+
 def bench_wheelset(grid: int, m: int, repeat: int) -> dict:
     inp = _wheelset_inputs(m)
     t_pkg = best_time(lambda: _chain(inp, grid, False), repeat)
+    t_fused = best_time(lambda: _fused(inp, grid), repeat)
     t_naive = best_time(lambda: _chain(inp, grid, True), max(3, repeat // 20))
     f = _chain(inp, grid, False)
     ref = np.array(_chain(inp, grid, True))
@@ -135,13 +145,15 @@ def bench_wheelset(grid: int, m: int, repeat: int) -> dict:
     t_k = best_time(lambda: _fastsim_all(*args), repeat)
     print(f"== tangential chain of one wheelset: {m} contacts, Hertz + frames + creepages + "
           f"FASTSIM {grid} x {grid} (no search)")
-    print(f"  package                 {t_pkg * 1e6:9.1f} us   (FASTSIM kernel on all contacts "
+    print(f"  package, step by step   {t_pkg * 1e6:9.1f} us   (FASTSIM kernel on all contacts "
           f"{t_k * 1e6:.1f} us)")
+    print(f"  package, contact_creep  {t_fused * 1e6:9.1f} us   (Hertz + one fused call)")
     print(f"  with naive numpy FASTSIM{t_naive * 1e6:9.1f} us")
-    print(f"  ratio                   {t_naive / t_pkg:9.1f}   max rel. difference of Fy "
-          f"{diff:.1e}")
-    return dict(package_us=t_pkg * 1e6, naive_us=t_naive * 1e6, ratio=t_naive / t_pkg,
-                kernel_us=t_k * 1e6, diff=diff)
+    print(f"  ratio naive / step by step {t_naive / t_pkg:6.1f}   naive / fused "
+          f"{t_naive / t_fused:6.1f}   max rel. difference of Fy {diff:.1e}")
+    return dict(package_us=t_pkg * 1e6, fused_us=t_fused * 1e6, naive_us=t_naive * 1e6,
+                ratio=t_naive / t_pkg, ratio_fused=t_naive / t_fused, kernel_us=t_k * 1e6,
+                diff=diff)
 
 
 def main(grid: int = 40, wheelset_grid: int = 20, contacts: int = 4, repeat: int = 200) -> dict:

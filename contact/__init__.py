@@ -8,7 +8,8 @@ Normal and tangential contact
 - :mod:`contact.hertz` - ``combined_curvatures``, ``ellipse`` (:class:`HertzEllipse`),
   ``load_from_approach``, ``effective_modulus``.
 - :mod:`contact.kalker` - Kalker's creep coefficients ``coefficients`` and ``linear_forces``.
-- :mod:`contact.creep` - ``fastsim``, ``shen_hedrick_elkins``, ``polach``, ``flexibilities``,
+- :mod:`contact.creep` - ``fastsim``, ``contact_creep`` (frames, creepages and FASTSIM in one
+  call), ``shen_hedrick_elkins``, ``polach``, ``flexibilities``,
   ``to_track``, ``y_over_q``, ``nadal_limit``.
 - :mod:`contact.creepage` - ``contact_frames``, ``creepages``, ``wheelset_velocity``,
   ``rolling_moment``, ``solve_pitch_rate``.
@@ -18,7 +19,7 @@ theory (``Fx = -G c^2 C11 xi``).
 """
 
 from contact.creep import (
-    CreepForces, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins, to_track,
+    CreepForces, contact_creep, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins, to_track,
     y_over_q,
 )
 from contact.creepage import (
@@ -33,7 +34,7 @@ __all__: list[str] = [
     # Kalker's linear theory
     "CreepCoefficients", "coefficients", "linear_forces",
     # creep force laws, frames, derailment
-    "CreepForces", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach", "to_track",
+    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach", "to_track",
     "y_over_q", "nadal_limit",
     # creepages
     "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",

@@ -423,3 +423,26 @@ def _combined(kw, kr, psi, out):
 def _c(a) -> np.ndarray:
     """A writeable C-contiguous float64 copy of ``a`` (broadcast views are read-only)."""
     return np.array(a, dtype=np.float64, order="C")
+
+
+@nb.njit(**JIT)
+def _tangential(table, n, R, direction, P, c, v, w, V, a, b, N, mu, G, nu, kind, nx, ny,
+                elliptic, frames, out):
+    """Contact frames, creepages and FASTSIM of ``m`` contacts in one pass.
+
+    ``frames`` ``(m, 3, 3)`` and ``out`` ``(m, 6)`` = ``(xi, eta, phi, Fx, Fy, Mz)`` are filled;
+    returns the index of a contact without a contact plane, else ``-1``.
+    """
+    bad = _contact_frames(n, R, direction, frames)
+    if bad >= 0:
+        return bad
+    _creepages(P, frames, c, v, w, V, out[:, 0:3])
+    for k in range(P.shape[0]):
+        xi, eta, phi = out[k, 0], out[k, 1], out[k, 2]
+        L1, L2, L3 = _flex_one(table, xi, eta, phi, a[k], b[k], N[k], mu[k], G[k], nu[k], kind)
+        fx, fy, mz = _fastsim_one(a[k], b[k], N[k], mu[k], xi, eta, phi, L1, L2, L3, nx, ny,
+                                  elliptic)
+        out[k, 3] = fx
+        out[k, 4] = fy
+        out[k, 5] = mz
+    return -1

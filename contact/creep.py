@@ -28,7 +28,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from contact._creep_kernels import _c, _fastsim_all, _flex
+from contact._creep_kernels import _c, _fastsim_all, _flex, _tangential
+from contact.creepage import Creepages
 from contact.errors import CreepError, LoadError, NoContactError
 from contact.kalker import KALKER_TABLE, coefficients
 
@@ -36,6 +37,7 @@ __all__ = [
     "CreepForces",
     "flexibilities",
     "fastsim",
+    "contact_creep",
     "shen_hedrick_elkins",
     "polach",
     "to_track",
@@ -206,6 +208,104 @@ def fastsim(
                        bound == "elliptic", np.empty((flat[0].size, 3)))
     return CreepForces(Fx=out[:, 0].reshape(shape), Fy=out[:, 1].reshape(shape),
                        Mz=out[:, 2].reshape(shape))
+
+
+def contact_creep(
+    points: ArrayLike, normals: ArrayLike, reference_frames: ArrayLike, centre: ArrayLike,
+    velocity: ArrayLike, omega: ArrayLike, a: ArrayLike, b: ArrayLike, N: ArrayLike,
+    mu: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28, V: float | None = None,
+    nx: int = 20, ny: int | None = None, bound: str = "parabolic", flexibility: str = "three",
+    direction: float = 1.0,
+) -> tuple[NDArray[np.float64], Creepages, CreepForces]:
+    """Contact frames, creepages and FASTSIM forces of ``m`` contacts in one kernel call.
+
+    The same as :func:`contact.creepage.contact_frames`, :func:`contact.creepage.creepages`
+    and :func:`fastsim` in turn (tested to rounding), validated once: the hot path of a
+    multibody step.
+
+    Parameters
+    ----------
+    points, normals : (m, 3) float
+        Contact points and normals (rail towards wheel), global frame.
+    reference_frames : (m, 3, 3) or (3, 3) float
+        Each rail's profile frame (or the track frame), see
+        :func:`contact.creepage.contact_frames`.
+    centre, velocity, omega : (3,) float
+        Wheelset centre, centre velocity and angular velocity.
+    a, b, N : (m,) float
+        Hertz semi-axes (m) and normal loads (N).
+    mu, G, nu, nx, ny, bound, flexibility
+        As in :func:`fastsim` (``nx`` defaults to 20 here).
+    V : float, optional
+        Reference speed; default ``|velocity|``.
+    direction : float
+        As in :func:`contact.creepage.contact_frames`.
+
+    Returns
+    -------
+    frames : (m, 3, 3) float
+        Contact frames ``[t, l, n]``.
+    creepages : Creepages
+    forces : CreepForces
+        On the wheels, in the contact frames.
+
+    Examples
+    --------
+    >>> fr, cr, f = contact_creep([[0, 0.75, 0.0]], [[0, 0, 1.0]], np.eye(3), [0, 0.75, 0.46],
+    ...                           [10.0, 0, 0], [0, 10 / 0.461, 0], [6e-3], [5e-3], [5e4], 0.3)
+    >>> round(float(cr.xi[0]), 5), bool(f.Fx[0] < 0)
+    (0.00217, True)
+    """
+    if bound not in _BOUNDS:
+        raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
+    if flexibility not in _FLEX:
+        raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
+    ny = nx if ny is None else ny
+    for name, k in (("nx", nx), ("ny", ny)):
+        if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)) or k < 1:
+            raise CreepError(f"grid size {name} must be an integer >= 1, got {k!r}")
+    if direction not in (1.0, -1.0):
+        raise CreepError(f"direction must be +1 or -1, got {direction!r}")
+    P = _c(points)
+    n = _c(normals)
+    R = _c(reference_frames)
+    if P.ndim != 2 or P.shape[1] != 3 or n.shape != P.shape:
+        raise CreepError(f"points and normals must both be (m, 3), got {P.shape} and {n.shape}")
+    m = P.shape[0]
+    if R.shape == (3, 3):
+        R = np.broadcast_to(R, (m, 3, 3)).copy()
+    if R.shape != (m, 3, 3):
+        raise CreepError(f"reference_frames must be (3, 3) or ({m}, 3, 3), got {R.shape}")
+    try:
+        cvw = np.stack([_c(centre), _c(velocity), _c(omega)])
+    except ValueError:
+        cvw = np.empty(0)
+    if cvw.shape != (3, 3):
+        raise CreepError("centre, velocity and omega must each have shape (3,)")
+    for name, arr in (("points", P), ("normals", n), ("reference_frames", R),
+                      ("centre/velocity/omega", cvw)):
+        if not np.isfinite(arr).all():
+            raise CreepError(f"{name} must be finite, got {float(arr[~np.isfinite(arr)][0])}")
+    V = float(np.linalg.norm(cvw[1])) if V is None else float(V)
+    if not (V > 0.0) or not np.isfinite(V):
+        raise CreepError(f"reference speed V must be finite and > 0, got {V}")
+    z = np.zeros(m)
+    _, _, _, a, b, N, mu, G, nu = _prepare(z, z, z, a, b, N, mu, G, nu)
+    if a.shape != (m,):
+        raise CreepError(f"a, b, N must broadcast to ({m},), got {a.shape}")
+    cc = np.broadcast_to(cvw[0], (m, 3)).copy()
+    vv = np.broadcast_to(cvw[1], (m, 3)).copy()
+    ww = np.broadcast_to(cvw[2], (m, 3)).copy()
+    frames = np.empty((m, 3, 3))
+    out = np.empty((m, 6))
+    bad = _tangential(KALKER_TABLE, n, R, float(direction), P, cc, vv, ww, V, _c(a), _c(b),
+                      _c(N), _c(mu), _c(G), _c(nu), _FLEX.index(flexibility), int(nx), int(ny),
+                      bound == "elliptic", frames, out)
+    if bad >= 0:
+        raise CreepError(f"contact {bad}: the normal {n[bad].tolist()} is zero or parallel to "
+                         "the rolling direction (no contact plane)")
+    return (frames, Creepages(xi=out[:, 0], eta=out[:, 1], phi=out[:, 2]),
+            CreepForces(Fx=out[:, 3], Fy=out[:, 4], Mz=out[:, 5]))
 
 
 def shen_hedrick_elkins(

@@ -332,3 +332,30 @@ def test_fastsim_cases_example(tmp_path):
     assert Fy_lin / (0.3 * 82e3) < data["parabolic_200"] < 0
     assert_allclose(res["curve"]["fastsim_parabolic"], res["curve"]["published_fastsim"],
                     rtol=3.5e-2)
+
+
+def test_contact_creep_equals_the_composition(rng):
+    from contact.creep import contact_creep
+    from contact.creepage import contact_frames, creepages
+
+    m = 5
+    P = rng.normal(size=(m, 3)) * 0.1 + [0, 0.75, 0]
+    n = rng.normal(size=(m, 3)) * 0.3 + [0, 0, 1]
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    R = np.stack([q * np.sign(np.linalg.det(q))] * m)
+    c, v, w = [0, 0.7, 0.46], [10.0, 0.1, 0.0], [0.01, 21.0, 0.03]
+    a, b, N = rng.uniform(3e-3, 8e-3, m), rng.uniform(3e-3, 8e-3, m), rng.uniform(1e4, 9e4, m)
+    for direction, flex, bound in [(1.0, "three", "parabolic"), (-1.0, "blended", "elliptic")]:
+        fr, cr, f = contact_creep(P, n, R, c, v, w, a, b, N, 0.3, G, NU, nx=17, ny=11,
+                                  bound=bound, flexibility=flex, direction=direction)
+        F = contact_frames(n, R, direction)
+        c2 = creepages(P, F, c, v, w)
+        f2 = fastsim(c2.xi, c2.eta, c2.phi, a, b, N, 0.3, G, NU, nx=17, ny=11, bound=bound,
+                     flexibility=flex)
+        assert_allclose(fr, F, rtol=0, atol=1e-15)
+        assert_allclose([cr.xi, cr.eta, cr.phi], [c2.xi, c2.eta, c2.phi], rtol=1e-14, atol=1e-16)
+        assert_allclose([f.Fx, f.Fy, f.Mz], [f2.Fx, f2.Fy, f2.Mz], rtol=1e-13, atol=1e-9)
+    with pytest.raises(CreepError, match="finite"):
+        contact_creep(P, n, R, c, [np.nan, 0, 0], w, a, b, N, 0.3)
+    with pytest.raises(LoadError, match="-0.3"):
+        contact_creep(P, n, R, c, v, w, a, b, N, -0.3)
