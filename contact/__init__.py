@@ -19,13 +19,15 @@ theory (``Fx = -G c^2 C11 xi``).
 """
 
 from contact.creep import (
-    CreepForces, contact_creep, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins, to_track,
-    y_over_q,
+    CreepForces, contact_creep, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins,
+    to_track, y_over_q,
 )
 from contact.creepage import (
     Creepages, contact_frames, creepages, rolling_moment, solve_pitch_rate, wheelset_velocity,
 )
-from contact.hertz import HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach
+from contact.hertz import (
+    HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach,
+)
 from contact.kalker import CreepCoefficients, coefficients, linear_forces
 
 __all__: list[str] = [
@@ -34,8 +36,8 @@ __all__: list[str] = [
     # Kalker's linear theory
     "CreepCoefficients", "coefficients", "linear_forces",
     # creep force laws, frames, derailment
-    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach", "to_track",
-    "y_over_q", "nadal_limit",
+    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach",
+    "to_track", "y_over_q", "nadal_limit",
     # creepages
     "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",
     "solve_pitch_rate",

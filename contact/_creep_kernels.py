@@ -390,7 +390,7 @@ def _contact_frames(n, R, direction, out):
 
 @nb.njit(**JIT)
 def _creepages(P, F, c, v, w, V, out):
-    """``out[k] = (xi, eta, phi)`` with ``v_P = v + w x (P - c)`` (all ``(m, 3)``, ``F`` ``(m, 3, 3)``)."""
+    """``out[k] = (xi, eta, phi)``, ``v_P = v + w x (P - c)``; ``F`` ``(m, 3, 3)``."""
     for k in range(P.shape[0]):
         r0, r1, r2 = P[k, 0] - c[k, 0], P[k, 1] - c[k, 1], P[k, 2] - c[k, 2]
         w0, w1, w2 = w[k, 0], w[k, 1], w[k, 2]

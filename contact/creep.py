@@ -119,7 +119,8 @@ def flexibilities(
         linear theory for ``Fx``, ``Fy`` at vanishing creepage. ``"weighted"``: the single
         ``L = (L1|xi| + L2|eta| + L3 c|phi|) / sqrt(xi^2 + eta^2 + c^2 phi^2)`` (Kalker 1982).
         ``"blended"``: the three values shifted towards the cross value
-        ``L_x = (xi^2 + eta^2 + (f phi)^2) / (xi^2/L1 + eta^2/L2 + (f phi)^2/L3)``, ``f = 3 pi a/32``,
+        ``L_x = (xi^2 + eta^2 + (f phi)^2) / (xi^2/L1 + eta^2/L2 + (f phi)^2/L3)``,
+        ``f = 3 pi a/32``,
         with weight ``min(1, r/3)``, ``r`` the creepage relative to the saturation creepages
         ``mu N / (G c^2 C11)``, ``mu N / (G c^2 C22)``, ``mu N / (G c^3 C23)`` with the spin in
         1/mm (Vollebregt, CONTACT user guide, "FASTSIM"; as coded in its ``simpflex``).
@@ -148,7 +149,7 @@ def flexibilities(
 def fastsim(
     xi: ArrayLike, eta: ArrayLike, phi: ArrayLike, a: ArrayLike, b: ArrayLike, N: ArrayLike,
     mu: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28, nx: int = 40,
-    ny: int | None = None, bound: str = "parabolic", flexibility: str = "three",
+    ny: int | None = None, bound: str = "parabolic", flexibility: str = "blended",
 ) -> CreepForces:
     """Kalker's FASTSIM on the Hertz ellipse: creep forces and spin moment on the wheel.
 
@@ -171,8 +172,9 @@ def fastsim(
     bound : {"parabolic", "elliptic"}
         Traction bound ``mu p_n``: the parabolic pressure ``2N/(pi a b)(1 - x^2/a^2 - y^2/b^2)``
         of the original FASTSIM, or the Hertz pressure ``3N/(2 pi a b) sqrt(...)``.
-    flexibility : {"three", "weighted", "blended"}
-        See :func:`flexibilities`.
+    flexibility : {"blended", "three", "weighted"}
+        See :func:`flexibilities`; ``"blended"`` (default, as CONTACT) equals ``"three"`` at
+        small creepage and gives one flexibility (the force against the creepage) at full slip.
 
     Returns
     -------
@@ -191,7 +193,7 @@ def fastsim(
     --------
     >>> f = fastsim(0.0, -6.25e-4, 0.625, 8e-3, 4e-3, 8.2e4, 0.3, nx=40)
     >>> f.Fy.shape, round(float(f.Fy / (0.3 * 8.2e4)), 3)
-    ((), -0.651)
+    ((), -0.643)
     """
     if bound not in _BOUNDS:
         raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
@@ -214,7 +216,7 @@ def contact_creep(
     points: ArrayLike, normals: ArrayLike, reference_frames: ArrayLike, centre: ArrayLike,
     velocity: ArrayLike, omega: ArrayLike, a: ArrayLike, b: ArrayLike, N: ArrayLike,
     mu: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28, V: float | None = None,
-    nx: int = 20, ny: int | None = None, bound: str = "parabolic", flexibility: str = "three",
+    nx: int = 20, ny: int | None = None, bound: str = "parabolic", flexibility: str = "blended",
     direction: float = 1.0,
 ) -> tuple[NDArray[np.float64], Creepages, CreepForces]:
     """Contact frames, creepages and FASTSIM forces of ``m`` contacts in one kernel call.
@@ -527,6 +529,7 @@ def nadal_limit(gamma: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
         raise CreepError(f"contact angle must lie in (0, pi/2) rad, got {float(g[bad].ravel()[0])}")
     bad = ~(m >= 0.0) | ~np.isfinite(m)
     if np.any(bad):
-        raise LoadError(f"friction coefficient must be finite and >= 0, got {float(m[bad].ravel()[0])}")
+        raise LoadError(
+            f"friction coefficient must be finite and >= 0, got {float(m[bad].ravel()[0])}")
     t = np.tan(g)
     return (t - m) / (1.0 + m * t)

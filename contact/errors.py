@@ -44,4 +44,4 @@ class ConvergenceError(ContactError):
 
 
 class ConformalContactError(ContactError):
-    """Relative curvatures that admit no Hertz contact (A or B not positive: conformal or receding)."""
+    """Relative curvatures without a Hertz contact (A or B not positive: conformal, receding)."""

@@ -98,7 +98,8 @@ def combined_curvatures(
     A, B : (...) float
         Half the principal curvatures of the gap (1/m); ``A`` belongs to the principal
         direction nearer the rolling direction. For ``angle = 0``
-        ``A = (k_wheel[..., 0] + k_rail[..., 0]) / 2`` and ``B = (k_wheel[..., 1] + k_rail[..., 1]) / 2``.
+        ``A = (k_wheel[..., 0] + k_rail[..., 0]) / 2`` and
+        ``B = (k_wheel[..., 1] + k_rail[..., 1]) / 2``.
 
     Raises
     ------
@@ -271,7 +272,8 @@ def ellipse(
     Es = 1.0 / ((1.0 - S[5] ** 2) / S[3] + (1.0 - S[6] ** 2) / S[4])
     out = _hertz(S[0], S[1], S[2], Es, np.empty((S.shape[1], 6))).reshape(A.shape + (6,))
     return HertzEllipse(
-        a=out[..., 0], b=out[..., 1], pmax=out[..., 2], approach=out[..., 3], N=S[2].reshape(A.shape),
+        a=out[..., 0], b=out[..., 1], pmax=out[..., 2], approach=out[..., 3],
+        N=S[2].reshape(A.shape),
         A=S[0].reshape(A.shape), B=S[1].reshape(A.shape), m=out[..., 4], n=out[..., 5],
         E_star=Es.reshape(A.shape),
     )

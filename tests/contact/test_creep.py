@@ -57,7 +57,8 @@ def test_kernel_matches_naive_reference(rng, bound):
         N, mu = rng.uniform(1e4, 1e5), rng.uniform(0.1, 0.5)
         xi, eta = rng.uniform(-2e-3, 2e-3, 2)
         phi = rng.uniform(-1.0, 1.0)
-        f = fastsim(xi, eta, phi, a, b, N, mu, G, NU, nx=13, ny=9, bound=bound)
+        f = fastsim(xi, eta, phi, a, b, N, mu, G, NU, nx=13, ny=9, bound=bound,
+                    flexibility="three")
         L1, L2, L3 = flexibilities(a, b, G, NU)
         ref = naive_fastsim(xi, eta, phi, a, b, N, mu, float(L1), float(L2), float(L3), 13, 9,
                             bound == "elliptic")
@@ -82,12 +83,12 @@ def test_linear_theory_at_small_creepage(bound, ratio):
     # Fx and Fy of FASTSIM with Kalker's three flexibilities tend to the linear theory
     a, b = 6e-3 * math.sqrt(ratio), 6e-3 / math.sqrt(ratio)
     xi, eta, phi = 1e-8, -2e-8, 3e-6
-    f = fastsim(xi, eta, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound)
+    f = fastsim(xi, eta, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound, flexibility="three")
     Fx, Fy, _ = linear_forces(xi, eta, phi, a, b, G, NU)
     assert_allclose(f.Fx, Fx, rtol=2e-3)
     assert_allclose(f.Fy, Fy, rtol=2e-3)
     # and the lateral part alone, to separate the spin term
-    f = fastsim(0.0, 0.0, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound)
+    f = fastsim(0.0, 0.0, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound, flexibility="three")
     assert_allclose(f.Fy, linear_forces(0.0, 0.0, phi, a, b, G, NU)[1], rtol=2e-3)
 
 
@@ -149,9 +150,11 @@ def test_grid_convergence_order(bound, case, order):
     a, b, N, mu = 8e-3, 4e-3, 8.2e4, 0.3
     cr = (0.0, -6.25e-4, 0.625) if case == "spin" else (1e-3, 0.0, 0.0)
     comp = "Fy" if case == "spin" else "Fx"
-    ref = getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=2560, bound=bound), comp)
+    ref = getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=2560, bound=bound, flexibility="three"),
+                  comp)
     ns = np.array([10, 20, 40, 80, 160])
-    err = [abs(getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=int(n), bound=bound), comp) - ref)
+    err = [abs(getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=int(n), bound=bound,
+                               flexibility="three"), comp) - ref)
            / abs(ref) for n in ns]
     p = np.polyfit(np.log(2 * a / ns), np.log(err), 1)[0]
     assert order[0] <= p <= order[1], (p, err)

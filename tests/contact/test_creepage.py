@@ -22,7 +22,8 @@ def _conical_contacts(gamma_l, gamma_r, r_l, r_r):
     c = np.array([0.0, 0.0, R0])
     P = np.array([[0.0, E0, R0 - r_l], [0.0, -E0, R0 - r_r]])
     # normals tilted towards the track centre by the contact angle (wheel flanges inside)
-    n = np.array([[0.0, -np.sin(gamma_l), np.cos(gamma_l)], [0.0, np.sin(gamma_r), np.cos(gamma_r)]])
+    n = np.array([[0.0, -np.sin(gamma_l), np.cos(gamma_l)],
+                  [0.0, np.sin(gamma_r), np.cos(gamma_r)]])
     return c, P, contact_frames(n, np.eye(3))
 
 
@@ -72,7 +73,8 @@ def test_yaw_angle_gives_lateral_creepage():
     psi = 3e-3
     axle = np.array([-np.sin(psi), np.cos(psi), 0.0])
     c = np.array([0.0, 0.0, R0])
-    P = c + np.array([[-np.sin(psi) * E0, np.cos(psi) * E0, -R0], [np.sin(psi) * E0, -np.cos(psi) * E0, -R0]])
+    P = c + np.array([[-np.sin(psi) * E0, np.cos(psi) * E0, -R0],
+                      [np.sin(psi) * E0, -np.cos(psi) * E0, -R0]])
     F = contact_frames([[0, 0, 1.0]] * 2, np.eye(3))
     v, w = wheelset_velocity(np.eye(3), V, pitch_rate=V / R0, axle=axle)
     cr = creepages(P, F, c, v, w)

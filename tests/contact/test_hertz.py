@@ -1,4 +1,4 @@
-"""Tests of contact.hertz against closed forms, the classical m, n table and an independent solve."""
+"""Tests of contact.hertz: closed forms, the classical m, n table and an independent solve."""
 
 from __future__ import annotations
 
@@ -97,6 +97,17 @@ def test_extreme_ratio_satisfies_eccentricity_equation():
             assert_allclose((E / (1 - e2) - K) / (K - E), max(A, B) / min(A, B), rtol=1e-9)
         else:
             assert_allclose(minor / major, 1.0, atol=1e-4)
+
+
+def test_published_eurosprinter_case():
+    # Vollebregt's CONTACT example "tractcurv": A = 0.8, B = 0.2814 1/m, N = 106.7 kN,
+    # G = 82 GPa, nu = 0.28 -> a = 6.304 mm, b = 12.61 mm, approach 0.07651 mm (its pmax
+    # 640.7 MPa comes from the discretised solution; the analytic 3N/(2 pi a b) is 641.05)
+    G, nu = 82e9, 0.28
+    h = ellipse(0.8, 0.2814, 106.7e3, E1=2 * G * (1 + nu), nu1=nu)
+    assert_allclose([h.a, h.b], [6.304e-3, 12.61e-3], rtol=4e-4)
+    assert_allclose(h.approach, 0.07651e-3, rtol=3e-4)
+    assert_allclose(h.pmax, 641.05e6, rtol=2e-4)
 
 
 def test_orientation_swaps_with_curvatures():
@@ -202,6 +213,7 @@ def test_carlson_kernels_match_scipy(rng):
     from contact._creep_kernels import _rd, _rf
 
     p = np.concatenate([np.geomspace(1e-12, 1.0, 40), rng.uniform(0, 1, 20)])
-    for x, y, z in [(0.0, pi, 1.0) for pi in p] + [tuple(rng.uniform(0.01, 5, 3)) for _ in range(20)]:
+    args = [(0.0, pi, 1.0) for pi in p] + [tuple(rng.uniform(0.01, 5, 3)) for _ in range(20)]
+    for x, y, z in args:
         assert_allclose(_rf(x, y, z), elliprf(x, y, z), rtol=2e-15)
         assert_allclose(_rd(x, y, z), elliprd(x, y, z), rtol=4e-15)
