@@ -348,7 +348,7 @@ def shen_hedrick_elkins(
         sat = np.where(beta <= 3.0, muN * (beta - beta**2 / 3.0 + beta**3 / 27.0), muN)
         eps = np.where(F > 0.0, sat / F, 1.0)
     eps = np.where(muN > 0.0, eps, 0.0)
-    return CreepForces(Fx=eps * Fx, Fy=eps * Fy, Mz=eps * Mz)
+    return CreepForces(Fx=np.asarray(eps * Fx), Fy=np.asarray(eps * Fy), Mz=np.asarray(eps * Mz))
 
 
 def polach(
@@ -421,7 +421,10 @@ def polach(
         Fl = np.hypot(Fx_l, Fy_l)
         scale = np.where(Fl > 0.0, np.hypot(Fx, Fy) / Fl, 1.0)
     Mz = scale * G * c**3 * (k.C23 * eta - c * k.C33 * phi)
-    return CreepForces(Fx=Fx, Fy=Fy, Mz=Mz)
+    free = muN <= 0.0  # no friction: no creep force
+    return CreepForces(Fx=np.asarray(np.where(free, 0.0, Fx)),
+                       Fy=np.asarray(np.where(free, 0.0, Fy)),
+                       Mz=np.asarray(np.where(free, 0.0, Mz)))
 
 
 def to_track(

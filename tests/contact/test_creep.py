@@ -296,6 +296,13 @@ def test_bad_input(kw, err, text):
             law(**args)
 
 
+def test_no_friction_and_no_creepage_give_zero_forces():
+    for law in (fastsim, shen_hedrick_elkins, polach):
+        for cr, mu in [((1e-3, 1e-3, 0.1), 0.0), ((0.0, 0.0, 0.0), 0.3)]:
+            f = law(*cr, 5e-3, 5e-3, 1e4, mu)
+            assert_allclose([f.Fx, f.Fy, f.Mz], 0.0, atol=0.0)
+
+
 @pytest.mark.parametrize("nx", [0, -3, 2.5, True])
 def test_bad_grid(nx):
     with pytest.raises(CreepError, match="grid size"):
