@@ -1,7 +1,7 @@
 """FASTSIM and the tangential contact chain: timings against a naive numpy reference.
 
 Run by hand: ``python benchmarks/bench_creep.py [--grid 40] [--wheelset-grid 20]
-[--contacts 4] [--repeat 200]``; prints numbers, asserts nothing.
+[--contacts 4] [--repeat 200] [--accuracy]``; prints numbers, asserts nothing.
 
 1. FASTSIM alone on one Hertz ellipse (a = 8 mm, b = 4 mm, 82 kN, lateral creep + spin),
    ``grid x grid`` elements: the numba kernel, the validating public :func:`contact.creep.fastsim`
@@ -11,6 +11,9 @@ Run by hand: ``python benchmarks/bench_creep.py [--grid 40] [--wheelset-grid 20]
    default): Hertz ellipses from curvatures, contact frames, creepages and FASTSIM
    ``wheelset-grid`` squared on every contact, against the same chain with the naive FASTSIM.
    The contact search itself is not part of this chain (it belongs to ``contact.search``).
+3. With ``--accuracy``: FASTSIM's fitted grid-convergence orders, the pure longitudinal creep
+   curve of CONTACT's "tractcurv" example against its published FASTSIM values, and a long
+   strip against Carter's 2-D theory summed over strips.
 """
 
 from __future__ import annotations
@@ -156,9 +159,69 @@ def bench_wheelset(grid: int, m: int, repeat: int) -> dict:
                 diff=diff)
 
 
-def main(grid: int = 40, wheelset_grid: int = 20, contacts: int = 4, repeat: int = 200) -> dict:
-    return dict(fastsim=bench_fastsim(grid, repeat),
-                wheelset=bench_wheelset(wheelset_grid, contacts, repeat))
+def accuracy() -> dict:
+    """Grid convergence orders, the tractcurv curve and the Carter strip limit."""
+    import importlib.util
+    from pathlib import Path
+
+    from contact.creep import shen_hedrick_elkins
+
+    out: dict = {}
+    print("== FASTSIM grid convergence (reference 2560 x 2560; a = 8, b = 4 mm, 82 kN)")
+    a, b, N, mu = 8e-3, 4e-3, 8.2e4, 0.3
+    ns = np.array([10, 20, 40, 80, 160])
+    for bound in ("parabolic", "elliptic"):
+        for case, cr, comp in (("lateral+spin", (0.0, -6.25e-4, 0.625), "Fy"),
+                               ("longitudinal", (1e-3, 0.0, 0.0), "Fx")):
+            def val(n):
+                return getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=int(n), bound=bound,
+                                       flexibility="three"), comp)
+            ref = val(2560)
+            err = np.array([abs(val(n) - ref) / abs(ref) for n in ns])
+            p = np.polyfit(np.log(2 * a / ns), np.log(err), 1)[0]
+            out[f"order_{bound}_{case}"] = float(p)
+            print(f"  {bound:9s} {case:12s} order {p:5.2f}   error at 40 x 40 {err[2]:.2e}")
+    path = Path(__file__).resolve().parent.parent / "examples" / "fastsim_cases.py"
+    spec = importlib.util.spec_from_file_location("fastsim_cases", path)
+    ex = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ex)
+    xi = np.asarray(ex.TRACTCURV_XI_PERCENT) / 100
+    pub = np.asarray(ex.TRACTCURV_FASTSIM)
+    a, b, N, mu = 6.304e-3, 12.61e-3, 106.7e3, 0.33
+    r = -fastsim(xi, 0, 0, a, b, N, mu, G, NU, nx=100).Fx / (mu * N)
+    s = pub[0] / r[0]
+    r2 = -fastsim(xi * s, 0, 0, a, b, N, mu, G, NU, nx=100).Fx / (mu * N)
+    out["tractcurv_raw"] = float(np.max(np.abs(r / pub - 1)))
+    out["tractcurv_slope_matched"] = float(np.max(np.abs(r2 / pub - 1)))
+    print("== tractcurv (106.7 kN, a/b = 0.5, mu = 0.33) vs CONTACT's published FASTSIM")
+    print(f"  max rel. deviation {out['tractcurv_raw']:.4f} raw, "
+          f"{out['tractcurv_slope_matched']:.4f} with the initial slope matched "
+          f"(slope ratio {s:.4f})")
+    a, b, N, mu = 4e-4, 2e-2, 1e5, 0.3
+    p0 = 3 * N / (2 * np.pi * a * b)
+    xc = 2 * (1 - NU) * mu * p0 / G
+    k = np.array([0.005, 0.2, 0.5, 0.8, 1.2, 2.0])
+    y = np.linspace(-b, b, 4001)[1:-1]
+    w = np.sqrt(1 - (y / b) ** 2)
+    kk = np.minimum(k[:, None] * xc / (xc * w), 1.0)
+    car = np.trapezoid(mu * np.pi / 2 * p0 * a * w**2 * (2 * kk - kk**2), y, axis=1)
+    f = -fastsim(k * xc, 0, 0, a, b, N, mu, G, NU, nx=200).Fx
+    s = -shen_hedrick_elkins(k * xc, 0, 0, a, b, N, mu, G, NU).Fx
+    out["carter_fastsim"] = float(np.max(np.abs(f / car - 1)))
+    out["carter_she"] = float(np.max(np.abs(s / car - 1)))
+    print("== long strip a/b = 0.02 vs Carter's 2-D curve summed over strips")
+    print(f"  max rel. deviation FASTSIM {out['carter_fastsim']:.4f}, "
+          f"Shen-Hedrick-Elkins {out['carter_she']:.4f}")
+    return out
+
+
+def main(grid: int = 40, wheelset_grid: int = 20, contacts: int = 4, repeat: int = 200,
+         with_accuracy: bool = False) -> dict:
+    out = dict(fastsim=bench_fastsim(grid, repeat),
+               wheelset=bench_wheelset(wheelset_grid, contacts, repeat))
+    if with_accuracy:
+        out["accuracy"] = accuracy()
+    return out
 
 
 if __name__ == "__main__":
@@ -171,5 +234,7 @@ if __name__ == "__main__":
                    help="contact points of the wheelset (default 4: tread and flange per wheel)")
     p.add_argument("--repeat", type=int, default=200,
                    help="repeats, the best time is reported (default 200)")
+    p.add_argument("--accuracy", action="store_true",
+                   help="also print convergence orders and the creep-curve comparisons")
     a = p.parse_args()
-    main(a.grid, a.wheelset_grid, a.contacts, a.repeat)
+    main(a.grid, a.wheelset_grid, a.contacts, a.repeat, a.accuracy)

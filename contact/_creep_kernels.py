@@ -446,3 +446,12 @@ def _tangential(table, n, R, direction, P, c, v, w, V, a, b, N, mu, G, nu, kind,
         out[k, 4] = fy
         out[k, 5] = mz
     return -1
+
+
+def _bcast(*arrays: np.ndarray) -> list[np.ndarray]:
+    """``np.broadcast_arrays`` with a fast path when the non-scalar arrays share one shape."""
+    shapes = {a.shape for a in arrays if a.ndim}
+    if len(shapes) <= 1:
+        shape = shapes.pop() if shapes else ()
+        return [a if a.shape == shape else np.full(shape, a) for a in arrays]
+    return list(np.broadcast_arrays(*arrays))

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from contact._creep_kernels import _c, _fastsim_all, _flex, _tangential
+from contact._creep_kernels import _bcast, _c, _fastsim_all, _flex, _tangential
 from contact.creepage import Creepages
 from contact.errors import CreepError, LoadError, NoContactError
 from contact.kalker import KALKER_TABLE, coefficients
@@ -71,8 +71,7 @@ def _finite(name: str, v: NDArray) -> None:
 
 def _prepare(xi, eta, phi, a, b, N, mu, G, nu):
     """Validate and broadcast the common inputs of the creep force laws."""
-    arrs = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64)
-                                 for v in (xi, eta, phi, a, b, N, mu, G, nu)))
+    arrs = _bcast(*(np.asarray(v, dtype=np.float64) for v in (xi, eta, phi, a, b, N, mu, G, nu)))
     S = np.stack([v.ravel() for v in arrs])
     if (np.isfinite(S).all() and (S[3:6] > 0.0).all() and (S[6] >= 0.0).all()
             and (S[7] > 0.0).all() and (S[8] >= 0.0).all() and (S[8] <= 0.5).all()):

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from contact._creep_kernels import _c, _combined, _hertz, _hertz_load
+from contact._creep_kernels import _bcast, _c, _combined, _hertz, _hertz_load
 from contact.errors import ConformalContactError, LoadError, MaterialError
 
 __all__ = [
@@ -259,7 +259,7 @@ def ellipse(
     """
     E2 = E1 if E2 is None else E2
     nu2 = nu1 if nu2 is None else nu2
-    A, B, N, E1, nu1, E2, nu2 = np.broadcast_arrays(
+    A, B, N, E1, nu1, E2, nu2 = _bcast(
         *(np.asarray(v, dtype=np.float64) for v in (A, B, N, E1, nu1, E2, nu2)))
     S = np.stack([v.ravel() for v in (A, B, N, E1, E2, nu1, nu2)])
     if not (np.isfinite(S).all() and (S[:5] > 0.0).all() and (S[5:] > -1.0).all()

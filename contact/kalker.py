@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from contact._creep_kernels import _c, _kalker
+from contact._creep_kernels import _bcast, _c, _kalker
 from contact.errors import CreepError, MaterialError
 
 __all__ = ["CreepCoefficients", "coefficients", "linear_forces", "KALKER_TABLE"]
@@ -121,7 +121,7 @@ def coefficients(a_over_b: ArrayLike, nu: ArrayLike = 0.28) -> CreepCoefficients
     r = np.asarray(a_over_b, dtype=np.float64)
     nu = np.asarray(nu, dtype=np.float64)
     _check(r, nu)
-    r, nu = np.broadcast_arrays(r, nu)
+    r, nu = _bcast(r, nu)
     out = _kalker(KALKER_TABLE, _c(r).ravel(), _c(nu).ravel(),
                   np.empty((r.size, 4)))
     out = out.reshape(r.shape + (4,))
