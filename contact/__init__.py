@@ -39,6 +39,7 @@ Tangential contact (:mod:`contact.kalker`, :mod:`contact.creep`, :mod:`contact.c
 ----------------------------------------------------------------------------------------
 CreepCoefficients, coefficients, linear_forces -- Kalker's creep coefficients, linear theory
 CreepForces, fastsim, flexibilities, shen_hedrick_elkins, polach -- creep force laws
+contact_creep -- frames, creepages and FASTSIM for all contacts in one call
 to_track, y_over_q, nadal_limit -- forces in the track frame, derailment quotient
 Creepages, contact_frames, creepages, wheelset_velocity, rolling_moment, solve_pitch_rate
 
@@ -56,6 +57,7 @@ LoadError, CreepError, ConvergenceError, ConformalContactError
 from contact.conicity import RollingRadiusTable, equivalent_conicity, rolling_radius_table
 from contact.creep import (
     CreepForces,
+    contact_creep,
     fastsim,
     flexibilities,
     nadal_limit,
@@ -114,7 +116,7 @@ __all__ = [
     # Kalker's linear theory
     "CreepCoefficients", "coefficients", "linear_forces",
     # creep force laws, frames, derailment
-    "CreepForces", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach", "to_track",
+    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach", "to_track",
     "y_over_q", "nadal_limit",
     # creepages
     "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",

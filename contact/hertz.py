@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from contact._creep_kernels import _c, _combined, _hertz, _hertz_load
+from contact._creep_kernels import _bcast, _c, _combined, _hertz, _hertz_load
 from contact.errors import ConformalContactError, LoadError, MaterialError
 
 __all__ = [
@@ -98,7 +98,8 @@ def combined_curvatures(
     A, B : (...) float
         Half the principal curvatures of the gap (1/m); ``A`` belongs to the principal
         direction nearer the rolling direction. For ``angle = 0``
-        ``A = (k_wheel[..., 0] + k_rail[..., 0]) / 2`` and ``B = (k_wheel[..., 1] + k_rail[..., 1]) / 2``.
+        ``A = (k_wheel[..., 0] + k_rail[..., 0]) / 2`` and
+        ``B = (k_wheel[..., 1] + k_rail[..., 1]) / 2``.
 
     Raises
     ------
@@ -258,7 +259,7 @@ def ellipse(
     """
     E2 = E1 if E2 is None else E2
     nu2 = nu1 if nu2 is None else nu2
-    A, B, N, E1, nu1, E2, nu2 = np.broadcast_arrays(
+    A, B, N, E1, nu1, E2, nu2 = _bcast(
         *(np.asarray(v, dtype=np.float64) for v in (A, B, N, E1, nu1, E2, nu2)))
     S = np.stack([v.ravel() for v in (A, B, N, E1, E2, nu1, nu2)])
     if not (np.isfinite(S).all() and (S[:5] > 0.0).all() and (S[5:] > -1.0).all()
@@ -271,7 +272,8 @@ def ellipse(
     Es = 1.0 / ((1.0 - S[5] ** 2) / S[3] + (1.0 - S[6] ** 2) / S[4])
     out = _hertz(S[0], S[1], S[2], Es, np.empty((S.shape[1], 6))).reshape(A.shape + (6,))
     return HertzEllipse(
-        a=out[..., 0], b=out[..., 1], pmax=out[..., 2], approach=out[..., 3], N=S[2].reshape(A.shape),
+        a=out[..., 0], b=out[..., 1], pmax=out[..., 2], approach=out[..., 3],
+        N=S[2].reshape(A.shape),
         A=S[0].reshape(A.shape), B=S[1].reshape(A.shape), m=out[..., 4], n=out[..., 5],
         E_star=Es.reshape(A.shape),
     )

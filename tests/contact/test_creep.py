@@ -57,7 +57,8 @@ def test_kernel_matches_naive_reference(rng, bound):
         N, mu = rng.uniform(1e4, 1e5), rng.uniform(0.1, 0.5)
         xi, eta = rng.uniform(-2e-3, 2e-3, 2)
         phi = rng.uniform(-1.0, 1.0)
-        f = fastsim(xi, eta, phi, a, b, N, mu, G, NU, nx=13, ny=9, bound=bound)
+        f = fastsim(xi, eta, phi, a, b, N, mu, G, NU, nx=13, ny=9, bound=bound,
+                    flexibility="three")
         L1, L2, L3 = flexibilities(a, b, G, NU)
         ref = naive_fastsim(xi, eta, phi, a, b, N, mu, float(L1), float(L2), float(L3), 13, 9,
                             bound == "elliptic")
@@ -82,12 +83,12 @@ def test_linear_theory_at_small_creepage(bound, ratio):
     # Fx and Fy of FASTSIM with Kalker's three flexibilities tend to the linear theory
     a, b = 6e-3 * math.sqrt(ratio), 6e-3 / math.sqrt(ratio)
     xi, eta, phi = 1e-8, -2e-8, 3e-6
-    f = fastsim(xi, eta, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound)
+    f = fastsim(xi, eta, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound, flexibility="three")
     Fx, Fy, _ = linear_forces(xi, eta, phi, a, b, G, NU)
     assert_allclose(f.Fx, Fx, rtol=2e-3)
     assert_allclose(f.Fy, Fy, rtol=2e-3)
     # and the lateral part alone, to separate the spin term
-    f = fastsim(0.0, 0.0, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound)
+    f = fastsim(0.0, 0.0, phi, a, b, 8e4, 0.3, G, NU, nx=400, bound=bound, flexibility="three")
     assert_allclose(f.Fy, linear_forces(0.0, 0.0, phi, a, b, G, NU)[1], rtol=2e-3)
 
 
@@ -149,9 +150,11 @@ def test_grid_convergence_order(bound, case, order):
     a, b, N, mu = 8e-3, 4e-3, 8.2e4, 0.3
     cr = (0.0, -6.25e-4, 0.625) if case == "spin" else (1e-3, 0.0, 0.0)
     comp = "Fy" if case == "spin" else "Fx"
-    ref = getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=2560, bound=bound), comp)
+    ref = getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=2560, bound=bound, flexibility="three"),
+                  comp)
     ns = np.array([10, 20, 40, 80, 160])
-    err = [abs(getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=int(n), bound=bound), comp) - ref)
+    err = [abs(getattr(fastsim(*cr, a, b, N, mu, G, NU, nx=int(n), bound=bound,
+                               flexibility="three"), comp) - ref)
            / abs(ref) for n in ns]
     p = np.polyfit(np.log(2 * a / ns), np.log(err), 1)[0]
     assert order[0] <= p <= order[1], (p, err)
@@ -293,6 +296,13 @@ def test_bad_input(kw, err, text):
             law(**args)
 
 
+def test_no_friction_and_no_creepage_give_zero_forces():
+    for law in (fastsim, shen_hedrick_elkins, polach):
+        for cr, mu in [((1e-3, 1e-3, 0.1), 0.0), ((0.0, 0.0, 0.0), 0.3)]:
+            f = law(*cr, 5e-3, 5e-3, 1e4, mu)
+            assert_allclose([f.Fx, f.Fy, f.Mz], 0.0, atol=0.0)
+
+
 @pytest.mark.parametrize("nx", [0, -3, 2.5, True])
 def test_bad_grid(nx):
     with pytest.raises(CreepError, match="grid size"):
@@ -332,3 +342,30 @@ def test_fastsim_cases_example(tmp_path):
     assert Fy_lin / (0.3 * 82e3) < data["parabolic_200"] < 0
     assert_allclose(res["curve"]["fastsim_parabolic"], res["curve"]["published_fastsim"],
                     rtol=3.5e-2)
+
+
+def test_contact_creep_equals_the_composition(rng):
+    from contact.creep import contact_creep
+    from contact.creepage import contact_frames, creepages
+
+    m = 5
+    P = rng.normal(size=(m, 3)) * 0.1 + [0, 0.75, 0]
+    n = rng.normal(size=(m, 3)) * 0.3 + [0, 0, 1]
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    R = np.stack([q * np.sign(np.linalg.det(q))] * m)
+    c, v, w = [0, 0.7, 0.46], [10.0, 0.1, 0.0], [0.01, 21.0, 0.03]
+    a, b, N = rng.uniform(3e-3, 8e-3, m), rng.uniform(3e-3, 8e-3, m), rng.uniform(1e4, 9e4, m)
+    for direction, flex, bound in [(1.0, "three", "parabolic"), (-1.0, "blended", "elliptic")]:
+        fr, cr, f = contact_creep(P, n, R, c, v, w, a, b, N, 0.3, G, NU, nx=17, ny=11,
+                                  bound=bound, flexibility=flex, direction=direction)
+        F = contact_frames(n, R, direction)
+        c2 = creepages(P, F, c, v, w)
+        f2 = fastsim(c2.xi, c2.eta, c2.phi, a, b, N, 0.3, G, NU, nx=17, ny=11, bound=bound,
+                     flexibility=flex)
+        assert_allclose(fr, F, rtol=0, atol=1e-15)
+        assert_allclose([cr.xi, cr.eta, cr.phi], [c2.xi, c2.eta, c2.phi], rtol=1e-14, atol=1e-16)
+        assert_allclose([f.Fx, f.Fy, f.Mz], [f2.Fx, f2.Fy, f2.Mz], rtol=1e-13, atol=1e-9)
+    with pytest.raises(CreepError, match="finite"):
+        contact_creep(P, n, R, c, [np.nan, 0, 0], w, a, b, N, 0.3)
+    with pytest.raises(LoadError, match="-0.3"):
+        contact_creep(P, n, R, c, v, w, a, b, N, -0.3)
