@@ -87,6 +87,19 @@ def _occ_deviation(path: Path, curves: dict, surfaces: dict) -> float | None:
             gmsh.clear()
 
 
+def _crown_up(mesh) -> float:
+    """Share of the near-horizontal crown faces (normal within 18 deg of vertical, centre
+    within 2 mm of the highest face centre in its 1 m slice of x) whose normal points up."""
+    c, nz = mesh.triangles_center, mesh.face_normals[:, 2]
+    flat = np.abs(nz) > 0.95
+    # local top per 1 m of x (the track is on a grade)
+    bins = np.floor((c[:, 0] - c[:, 0].min()) / 1.0).astype(int)
+    top = np.full(bins.max() + 1, -np.inf)
+    np.maximum.at(top, bins, c[:, 2])
+    crown = flat & (c[:, 2] > top[bins] - 0.002)
+    return float(np.mean(nz[crown] > 0))
+
+
 def main(out: str | Path | None = None, units: str = "mm", element_length: float = 5.0,
          surfaces: bool = True) -> dict:
     """Write the rails of the example track and read them back (without ``surfaces`` only
@@ -97,7 +110,8 @@ def main(out: str | Path | None = None, units: str = "mm", element_length: float
     dict
         ``files`` (names written), ``control_points`` (both rail curves), ``iges_deviation``
         and ``step_deviation`` (m, OpenCascade against the package, ``None`` without gmsh),
-        ``dxf_audit_errors``, ``stl_faces``, ``stl_winding_consistent``.
+        ``dxf_audit_errors``, ``stl_faces``, ``stl_winding_consistent``, ``crown_normals_up``
+        (share of crown faces whose normal points up, 1.0 when the meshes face outward).
     """
     pair = RailPair(alignment())
     curves = {f"{side}_rail": c for side, c in pair.to_bspline(element_length).items()}
@@ -117,8 +131,13 @@ def main(out: str | Path | None = None, units: str = "mm", element_length: float
         if surfs:
             import trimesh
 
-            stl = trimesh.load(cad.write(out / "rails.stl", surfaces=surfs, units=units,
-                                         per_span=2), process=True)
+            # S_u x S_s points out of the left rail and into the right one (track.surface):
+            # flip the right rail's triangles so that both meshes have outward normals
+            meshes = {n: cad.tessellate(s, per_span=2, flip=n.startswith("right"))
+                      for n, s in surfs.items()}
+            res["crown_normals_up"] = min(_crown_up(m) for m in meshes.values())
+            stl = trimesh.load(cad.write(out / "rails.stl", meshes=meshes, units=units),
+                               process=True)
             res["stl_faces"] = len(stl.faces)
             res["stl_winding_consistent"] = bool(stl.is_winding_consistent)
             written.append(out / "rails.stl")
@@ -158,7 +177,8 @@ def _cli() -> None:
         print(f"DXF audit errors (ezdxf): {res['dxf_audit_errors']}")
     if "stl_faces" in res:
         print(f"STL: {res['stl_faces']} faces, winding consistent: "
-              f"{res['stl_winding_consistent']}")
+              f"{res['stl_winding_consistent']}, crown normals up: "
+              f"{100 * res['crown_normals_up']:.0f} %")
 
 
 if __name__ == "__main__":
