@@ -16,8 +16,11 @@ Cable3, Cable5 -- two-node Hermite cable elements (``ancf.elements``)
 
 Meshes and geometry
 -------------------
-CableMesh      -- mesh of cable elements; evaluation, curvature, torsion, frames, length
-fit            -- interpolate a parametric curve (C1, C2-constrained cubic, or quintic)
+CableMesh      -- mesh of cable elements; evaluation, curvature, torsion, frames, length;
+                  its continuity record (``continuity``, ``c1_nodes``)
+interpolate    -- a mesh through nodal values (C1, C2-constrained cubic, or quintic),
+                  recording its continuity
+fit            -- sample a parametric curve and interpolate it
 curvature, torsion, frenet, arc_length, closest_point
 
 B-splines
@@ -25,6 +28,7 @@ B-splines
 to_bspline, from_bspline -- exact conversion both ways
 RationalBSpline          -- NURBS curves as (homogeneous BSpline, weights)
 c2_constraints, c2_basis -- C2 as linear constraints ``C q = 0`` or ``q = B d``
+BSplineSurface           -- tensor-product (optionally rational) B-spline surface
 
 Mechanics
 ---------
@@ -32,6 +36,8 @@ Section        -- cross-section and material (``Section.rectangle``, ``Section.c
 Model          -- mesh + section + boundary conditions (clamp, pin, fix), loads (point_force,
                   end_moment, gravity, distributed_load), C2 elimination (``c2=True``),
                   mesh joints rigid (default) or hinges (``joints=``)
+System         -- the assembled model the solvers share: q = q_p + T d, residual, tangent,
+                  mass, force contributions (``ancf.system``)
 solve_static   -- Newton-Raphson with adaptive load stepping -> StaticResult (.q, .mesh)
 solve_dynamic  -- generalised-alpha (Chung-Hulbert) time integration -> DynamicResult
 eigen          -- natural frequencies (rad/s, ascending) and modes
@@ -45,7 +51,8 @@ RotationField        -- rotation-based beam geometry: Euler-angle, rotation-vect
                         integrated centreline C_R, displacement curve C_r, closure gap
 interpolation_errors -- errors of a rotation field or an ANCF mesh against an exact framed curve
 objectivity          -- defect of an interpolation under a rigid rotation of the nodal data
-(reference curves, Euler angles: ``ancf.rotation``)
+(SO(3) maps and Euler angles: ``ancf.so3``; reference curves: ``ancf.reference_curves``;
+all of them: ``ancf.rotation``)
 
 Errors
 ------
@@ -60,14 +67,17 @@ from ancf.bspline import (
     knot_multiplicities,
     to_bspline,
 )
+from ancf.bspline_surface import BSplineSurface
 from ancf.elements import Cable3, Cable5
 from ancf.errors import AncfError, BSplineError, ConvergenceError, MeshError, ParameterError
 from ancf.forces import elastic_forces, mass_matrix, strain_energy
 from ancf.geometry import arc_length, closest_point, curvature, fit, frenet, torsion
+from ancf._interpolate import interpolate
 from ancf.mesh import CableMesh
 from ancf.model import AnisotropicSectionWarning, Model, Section
 from ancf.rotation import RotationField, interpolation_errors, objectivity
 from ancf.solve import DynamicResult, StaticResult, eigen, solve_dynamic, solve_static
+from ancf.system import System
 
 __version__ = "0.1.0"
 
@@ -77,6 +87,7 @@ __all__ = [
     "Cable5",
     # meshes and geometry
     "CableMesh",
+    "interpolate",
     "fit",
     "curvature",
     "torsion",
@@ -90,9 +101,11 @@ __all__ = [
     "c2_constraints",
     "c2_basis",
     "knot_multiplicities",
+    "BSplineSurface",
     # mechanics
     "Section",
     "Model",
+    "System",
     "solve_static",
     "solve_dynamic",
     "eigen",

@@ -39,9 +39,16 @@ Rails, profiles, surfaces (:mod:`track.rails`, :mod:`track.profiles`, :mod:`trac
 RailPair -- left/right rail curves of an alignment: position, tangent, profile_frame (zero
     yaw), pitch, relative_pitch, to_ancf, to_bspline
 RailCurve -- one rail; ancf_rail_errors -- ANCF rail error against element length
+RailSweep, SweepSample -- the public sweep protocol (rail point and profile frame with two
+    station derivatives) that RailCurve, AncfRailSweep (a rail as an ANCF mesh) and
+    BSplineRailSweep (a rail as a B-spline) implement
 RailProfile -- rail profiles (60E1 from data, .prr and two-column readers, inclination)
-RailSurface, BSplineSurface, rail_surfaces -- swept rail surfaces: normals, principal
-    curvatures, B-spline surface, trimesh
+RailSurface, BSplineSurface, rail_surfaces -- swept rail surfaces over any RailSweep: normals,
+    principal curvatures, locate (the inverse), B-spline surface, trimesh
+
+Scenarios (:mod:`track.scenarios`)
+----------------------------------
+default_alignment, default_track, TrackScenario -- the built-in default track of the main job
 
 Input files (:mod:`track.io`)
 -----------------------------
@@ -58,10 +65,11 @@ Units (:mod:`track.units`)
 convert, degree_of_curve_to_radius, radius_to_degree_of_curve, degree_of_curve_to_curvature,
 curvature_to_degree_of_curve, bank_angle, equilibrium_cant, cant_deficiency, max_speed, ...
 
-Errors (:mod:`track.errors`)
-----------------------------
+Errors and limits (:mod:`track.errors`, :mod:`track._config`)
+--------------------------------------------------------------
 TrackError and its subclasses SegmentError, ContinuityError, StationError, CantError,
-UnitError, FormatError, ProfileFormatError, GeometryError.
+UnitError, FormatError, ProfileFormatError, GeometryError, LimitError; set_limits -- the
+size limits checked before tables are allocated.
 """
 
 from track.alignment import (
@@ -82,6 +90,7 @@ from track.errors import (
     ContinuityError,
     FormatError,
     GeometryError,
+    LimitError,
     ProfileFormatError,
     SegmentError,
     StationError,
@@ -89,11 +98,21 @@ from track.errors import (
     UnitError,
 )
 from track.profiles import RailProfile
-from track.rails import RailCurve, RailPair, ancf_rail_errors
+from track.rails import (
+    AncfRailSweep,
+    BSplineRailSweep,
+    RailCurve,
+    RailPair,
+    RailSweep,
+    SweepSample,
+    ancf_rail_errors,
+)
 from track.surface import BSplineSurface, RailSurface, rail_surfaces
+from track.scenarios import TrackScenario, default_alignment, default_track
 from track.io import design_table_from_rows, read_design_table, read_ifc, read_landxml
 from track.transitions import LAWS, blend, blend_integral, canonical_law
 from track.units import convert
+from track._config import set_limits
 
 __all__ = [
     # alignment
@@ -112,10 +131,18 @@ __all__ = [
     "RailPair",
     "RailCurve",
     "ancf_rail_errors",
+    "RailSweep",
+    "SweepSample",
+    "AncfRailSweep",
+    "BSplineRailSweep",
     "RailProfile",
     "RailSurface",
     "BSplineSurface",
     "rail_surfaces",
+    # scenarios
+    "default_alignment",
+    "default_track",
+    "TrackScenario",
     # input files
     "read_design_table",
     "design_table_from_rows",
@@ -138,4 +165,6 @@ __all__ = [
     "FormatError",
     "ProfileFormatError",
     "GeometryError",
+    "LimitError",
+    "set_limits",
 ]

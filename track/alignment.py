@@ -13,7 +13,7 @@ An :class:`Alignment` chains three layouts along the *station* :math:`u`, the ho
 Vertical and cant lists may be shorter than the horizontal one (the rest is level, without
 cant) but never longer.
 
-Geometry (track reference note §1.1-1.2, §3.1; DESIGN.md "Track frame"):
+Geometry (Rathod & Shabana 2006, §2; IFC 4.3 ADD2 §5.4.3 IfcAlignment):
 
 .. math::
 
@@ -67,7 +67,6 @@ import warnings
 from fractions import Fraction
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -75,8 +74,29 @@ from scipy.special import fresnel
 
 from track import _kernels as K
 from track import transitions
-from track._config import TOL
-from track.errors import CantError, ContinuityError, SegmentError, StationError
+from track._config import LIMITS, TOL
+from track.errors import (
+    CantError,
+    ContinuityError,
+    LimitError,
+    SegmentError,
+    StationError,
+    plain,
+)
+from track.segments import (  # noqa: F401  (re-exported: importable from track.alignment)
+    HORIZONTAL_SPIRAL_LAWS,
+    MIN_LENGTH,
+    Arc,
+    Cant,
+    Grade,
+    Horizontal,
+    Line,
+    Spiral,
+    Vertical,
+    VerticalCurve,
+    _finite,
+    _positive,
+)
 
 __all__ = [
     "Line",
@@ -93,8 +113,6 @@ __all__ = [
     "HORIZONTAL_SPIRAL_LAWS",
 ]
 
-#: laws accepted by :class:`Spiral` (canonical names; aliases of :mod:`track.transitions` work).
-HORIZONTAL_SPIRAL_LAWS: tuple[str, ...] = transitions.HORIZONTAL_LAWS + ("cubic_parabola",)
 
 _GL_PANEL = np.polynomial.legendre.leggauss(10)
 _GL_CUBIC = np.polynomial.legendre.leggauss(16)
@@ -121,309 +139,6 @@ class CurvatureJumpWarning(ContinuityWarning):
     ``Alignment(..., check_curvature=False)``; turn every continuity warning into an error with
     ``python -W error::track.alignment.ContinuityWarning``.
     """
-
-
-# --------------------------------------------------------------------------- validation
-
-
-def _finite(name: str, value: object, where: str) -> float:
-    try:
-        v = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise SegmentError(f"{where}: {name} must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise SegmentError(f"{where}: {name} must be finite, got {value!r}")
-    return v
-
-
-def _positive(name: str, value: object, where: str) -> float:
-    v = _finite(name, value, where)
-    if v <= 0.0:
-        raise SegmentError(f"{where}: {name} must be > 0, got {value!r}")
-    return v
-
-
-# --------------------------------------------------------------------------- horizontal
-
-
-@dataclass(frozen=True)
-class Line:
-    """Straight horizontal segment (tangent track).
-
-    Parameters
-    ----------
-    length : float
-        Horizontal length in m, > 0.
-    """
-
-    length: float
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Line"))
-
-    @property
-    def k_start(self) -> float:
-        """Curvature at the start (0)."""
-        return 0.0
-
-    @property
-    def k_end(self) -> float:
-        """Curvature at the end (0)."""
-        return 0.0
-
-
-@dataclass(frozen=True)
-class Arc:
-    """Circular arc of constant signed curvature.
-
-    Parameters
-    ----------
-    length : float
-        Arc length in m, > 0.
-    curvature : float
-        Signed curvature 1/R in 1/m, positive for a left-hand (counter-clockwise) curve, != 0.
-    """
-
-    length: float
-    curvature: float
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Arc"))
-        k = _finite("curvature", self.curvature, "Arc")
-        if k == 0.0:
-            raise SegmentError("Arc: curvature must be != 0 (use Line for tangent track), got 0")
-        object.__setattr__(self, "curvature", k)
-
-    @property
-    def k_start(self) -> float:
-        """Curvature at the start."""
-        return self.curvature
-
-    @property
-    def k_end(self) -> float:
-        """Curvature at the end."""
-        return self.curvature
-
-
-@dataclass(frozen=True)
-class Spiral:
-    r"""Transition curve from curvature ``k_start`` to ``k_end``.
-
-    Parameters
-    ----------
-    length : float
-        Arc length in m, > 0.
-    k_start, k_end : float
-        Signed curvatures (1/m, positive to the left) at the start and the end.
-    law : str
-        A law of :mod:`track.transitions` (``"clothoid"``/``"linear"``, ``"bloss"``,
-        ``"cosine"``, ``"sine"``, ``"helmert"``/``"biquadratic"``, ``"viennese"``):
-        :math:`\kappa(s) = \kappa_s + (\kappa_e - \kappa_s) f(s/L)`; or ``"cubic_parabola"``.
-
-    Notes
-    -----
-    The cubic parabola is the curve :math:`y = x^3 / (6 R L)` in the local tangent frame at
-    its tangent point (IFC 4.3 CUBIC, track reference note §2 and §6 case 5) with :math:`L` =
-    ``length``, cut at arc length :math:`L`. Entering a curve (``k_start == 0``) the tangent
-    point is the start and :math:`1/R` = ``k_end``; leaving one (``k_end == 0``) it is the
-    mirror image, measured backwards from the tangent point at the end, with :math:`1/R` =
-    ``k_start``. Its curvature is not linear in :math:`s`, and at the curved end it is not
-    exactly :math:`1/R` (about 4 % less for R = 300 m, L = 100 m).
-    """
-
-    length: float
-    k_start: float
-    k_end: float
-    law: str = "clothoid"
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Spiral"))
-        object.__setattr__(self, "k_start", _finite("k_start", self.k_start, "Spiral"))
-        object.__setattr__(self, "k_end", _finite("k_end", self.k_end, "Spiral"))
-        name = self.law
-        if isinstance(name, str) and name.strip().lower().replace("-", "_").replace(
-            " ", "_"
-        ) in ("cubic_parabola", "cubicparabola", "cubic"):
-            if (self.k_start == 0.0) == (self.k_end == 0.0):
-                raise SegmentError(
-                    "Spiral(law='cubic_parabola') needs exactly one of k_start, k_end to be 0 "
-                    "(it starts or ends on tangent track), got "
-                    f"k_start={self.k_start!r}, k_end={self.k_end!r}"
-                )
-            object.__setattr__(self, "law", "cubic_parabola")
-            return
-        object.__setattr__(
-            self, "law", transitions.canonical_law(name, transitions.HORIZONTAL_LAWS)
-        )
-
-
-Horizontal = Union[Line, Arc, Spiral]
-
-
-# --------------------------------------------------------------------------- vertical
-
-
-@dataclass(frozen=True)
-class Grade:
-    """Constant grade (rise over horizontal run, dimensionless; 0.01 is 1 %).
-
-    Parameters
-    ----------
-    length : float
-        Horizontal length in m, > 0.
-    grade : float
-        :math:`\\tan\\theta`, positive uphill.
-    """
-
-    length: float
-    grade: float
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "Grade"))
-        object.__setattr__(self, "grade", _finite("grade", self.grade, "Grade"))
-
-    @property
-    def grade_start(self) -> float:
-        """Grade at the start."""
-        return self.grade
-
-    @property
-    def grade_end(self) -> float:
-        """Grade at the end."""
-        return self.grade
-
-
-@dataclass(frozen=True)
-class VerticalCurve:
-    r"""Parabolic vertical curve, grade linear in the horizontal distance.
-
-    :math:`z(x) = z_0 + g_1 x + (g_2 - g_1) x^2 / (2 L_v)`; vertical radius
-    :math:`R_v \approx L_v / |g_2 - g_1|` (track reference note §2, §6 case 23).
-
-    Parameters
-    ----------
-    length : float
-        Horizontal length :math:`L_v` in m, > 0.
-    grade_start, grade_end : float
-        Grades :math:`g_1, g_2` (dimensionless).
-    """
-
-    length: float
-    grade_start: float
-    grade_end: float
-
-    def __post_init__(self) -> None:
-        w = "VerticalCurve"
-        object.__setattr__(self, "length", _positive("length", self.length, w))
-        object.__setattr__(self, "grade_start", _finite("grade_start", self.grade_start, w))
-        object.__setattr__(self, "grade_end", _finite("grade_end", self.grade_end, w))
-
-
-Vertical = Union[Grade, VerticalCurve]
-
-
-# --------------------------------------------------------------------------- cant
-
-
-@dataclass(frozen=True)
-class Cant:
-    r"""Cant segment: rail head elevations relative to the gradient line (IFC convention).
-
-    :math:`D(u) = D_s + (D_e - D_s) f((u - u_0)/L)` for each rail, with the blend :math:`f`
-    of ``law`` (:mod:`track.transitions`).
-
-    Parameters
-    ----------
-    length : float
-        Horizontal length in m, > 0.
-    left_start, left_end, right_start, right_end : float
-        Elevations in m of the left and right rail heads.
-    law : str
-        ``"constant"``, ``"linear"``, ``"bloss"``, ``"cosine"``, ``"sine"``, ``"helmert"``
-        (or ``"viennese"``); aliases as in :mod:`track.transitions`. ``"constant"`` needs equal
-        start and end values.
-
-    Notes
-    -----
-    Every law blends the elevations :math:`D` themselves. For VIENNESEBEND, IFC 4.3 is read
-    by some (the ``ifc-alignment`` crate) as blending the bank angle
-    :math:`\phi = \arcsin(\Delta D/b)` instead; for a 160 mm cant on :math:`b` = 1.5 m the two
-    readings differ by at most 0.12 mm in :math:`\Delta D`.
-    """
-
-    length: float
-    left_start: float
-    left_end: float
-    right_start: float
-    right_end: float
-    law: str = "linear"
-
-    def __post_init__(self) -> None:
-        w = "Cant"
-        object.__setattr__(self, "length", _positive("length", self.length, w))
-        for name in ("left_start", "left_end", "right_start", "right_end"):
-            object.__setattr__(self, name, _finite(name, getattr(self, name), w))
-        law = transitions.canonical_law(self.law, transitions.CANT_LAWS)
-        if law == "constant" and (
-            self.left_start != self.left_end or self.right_start != self.right_end
-        ):
-            raise SegmentError(
-                "Cant(law='constant') needs equal start and end elevations, got left "
-                f"{self.left_start!r}->{self.left_end!r}, right {self.right_start!r}->"
-                f"{self.right_end!r}"
-            )
-        object.__setattr__(self, "law", law)
-
-    @classmethod
-    def superelevation(
-        cls,
-        length: float,
-        h_start: float,
-        h_end: float,
-        side: str,
-        pivot: str = "centre",
-        law: str = "linear",
-    ) -> Cant:
-        """Cant segment from a superelevation of the outer rail.
-
-        Parameters
-        ----------
-        length : float
-            Horizontal length in m.
-        h_start, h_end : float
-            Superelevation (height of the outer rail head over the inner one) in m, >= 0.
-        side : {"left", "right"}
-            The outer (raised) rail: ``"right"`` in a left-hand curve.
-        pivot : {"centre", "inner"}
-            ``"centre"``: outer rail +h/2, inner -h/2 (the gradient line stays on the
-            centreline); ``"inner"``: inner rail stays, outer rises by h (LandXML
-            ``insideRail``; the centreline rises by h/2).
-        law : str
-            Transition law.
-
-        Returns
-        -------
-        Cant
-        """
-        h0 = _finite("h_start", h_start, "Cant.superelevation")
-        h1 = _finite("h_end", h_end, "Cant.superelevation")
-        if h0 < 0 or h1 < 0:
-            raise CantError(
-                f"Cant.superelevation: superelevation must be >= 0 (give the raised rail by "
-                f"'side'), got h_start={h_start!r}, h_end={h_end!r}"
-            )
-        if side not in ("left", "right"):
-            raise CantError(f"Cant.superelevation: side must be 'left' or 'right', got {side!r}")
-        if pivot in ("centre", "center"):
-            outer, inner = (h0 / 2, h1 / 2), (-h0 / 2, -h1 / 2)
-        elif pivot in ("inner", "inside", "inside_rail", "insideRail"):
-            outer, inner = (h0, h1), (0.0, 0.0)
-        else:
-            raise CantError(
-                f"Cant.superelevation: pivot must be 'centre' or 'inner', got {pivot!r}"
-            )
-        left, right = (outer, inner) if side == "left" else (inner, outer)
-        return cls(length, left[0], left[1], right[0], right[1], law=law)
 
 
 # --------------------------------------------------------------------------- continuity
@@ -492,11 +207,11 @@ class JointContinuity:
 def _segment_list(kind: str, segs: object) -> list:
     if isinstance(segs, (Line, Arc, Spiral, Grade, VerticalCurve, Cant)):
         raise SegmentError(
-            f"Alignment: {kind} must be a sequence of segments, got a single {segs!r} (wrap it "
+            f"Alignment: {kind} must be a sequence of segments, got a single {plain(segs)} (wrap it "
             "in a list)"
         )
     if segs is None or isinstance(segs, (str, bytes)):
-        raise SegmentError(f"Alignment: {kind} must be a sequence of segments, got {segs!r}")
+        raise SegmentError(f"Alignment: {kind} must be a sequence of segments, got {plain(segs)}")
     try:
         return list(segs)  # type: ignore[call-overload]
     except TypeError:
@@ -533,6 +248,12 @@ class Alignment:
         Warn (:class:`CurvatureJumpWarning`) at every horizontal joint where the curvature
         jumps; ``False`` keeps them silent (they are still reported by
         :meth:`joint_continuity`).
+    headings : sequence of (float or None), optional
+        One per horizontal segment: its start heading (rad) where given, else (``None``, the
+        default for all) it continues the chain. A given heading that differs from the chain's
+        is a kink, warned as a :class:`ContinuityWarning` naming the joint and the angle (what a
+        file reader does where a file states a direction that its previous element does not
+        reach). Positions always chain (no gaps).
 
     Raises
     ------
@@ -542,6 +263,10 @@ class Alignment:
         A cant with :math:`|D_L - D_R| \ge b`.
     ContinuityError
         A rail head elevation jump between cant segments.
+    LimitError
+        A quadrature or arc-length table would exceed ``track._config.LIMITS.max_table``
+        entries (a spiral of huge length times curvature, an alignment of more than about
+        10**8 m); checked before allocation.
 
     Examples
     --------
@@ -562,6 +287,7 @@ class Alignment:
         heading: float = 0.0,
         rail_head_distance: float = 1.5,
         check_curvature: bool = True,
+        headings: Sequence[float | None] | None = None,
     ) -> None:
         horizontal = _segment_list("horizontal", horizontal)
         vertical = _segment_list("vertical", vertical)
@@ -577,16 +303,21 @@ class Alignment:
         for i, s in enumerate(cant):
             if not isinstance(s, Cant):
                 raise _type_error("cant", i, s, "Cant")
-        try:
-            start_arr = np.asarray(start, dtype=np.float64)
-        except (TypeError, ValueError):
-            start_arr = np.full(1, np.nan)
-        if start_arr.shape != (3,) or not np.all(np.isfinite(start_arr)):
-            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {start!r}")
+        start_arr = self._start_point(start)
         self._heading0 = _finite("heading", heading, "Alignment")
         self._b = _positive("rail_head_distance", rail_head_distance, "Alignment")
+        if not 1e-3 <= self._b <= 1e3:
+            raise SegmentError(f"Alignment: rail_head_distance {self._b!r} m is outside"
+                               " [0.001, 1000] m")
         self._start = start_arr
+        if not isinstance(check_curvature, (bool, np.bool_)):
+            raise SegmentError(f"Alignment: check_curvature must be True or False, got"
+                               f" {plain(check_curvature)}")
         self._check_curvature = bool(check_curvature)
+        self._headings = self._heading_list(headings, len(horizontal))
+        total = float(sum(s.length for s in horizontal))
+        if not math.isfinite(total):
+            raise SegmentError(f"Alignment: the horizontal lengths add up to {plain(total)} m")
         self._h_segments = tuple(horizontal)
         self._v_segments = tuple(vertical)
         self._c_segments = tuple(cant)
@@ -601,6 +332,36 @@ class Alignment:
         self._check_joints()
 
     # ------------------------------------------------------------------ construction
+
+    @staticmethod
+    def _start_point(start: object) -> NDArray[np.float64]:
+        if isinstance(start, (str, bytes)) or start is None:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {plain(start)}")
+        try:
+            vals = [_finite(f"start[{i}]", v, "Alignment") for i, v in enumerate(start)]
+        except TypeError:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got"
+                               f" {plain(start)}") from None
+        if len(vals) != 3:
+            raise SegmentError(f"Alignment: start must be 3 finite numbers, got {plain(start)}")
+        return np.array(vals, dtype=np.float64)
+
+    @staticmethod
+    def _heading_list(headings: object, n: int) -> tuple[float | None, ...] | None:
+        if headings is None:
+            return None
+        if isinstance(headings, (str, bytes)):
+            raise SegmentError(f"Alignment: headings must be a sequence, got {plain(headings)}")
+        try:
+            items = list(headings)  # type: ignore[call-overload]
+        except TypeError:
+            raise SegmentError(f"Alignment: headings must be a sequence of floats or None, got"
+                               f" {plain(headings)}") from None
+        if len(items) != n:
+            raise SegmentError(f"Alignment: headings has {len(items)} entries for {n}"
+                               " horizontal segments")
+        return tuple(None if h is None else _finite(f"headings[{i}]", h, "Alignment")
+                     for i, h in enumerate(items))
 
     def _build_horizontal(self) -> None:
         segs = self._h_segments
@@ -627,7 +388,12 @@ class Alignment:
         ftab[:, 0] = 1.0
         self._fresnel_table = ftab
         x, y, psi = float(self._start[0]), float(self._start[1]), self._heading0
+        self._h_chain_psi = np.zeros(n)
         for g, s in enumerate(segs):
+            self._check_turn(g, s)
+            self._h_chain_psi[g] = psi
+            if self._headings is not None and self._headings[g] is not None:
+                psi = self._headings[g]
             x0[g], y0[g], psi0[g] = x, y, psi
             pan_ptr[g] = len(pan_x)
             if isinstance(s, Line):
@@ -667,6 +433,7 @@ class Alignment:
                         dx, dy = float(dx[0]), float(dy[0])
                     else:
                         types[g] = K._T_QUAD
+                        self._check_panels(g, s)
                         px, py, dx, dy = self._panels_local(s, law[g])
                         pan_n[g] = px.size
                         c, sn = math.cos(psi), math.sin(psi)
@@ -718,13 +485,44 @@ class Alignment:
         :math:`\psi_c = -\kappa_s^2/(2c)`:
         :math:`x = [\cos\psi_c \Delta C - \operatorname{sgn}(c) \sin\psi_c \Delta S]/a`,
         :math:`y = [\sin\psi_c \Delta C + \operatorname{sgn}(c) \cos\psi_c \Delta S]/a`
-        (track reference note §4; ``scipy.special.fresnel`` returns (S, C)).
+        (IFC 4.3 ``IfcClothoid`` with the parent shift ``A^2 kappa_s``; Abramowitz & Stegun 7.3; ``scipy.special.fresnel`` returns (S, C)).
         """
         P = self._fresnel_table[g]
         a, shift, sgn, S0, C0, cp, sp = P.T
         S, C = fresnel(a * (t + shift))
         dC, dS = C - C0, S - S0
         return (cp * dC - sgn * sp * dS) / a, (sp * dC + sgn * cp * dS) / a
+
+    @staticmethod
+    def _panel_count(s: Spiral) -> float:
+        turn = s.length * max(abs(s.k_start), abs(s.k_end))  # may overflow to inf: refused
+        return max(float(TOL.panel_min), turn / TOL.panel_angle) + _panel_multiple(s.law)
+
+    @staticmethod
+    def _check_turn(g: int, s: Horizontal) -> None:
+        """A segment may turn by at most ``LIMITS.max_table * panel_angle`` rad (250,000 rad by
+        default): beyond, a spiral's quadrature table would be too large, and the sine and
+        cosine of an arc's turn lose their digits (or overflow)."""
+        turn = s.length * max(abs(s.k_start), abs(s.k_end))
+        limit = LIMITS.max_table * TOL.panel_angle
+        if not turn <= limit:
+            raise LimitError(
+                f"horizontal segment {g} ({type(s).__name__}, length {s.length!r} m, "
+                f"curvatures {s.k_start!r} -> {s.k_end!r} 1/m) turns by about {turn:.6g} rad, "
+                f"above the limit {limit:.6g} rad (max_table {LIMITS.max_table} x panel angle "
+                f"{TOL.panel_angle}; track.set_limits(max_table=...) raises it)"
+            )
+
+    def _check_panels(self, g: int, s: Spiral) -> None:
+        n = self._panel_count(s)
+        if n > LIMITS.max_table:
+            raise LimitError(
+                f"horizontal segment {g} (Spiral, law {plain(s.law)}, length {plain(s.length)} m, "
+                f"curvatures {plain(s.k_start)} -> {plain(s.k_end)} 1/m) turns by about "
+                f"{s.length * max(abs(s.k_start), abs(s.k_end)):.6g} rad and needs {n:.6g} "
+                f"quadrature panels, above the limit {LIMITS.max_table} "
+                "(track.set_limits(max_table=...) raises it)"
+            )
 
     @staticmethod
     def _panels_local(s: Spiral, code: int) -> tuple[NDArray, NDArray, float, float]:
@@ -751,8 +549,8 @@ class Alignment:
         total = float(sum(s.length for s in segs))
         if total > self._length * (1.0 + TOL.layout_length_rel):
             raise SegmentError(
-                f"{kind} layout is {total!r} m long, longer than the horizontal layout "
-                f"({self._length!r} m)"
+                f"{kind} layout is {plain(total)} m long, longer than the horizontal layout "
+                f"({plain(self._length)} m)"
             )
         return total
 
@@ -761,7 +559,7 @@ class Alignment:
         total = self._layout_total("vertical", segs)
         rest = self._length - total
         self._v_user = len(segs)
-        if rest > TOL.layout_length_rel * self._length:
+        if rest > max(TOL.layout_length_rel * self._length, MIN_LENGTH):
             segs.append(Grade(rest, 0.0))
         L = np.array([s.length for s in segs])
         g0 = np.array([s.grade_start for s in segs])
@@ -779,7 +577,7 @@ class Alignment:
         total = self._layout_total("cant", segs)
         rest = self._length - total
         self._c_user = len(segs)
-        if rest > TOL.layout_length_rel * self._length or not segs:
+        if rest > max(TOL.layout_length_rel * self._length, MIN_LENGTH) or not segs:
             segs.append(Cant(rest if segs else self._length, 0, 0, 0, 0, "constant"))
         b = self._b
         for i, s in enumerate(segs):
@@ -787,9 +585,9 @@ class Alignment:
                 dl, dr = getattr(s, "left_" + end), getattr(s, "right_" + end)
                 if abs(dl - dr) >= b:
                     raise CantError(
-                        f"cant segment {i}: rail head elevations left {dl!r} m, right {dr!r} m "
-                        f"at its {end} differ by {abs(dl - dr)!r} m, not below the rail head "
-                        f"distance {b!r} m"
+                        f"cant segment {i}: rail head elevations left {plain(dl)} m, right {plain(dr)} m "
+                        f"at its {end} differ by {plain(abs(dl - dr))} m, not below the rail head "
+                        f"distance {plain(b)} m"
                     )
         L = np.array([s.length for s in segs])
         self._c_list = tuple(segs)
@@ -804,8 +602,8 @@ class Alignment:
             jump = np.abs(self._c["d0"][i] - self._c["d1"][i - 1])
             if np.max(jump) > TOL.cant_abs:
                 raise ContinuityError(
-                    f"rail head elevation jumps by {float(np.max(jump))!r} m at station "
-                    f"{float(self._c_start[i])!r} (cant segment {i - 1} ends at left/right "
+                    f"rail head elevation jumps by {plain(float(np.max(jump)))} m at station "
+                    f"{plain(float(self._c_start[i]))} (cant segment {i - 1} ends at left/right "
                     f"{self._c['d1'][i - 1].tolist()}, segment {i} starts at "
                     f"{self._c['d0'][i].tolist()}"
                     + ("; the cant list ends there and the rest has no cant)"
@@ -813,6 +611,14 @@ class Alignment:
                 )
 
     def _build_arc_length(self) -> None:
+        nbrk = self._v_start.size + self._c_start.size + 2 * len(self._c_list) + 1
+        need = self._length / _ARC_PANEL + nbrk
+        if need > LIMITS.max_table:
+            raise LimitError(
+                f"an alignment of length {plain(self._length)} m needs about {need:.6g} arc-length "
+                f"panels of {_ARC_PANEL:g} m, above the limit {LIMITS.max_table} "
+                "(track.set_limits(max_table=...) raises it)"
+            )
         brk = [self._v_start, self._c_start, [self._length]]
         for u0, s in zip(self._c_start, self._c_list):
             brk.append([u0 + xi * s.length for xi in transitions.KINKS.get(s.law, ())])
@@ -913,6 +719,13 @@ class Alignment:
         segs = self._h_segments
         for i in range(1, len(segs)):
             u = float(self._h_start[i])
+            kink = float(self._h_arrays["psi0"][i] - self._h_chain_psi[i])
+            if kink != 0.0:
+                warnings.warn(
+                    f"horizontal joint {i} at station {plain(u)}: the given start heading of "
+                    f"{type(segs[i]).__name__} {i} kinks the alignment by {kink:+.6g} rad",
+                    ContinuityWarning, stacklevel=3,
+                )
             k_left = self._curv_end(i - 1)
             k_right = segs[i].k_start
             tol = TOL.curvature_abs + TOL.curvature_rel * max(abs(k_left), abs(k_right))
@@ -922,10 +735,10 @@ class Alignment:
             note = ""
             if isinstance(left, Spiral) and left.law == "cubic_parabola":
                 note = (f"; the cubic parabola's end curvature is not its nominal k_end "
-                        f"{left.k_end!r} 1/m")
+                        f"{plain(left.k_end)} 1/m")
             warnings.warn(
-                f"horizontal joint {i} at station {u!r}: curvature jumps from {k_left!r} 1/m "
-                f"(end of {type(left).__name__} {i - 1}) to {k_right!r} 1/m (start of "
+                f"horizontal joint {i} at station {plain(u)}: curvature jumps from {plain(k_left)} 1/m "
+                f"(end of {type(left).__name__} {i - 1}) to {plain(k_right)} 1/m (start of "
                 f"{type(right).__name__} {i}), by {k_right - k_left:+.6g} 1/m{note}",
                 CurvatureJumpWarning, stacklevel=3,
             )
@@ -941,17 +754,17 @@ class Alignment:
             if gap > TOL.cant_abs:
                 d = self._cant(np.array([u]))[0]
                 warnings.warn(
-                    f"vertical joint {i} at station {u!r}: grade jumps from {g_left!r} to "
-                    f"{g_right!r} under cant (rail heads left {float(d[0])!r} m, right "
-                    f"{float(d[1])!r} m): the track frame turns about a banked lateral axis and "
+                    f"vertical joint {i} at station {plain(u)}: grade jumps from {plain(g_left)} to "
+                    f"{plain(g_right)} under cant (rail heads left {plain(float(d[0]))} m, right "
+                    f"{plain(float(d[1]))} m): the track frame turns about a banked lateral axis and "
                     f"each rail is torn apart by a gap of {gap:.6g} m along the track{ends}; "
                     "give a vertical curve there (rails cannot be meshed across the gap)",
                     RailGapWarning, stacklevel=3,
                 )
             else:
                 warnings.warn(
-                    f"vertical joint {i} at station {u!r}: grade jumps from {g_left!r} to "
-                    f"{g_right!r} (a kink in the profile{ends})",
+                    f"vertical joint {i} at station {plain(u)}: grade jumps from {plain(g_left)} to "
+                    f"{plain(g_right)} (a kink in the profile{ends})",
                     ContinuityWarning, stacklevel=3,
                 )
 
@@ -986,8 +799,8 @@ class Alignment:
         out = (flat < -tol) | (flat > self._length + tol)
         if np.any(out):
             raise StationError(
-                f"station {float(flat[out][0])!r} m is outside the alignment "
-                f"[0, {self._length!r}] m"
+                f"station {plain(float(flat[out][0]))} m is outside the alignment "
+                f"[0, {plain(self._length)}] m"
             )
         return np.clip(flat, 0.0, self._length), shape
 
@@ -1151,7 +964,7 @@ class Alignment:
         \bar D''')` (parabolic vertical curves have :math:`g'' = 0`).
         """
         if der not in (0, 1, 2, 3):
-            raise StationError(f"position derivative order must be 0..3, got {der!r}")
+            raise StationError(f"position derivative order must be 0..3, got {plain(der)}")
         uu, shape = self._stations(u)
         out = np.empty((uu.size, 3))
         if der == 0:
@@ -1194,7 +1007,7 @@ class Alignment:
         :math:`\phi'' = \Delta''/\sqrt{b^2-\Delta^2} + \Delta\Delta'^2/(b^2-\Delta^2)^{3/2}`.
         """
         if der not in (0, 1, 2):
-            raise StationError(f"euler derivative order must be 0..2, got {der!r}")
+            raise StationError(f"euler derivative order must be 0..2, got {plain(der)}")
         uu, shape = self._stations(u)
         _, _, psi, k, dk = self._horizontal(uu)
         _, g, dg = self._vertical(uu)
@@ -1259,7 +1072,7 @@ class Alignment:
         r"""Signed horizontal curvature :math:`\kappa = d\psi/du` (der 0) or
         :math:`d\kappa/du` (der 1), positive to the left; shape of ``u``."""
         if der not in (0, 1):
-            raise StationError(f"curvature derivative order must be 0 or 1, got {der!r}")
+            raise StationError(f"curvature derivative order must be 0 or 1, got {plain(der)}")
         uu, shape = self._stations(u)
         _, _, _, k, dk = self._horizontal(uu)
         return (k if der == 0 else dk).reshape(shape)
@@ -1289,7 +1102,7 @@ class Alignment:
         (m, 2) float or (2,) float
         """
         if der not in (0, 1, 2, 3):
-            raise StationError(f"cant derivative order must be 0..3, got {der!r}")
+            raise StationError(f"cant derivative order must be 0..3, got {plain(der)}")
         uu, shape = self._stations(u)
         return self._shape(self._cant(uu, der), shape, (2,))
 
@@ -1325,7 +1138,7 @@ class Alignment:
         bad = ~((flat >= -tol) & (flat <= self._arc_total + tol))
         if np.any(bad):
             raise StationError(
-                f"arc length {float(flat[bad][0])!r} m is outside [0, {self._arc_total!r}] m"
+                f"arc length {plain(float(flat[bad][0]))} m is outside [0, {plain(self._arc_total)}] m"
             )
         target = np.clip(flat, 0.0, self._arc_total)
         u = target * (self._length / self._arc_total)
@@ -1366,7 +1179,7 @@ class Alignment:
         )
         if abs(self._joints[i] - u) > tol:
             raise StationError(
-                f"station {u_joint!r} m is not a joint; joints are {self._joints.tolist()}"
+                f"station {plain(u_joint)} m is not a joint; joints are {self._joints.tolist()}"
             )
         uj = np.array([self._joints[i]] * 2)
         sides = []
@@ -1420,9 +1233,9 @@ class Alignment:
 
     def __repr__(self) -> str:
         return (
-            f"Alignment(length={self._length!r}, horizontal={len(self._h_segments)} segments, "
+            f"Alignment(length={plain(self._length)}, horizontal={len(self._h_segments)} segments, "
             f"vertical={len(self._v_segments)}, cant={len(self._c_segments)}, "
-            f"rail_head_distance={self._b!r})"
+            f"rail_head_distance={plain(self._b)})"
         )
 
 
@@ -1433,7 +1246,7 @@ def _panel_multiple(law: str) -> int:
     for xi in transitions.KINKS.get(law, ()):
         den = Fraction(xi).limit_denominator(1000)
         if abs(float(den) - xi) > 1e-15:
-            raise SegmentError(f"kink {xi!r} of law {law!r} is not a simple fraction")
+            raise SegmentError(f"kink {plain(xi)} of law {plain(law)} is not a simple fraction")
         m = math.lcm(m, den.denominator)
     return m
 
@@ -1490,7 +1303,7 @@ def station_array(u: object, what: str = "station") -> tuple[NDArray[np.float64]
         if found or kind != "O":
             kind_name = type(bad).__name__
             raise StationError(
-                f"{what} must be a real number, got {kind_name} {bad!r}"
+                f"{what} must be a real number, got {kind_name} {plain(bad)}"
                 + (f" in {_describe(u)}" if raw.ndim else "")
             )
         arr = raw.astype(np.float64)
@@ -1499,7 +1312,7 @@ def station_array(u: object, what: str = "station") -> tuple[NDArray[np.float64]
     if not np.all(finite):
         i = int(np.flatnonzero(~finite)[0])
         where = f" (index {i})" if arr.ndim else ""
-        raise StationError(f"{what} must be finite, got {float(flat[i])!r}{where}")
+        raise StationError(f"{what} must be finite, got {plain(float(flat[i]))}{where}")
     return flat, arr.shape
 
 
@@ -1507,7 +1320,7 @@ def _finite_station(u: object) -> float:
     try:
         v = float(u)  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise StationError(f"station must be a real number, got {u!r}") from None
+        raise StationError(f"station must be a real number, got {plain(u)}") from None
     if not math.isfinite(v):
-        raise StationError(f"station must be finite, got {u!r}")
+        raise StationError(f"station must be finite, got {plain(u)}")
     return v

@@ -13,7 +13,8 @@ blend with its derivatives :math:`f', f'', f'''` (with respect to :math:`\xi`) a
 
 Laws (IFC 4.3 ``IfcAlignmentHorizontalSegmentTypeEnum`` / ``IfcAlignmentCantSegmentTypeEnum``;
 formulas as in the buildingSMART IFC alignment tutorial, "Section 2 - Horizontal Alignment",
-summarised in the track reference note §2):
+IFC 4.3 ``IfcClothoid``, ``IfcSecondOrderPolynomialSpiral``, ``IfcThirdOrderPolynomialSpiral``,
+``IfcCosineSpiral``, ``IfcSineSpiral``, ``IfcSeventhOrderPolynomialSpiral``):
 
 ============ ================================================ ==========================
 name         :math:`f(\xi)`                                   IFC
@@ -45,7 +46,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from track.errors import SegmentError, StationError
+from track.errors import SegmentError, StationError, plain
 
 __all__ = [
     "LAWS",
@@ -110,12 +111,12 @@ def canonical_law(name: str, allowed: tuple[str, ...] = LAWS) -> str:
         If the name is not a known law, or not one of ``allowed``.
     """
     if not isinstance(name, str):
-        raise SegmentError(f"transition law must be a string, got {name!r}")
+        raise SegmentError(f"transition law must be a string, got {plain(name)}")
     key = name.strip().lower().replace("_", "").replace("-", "").replace(" ", "")
     key = ALIASES.get(key, key)
     if key not in allowed:
         raise SegmentError(
-            f"unknown transition law {name!r}; expected one of {sorted(allowed)}"
+            f"unknown transition law {plain(name)}; expected one of {sorted(allowed)}"
             f" or an alias {sorted(a for a, c in ALIASES.items() if c in allowed)}"
         )
     return key
@@ -127,11 +128,13 @@ def law_code(name: str, allowed: tuple[str, ...] = LAWS) -> int:
 
 
 def _check_t(t: ArrayLike) -> NDArray[np.float64]:
-    t = np.asarray(t, dtype=np.float64)
+    from track.segments import real_array
+
+    t = real_array("normalised parameter", t, StationError)
     bad = ~((t >= 0.0) & (t <= 1.0))
     if np.any(bad):
         raise StationError(
-            f"normalised parameter must lie in [0, 1], got {t[bad].ravel()[0]!r}"
+            f"normalised parameter must lie in [0, 1], got {plain(t[bad].ravel()[0])}"
         )
     return t
 
@@ -170,7 +173,7 @@ def blend(law: str, t: ArrayLike, der: int = 0) -> NDArray[np.float64]:
     """
     name = canonical_law(law)
     if der not in (-1, 0, 1, 2, 3):
-        raise SegmentError(f"blend derivative order must be -1..3, got {der!r}")
+        raise SegmentError(f"blend derivative order must be -1..3, got {plain(der)}")
     x = _check_t(t)
     zero = np.zeros_like(x)
     pi = np.pi

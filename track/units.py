@@ -3,7 +3,8 @@ r"""Industry units at the edges of :mod:`track`; SI (m, rad, m/s) inside.
 * :func:`convert` - linear conversions within one dimension (length, speed, angle, grade,
   curvature), ``convert(3.0, "in", "mm")``; unknown units or mixed dimensions raise
   :class:`~track.errors.UnitError`.
-* Degree of curve (US practice, 100 ft station, track reference note §2):
+* Degree of curve (US practice, 100 ft station; AREMA Manual for Railway Engineering ch. 5 for the
+  chord definition, AASHTO *A Policy on Geometric Design* for the arc definition):
 
   - chord definition (railroads): :math:`\sin(D/2) = (S/2)/R`, :math:`S` = 100 ft;
   - arc definition (highways): :math:`D = S/R` (rad), i.e. :math:`R = 5729.578/D` ft.
@@ -35,7 +36,8 @@ import re
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from track.errors import CantError, UnitError
+from track.errors import CantError, UnitError, plain
+from track.segments import real_array, real_number
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -111,7 +113,7 @@ UNITS: dict[str, tuple[str, float]] = {
 
 def _unit(name: str) -> tuple[str, float]:
     if not isinstance(name, str) or name.strip() not in UNITS:
-        raise UnitError(f"unknown unit {name!r}; known units are {sorted(UNITS)}")
+        raise UnitError(f"unknown unit {plain(name)}; known units are {sorted(UNITS)}")
     return UNITS[name.strip()]
 
 
@@ -122,16 +124,19 @@ def unit_dimension(name: str) -> str:
 
 
 def _array(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    try:
-        a = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise UnitError(f"{name} must be numeric, got {value!r}") from None
-    if np.any(np.isnan(a)):
-        raise UnitError(f"{name} must not be NaN, got {value!r}")
-    return a
+    return real_array(name, value, UnitError, finite=False)
 
 
-def _out(a: NDArray[np.float64]) -> NDArray[np.float64] | float:
+def _out(a: NDArray[np.float64], source: NDArray[np.float64] | None = None,
+         what: str = "result") -> NDArray[np.float64] | float:
+    """``a`` as a float (0-d) or array; with ``source`` given, a non-finite entry of ``a``
+    from a finite entry of ``source`` (an overflow) raises :class:`UnitError`."""
+    if source is not None:
+        over = ~np.isfinite(a) & np.isfinite(np.broadcast_to(source, a.shape))
+        if np.any(over):
+            i = int(np.flatnonzero(over.ravel())[0])
+            raise UnitError(f"{what} of {float(np.broadcast_to(source, a.shape).ravel()[i])!r}"
+                            " overflows the float range")
     return float(a) if a.ndim == 0 else a
 
 
@@ -167,14 +172,15 @@ def convert(value: ArrayLike, from_unit: str, to_unit: str) -> NDArray[np.float6
     d_to, f_to = _unit(to_unit)
     if d_from != d_to:
         raise UnitError(
-            f"cannot convert {from_unit!r} ({d_from}) to {to_unit!r} ({d_to})"
+            f"cannot convert {plain(from_unit)} ({d_from}) to {plain(to_unit)} ({d_to})"
         )
-    return _out(_array("value", value) * (f_from / f_to))
+    a = _array("value", value)
+    return _out(a * (f_from / f_to), a, f"{from_unit} -> {to_unit} of")
 
 
 def _definition(definition: str) -> str:
     if definition not in ("chord", "arc"):
-        raise UnitError(f"degree-of-curve definition must be 'chord' or 'arc', got {definition!r}")
+        raise UnitError(f"degree-of-curve definition must be 'chord' or 'arc', got {plain(definition)}")
     return definition
 
 
@@ -213,12 +219,13 @@ def degree_of_curve_to_radius(
     if np.any(~((d > 0) & (d < lim))):
         raise UnitError(
             f"degree of curve must lie in (0, {lim}) degrees for the {definition} definition,"
-            f" got {d[~((d > 0) & (d < lim))].ravel()[0]!r}"
+            f" got {plain(d[~((d > 0) & (d < lim))].ravel()[0])}"
         )
+    station = _positive("station", station)
     r = np.radians(d)
     if definition == "chord":
-        return _out(0.5 * station / np.sin(0.5 * r))
-    return _out(station / r)
+        return _out(0.5 * station / np.sin(0.5 * r), d, "the radius of degree of curve")
+    return _out(station / r, d, "the radius of degree of curve")
 
 
 def radius_to_degree_of_curve(
@@ -228,15 +235,16 @@ def radius_to_degree_of_curve(
     :func:`degree_of_curve_to_radius`); the chord definition needs :math:`R > S/2`."""
     _definition(definition)
     rr = _array("radius", radius)
+    station = _positive("station", station)
     lim = 0.5 * station if definition == "chord" else 0.0
     if np.any(~(rr > lim)):
         raise UnitError(
             f"radius must be > {lim} m for the {definition} definition, got "
-            f"{rr[~(rr > lim)].ravel()[0]!r}"
+            f"{plain(rr[~(rr > lim)].ravel()[0])}"
         )
     if definition == "chord":
-        return _out(np.degrees(2.0 * np.arcsin(0.5 * station / rr)))
-    return _out(np.degrees(station / rr))
+        return _out(np.degrees(2.0 * np.arcsin(0.5 * station / rr)), rr, "the degree of radius")
+    return _out(np.degrees(station / rr), rr, "the degree of radius")
 
 
 def degree_of_curve_to_curvature(
@@ -277,14 +285,14 @@ def angle_to_grade(angle: ArrayLike) -> NDArray[np.float64] | float:
     r"""Grade :math:`g = \tan\theta` of an inclination in rad, :math:`|\theta| < \pi/2`."""
     a = _array("angle", angle)
     if np.any(np.abs(a) >= 0.5 * math.pi):
-        raise UnitError(f"inclination must be below pi/2 in magnitude, got {angle!r}")
+        raise UnitError(f"inclination must be below pi/2 in magnitude, got {plain(angle)}")
     return _out(np.tan(a))
 
 
 def _positive(name: str, value: float) -> float:
-    v = float(value)
+    v = real_number(name, value, "track.units", UnitError)
     if not (math.isfinite(v) and v > 0):
-        raise UnitError(f"{name} must be finite and > 0, got {value!r}")
+        raise UnitError(f"{name} must be finite and > 0, got {v!r}")
     return v
 
 
@@ -302,8 +310,8 @@ def bank_angle(
     h = _array("superelevation", superelevation)
     if np.any(np.abs(h) >= b):
         raise CantError(
-            f"superelevation {h[np.abs(h) >= b].ravel()[0]!r} m is not below the rail head "
-            f"distance {b!r} m"
+            f"superelevation {plain(h[np.abs(h) >= b].ravel()[0])} m is not below the rail head "
+            f"distance {plain(b)} m"
         )
     return _out(np.arcsin(h / b))
 
@@ -345,7 +353,7 @@ def equilibrium_cant(
     v = _array("speed", speed)
     r = _array("radius", radius)
     if np.any(~(r > 0)):
-        raise UnitError(f"radius must be > 0, got {radius!r}")
+        raise UnitError(f"radius must be > 0, got {plain(radius)}")
     a = v * v / (g * r)
     return _out(b * a / np.sqrt(1.0 + a * a) if exact else b * a)
 
@@ -395,8 +403,8 @@ def max_speed(
     r = _array("radius", radius)
     if np.any(total < 0) or np.any(~(r > 0)):
         raise UnitError(
-            f"need radius > 0 and applied cant + deficiency >= 0, got radius {radius!r}, "
-            f"total {total!r}"
+            f"need radius > 0 and applied cant + deficiency >= 0, got radius {plain(radius)}, "
+            f"total {plain(total)}"
         )
     return _out(np.sqrt(g * r * total / b))
 
@@ -419,7 +427,7 @@ def arema_cant_coefficient(
     Returns
     -------
     float
-        About 0.0007 (0.0007001 for 60 in and the chord definition, track reference §6 #21).
+        About 0.0007 (0.0007001 for 60 in and the chord definition, E = 60 V^2/(g R), V in mph, R in ft).
     """
     b = _positive("base", base)
     r1 = float(degree_of_curve_to_radius(1.0, definition))
@@ -431,7 +439,7 @@ def inclination_angle(denominator: ArrayLike) -> NDArray[np.float64] | float:
     """Angle in rad of a rail inclination 1:n (``inclination_angle(20)`` for 1:20)."""
     n = _array("inclination denominator", denominator)
     if np.any(~(n > 0)):
-        raise UnitError(f"inclination 1:n needs n > 0, got {denominator!r}")
+        raise UnitError(f"inclination 1:n needs n > 0, got {plain(denominator)}")
     return _out(np.arctan(1.0 / n))
 
 
@@ -441,9 +449,9 @@ _STATION_RE = re.compile(r"^\s*([+-]?)(\d+)\+(\d+(?:\.\d*)?)\s*$")
 def format_station(station: float, unit: str = "m", decimals: int = 3) -> str:
     """Chainage text: ``12+345.678`` (unit ``"m"``: km + m) or ``123+45.67``
     (unit ``"ft"``: 100 ft stations + ft) of a station given in m."""
-    s = float(station)
+    s = real_number("station", station, "format_station", UnitError)
     if not math.isfinite(s):
-        raise UnitError(f"station must be finite, got {station!r}")
+        raise UnitError(f"station must be finite, got {plain(station)}")
     if unit == "m":
         big, width = 1000.0, 3
         val = s
@@ -451,7 +459,7 @@ def format_station(station: float, unit: str = "m", decimals: int = 3) -> str:
         big, width = 100.0, 2
         val = s / _FT
     else:
-        raise UnitError(f"station unit must be 'm' or 'ft', got {unit!r}")
+        raise UnitError(f"station unit must be 'm' or 'ft', got {plain(unit)}")
     sign = "-" if val < 0 else ""
     val = round(abs(val), decimals)
     whole = int(val // big)
@@ -465,15 +473,15 @@ def parse_station(text: str, unit: str = "m") -> float:
     (unit ``"ft"``); :class:`~track.errors.UnitError` if malformed."""
     mt = _STATION_RE.match(text) if isinstance(text, str) else None
     if mt is None:
-        raise UnitError(f"malformed station {text!r}; expected e.g. '12+345.678'")
+        raise UnitError(f"malformed station {plain(text)}; expected e.g. '12+345.678'")
     sign = -1.0 if mt.group(1) == "-" else 1.0
     whole, rest = float(mt.group(2)), float(mt.group(3))
     if unit == "m":
         if rest >= 1000.0:
-            raise UnitError(f"station {text!r}: metres part must be below 1000")
+            raise UnitError(f"station {plain(text)}: metres part must be below 1000")
         return sign * (whole * 1000.0 + rest)
     if unit == "ft":
         if rest >= 100.0:
-            raise UnitError(f"station {text!r}: feet part must be below 100")
+            raise UnitError(f"station {plain(text)}: feet part must be below 100")
         return sign * (whole * 100.0 + rest) * _FT
-    raise UnitError(f"station unit must be 'm' or 'ft', got {unit!r}")
+    raise UnitError(f"station unit must be 'm' or 'ft', got {plain(unit)}")
