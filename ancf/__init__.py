@@ -54,6 +54,11 @@ objectivity          -- defect of an interpolation under a rigid rotation of the
 (SO(3) maps and Euler angles: ``ancf.so3``; reference curves: ``ancf.reference_curves``;
 all of them: ``ancf.rotation``)
 
+CAD exchange (``import ancf.cad``)
+----------------------------------
+write_iges, write_step, write_dxf, write_mesh, write -- IGES 5.3, STEP AP214, DXF SPLINE and
+                                                      STL/PLY/OBJ/GLB files (``ancf.cad``)
+
 Errors
 ------
 AncfError, MeshError, ParameterError, BSplineError, ConvergenceError

@@ -80,6 +80,8 @@ def _helix(x, nu=0):
 
 
 def _surfaces():
+    # the package's own surface class where it exists; the other surfaces stay duck-typed
+    _Surface = getattr(ancf, "BSplineSurface", Surf)
     rng = np.random.default_rng(41)
     tu = np.array([0, 0, 0, 0, 0.4, 1, 1, 1, 1.0])
     tv = np.array([0, 0, 0, 0, 2, 2, 2, 2.0])  # v in [0, 2]: catches parameter rescaling
@@ -99,7 +101,7 @@ def _surfaces():
     cyl = np.stack([ring, ring + [0, 0, 2]], axis=1)
     return {
         "rational_bicubic": Surf(tu, tv, 3, 3, C, rng.uniform(0.5, 1.5, (5, 4))),
-        "polynomial_2x3": Surf(tu2, tv2, 2, 3, D),
+        "polynomial_2x3": _Surface(tu2, tv2, 2, 3, D),
         "quarter_cylinder": Surf(np.r_[0, 0, 0, 1, 1, 1.0], np.r_[0, 0, 1, 1.0], 2, 1, cyl,
                                  np.array([[1, 1], [S2, S2], [1, 1]])),
     }
@@ -195,16 +197,18 @@ def c0_pieces(c):
     return 1 + int(np.sum(m[1:-1] >= spl.k))
 
 
-def _curve_pieces(gmsh, free, c, name):
-    """The free edges that make up curve ``c`` (one, or its C1 pieces), each checked against
-    scipy at its own parameters; returns (tags, worst relative error)."""
+def _curve_pieces(gmsh, free, c, name, taken=()):
+    """The free edges (not in ``taken``) that make up curve ``c`` (one, or its C1 pieces),
+    each checked against scipy at its own parameters; returns (tags, worst relative error).
+    Of two edges over the same range (equal curves in one file) the first is taken."""
     spl = c.spline if isinstance(c, ancf.RationalBSpline) else c
     a, b = spl.t[spl.k], spl.t[-spl.k - 1]
     scale = size(ref_curve(c, np.linspace(a, b, 50)))
     pieces, worst = [], 0.0
     for tag in free:
         lo, hi = (float(v[0]) for v in gmsh.model.getParametrizationBounds(1, tag))
-        if lo < a - 1e-12 or hi > b + 1e-12:
+        if (tag in taken or lo < a - 1e-12 or hi > b + 1e-12
+                or any(p[0] == lo and p[1] == hi for p in pieces)):
             continue
         x = np.unique(np.r_[np.linspace(lo, hi, 9), spl.t[(spl.t >= lo) & (spl.t <= hi)]])
         got = np.array(gmsh.model.getValue(1, tag, x)).reshape(-1, 3) / 1000.0  # OCC: mm
@@ -236,7 +240,7 @@ def test_occ_reads_curves_and_surfaces(occ, tmp_path, rng, fmt, units):
     worst = 0.0
     used = []
     for name, c in CURVES.items():
-        tags, err = _curve_pieces(occ, free, c, name)
+        tags, err = _curve_pieces(occ, free, c, name, taken=used)
         assert len(tags) == (c0_pieces(c) if fmt == "iges" else 1)
         used += tags
         worst = max(worst, err)
@@ -663,7 +667,7 @@ def test_random_curves_read_by_occ(occ, tmp_path, curves, units, fmt):
     assert len(free) == n
     used = []
     for name, c in named.items():
-        tags, err = _curve_pieces(occ, free, c, name)
+        tags, err = _curve_pieces(occ, free, c, name, taken=used)
         assert err < 1e-9
         used += tags
     assert sorted(used) == sorted(free)
