@@ -133,6 +133,7 @@ def step_text(curves: list[CurveData], surfaces: list[SurfaceData], units: str =
           f"#{app})")
     pc = w.add(f"PRODUCT_CONTEXT('',#{app},'mechanical')")
     prod = w.add(f"PRODUCT({_string(product)},{_string(product)},'',(#{pc}))")
+    w.add(f"PRODUCT_RELATED_PRODUCT_CATEGORY('part',$,(#{prod}))")
     pdf = w.add(f"PRODUCT_DEFINITION_FORMATION('','',#{prod})")
     pdc = w.add(f"PRODUCT_DEFINITION_CONTEXT('part definition',#{app},'design')")
     pd = w.add(f"PRODUCT_DEFINITION('design','',#{pdf},#{pdc})")
@@ -204,7 +205,7 @@ def write_step(path, curves=(), surfaces=(), units: str = "m", *, tolerance: flo
     >>> c = BSpline([0, 0, 0, 1, 1, 1], [[0, 0, 0], [1, 1, 0], [2, 0, 1]], 2)
     >>> p = write_step(os.path.join(tempfile.mkdtemp(), "arc.step"), {"arc": c})
     >>> [l for l in p.read_text().splitlines() if "B_SPLINE" in l][0][4:]
-    "B_SPLINE_CURVE_WITH_KNOTS('arc',2,(#14,#15,#16),.UNSPECIFIED.,.F.,.F.,(3,3),(0.0,1.0),.UNSPECIFIED.);"
+    "B_SPLINE_CURVE_WITH_KNOTS('arc',2,(#15,#16,#17),.UNSPECIFIED.,.F.,.F.,(3,3),(0.0,1.0),.UNSPECIFIED.);"
     """
     cs, ss = curve_records(curves), surface_records(surfaces)
     if not cs and not ss:
