@@ -41,15 +41,17 @@ def _pack(tokens: list[str], width: int) -> list[str]:
             split.extend([t] if len(t) <= width else
                          [t[i:i + width] for i in range(0, len(t), width)])
         tokens = split
-    lens = np.fromiter((len(t) for t in tokens), dtype=np.int64, count=len(tokens))
-    cum = np.concatenate([[0], np.cumsum(lens)])
-    lines = []
-    i = 0
-    n = len(tokens)
-    while i < n:
-        j = int(np.searchsorted(cum, cum[i] + width, side="right")) - 1
-        lines.append("".join(tokens[i:j]))
-        i = j
+    lines: list[str] = []
+    cur: list[str] = []
+    used = 0
+    for t in tokens:  # greedy: string formatting, one pass over the tokens
+        if used + len(t) > width and cur:
+            lines.append("".join(cur))
+            cur, used = [], 0
+        cur.append(t)
+        used += len(t)
+    if cur:
+        lines.append("".join(cur))
     return lines
 
 
