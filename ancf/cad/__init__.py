@@ -33,6 +33,7 @@ CadError
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -70,7 +71,8 @@ WRITERS: dict[str, Writer] = {
 }
 
 
-def write(path, curves=(), surfaces=(), meshes=(), units: str = "m", **options) -> Path:
+def write(path: str | os.PathLike, curves: object = (), surfaces: object = (),
+          meshes: object = (), units: str = "m", **options) -> Path:
     """Write curves, surfaces or meshes to ``path`` in the format of its suffix.
 
     Parameters

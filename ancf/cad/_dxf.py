@@ -9,10 +9,10 @@ Each curve goes on a layer named after it (characters DXF forbids in layer names
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
-import numpy as np
 
 from ancf.cad._common import CadError, atomic_path, curve_records, unit
 
@@ -40,7 +40,7 @@ def _layer(name: str, used: set[str]) -> str:
     return lay
 
 
-def write_dxf(path, curves, units: str = "m") -> Path:
+def write_dxf(path: str | os.PathLike, curves: object, units: str = "m") -> Path:
     """Write B-spline curves to a DXF file as SPLINE entities (needs ``ezdxf``).
 
     Parameters

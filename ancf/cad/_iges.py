@@ -11,6 +11,7 @@ directory entry (2.2.4.4.18) and, in full, a Name property pointed to from its p
 from __future__ import annotations
 
 import datetime as _dt
+import os
 from pathlib import Path
 
 import numpy as np
@@ -171,8 +172,9 @@ def iges_text(curves: list[CurveData], surfaces: list[SurfaceData], units: str =
     return "\n".join(out) + "\n"
 
 
-def write_iges(path, curves=(), surfaces=(), units: str = "m", *, tolerance: float | None = None,
-               product: str | None = None, author: str = "", organization: str = "") -> Path:
+def write_iges(path: str | os.PathLike, curves: object = (), surfaces: object = (),
+               units: str = "m", *, tolerance: float | None = None, product: str | None = None,
+               author: str = "", organization: str = "") -> Path:
     """Write B-spline curves and surfaces to an IGES 5.3 file.
 
     Parameters

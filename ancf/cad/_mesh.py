@@ -8,6 +8,7 @@ seam, a collapsed pole) are welded, so a closed surface gives a watertight mesh.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -115,8 +116,8 @@ def _is_mesh(obj: object) -> bool:
     return hasattr(obj, "vertices") and hasattr(obj, "faces")
 
 
-def write_mesh(path, meshes=(), surfaces=(), units: str = "m", *, per_span: int = 8,
-               flip: bool = False) -> Path:
+def write_mesh(path: str | os.PathLike, meshes: object = (), surfaces: object = (),
+               units: str = "m", *, per_span: int = 8, flip: bool = False) -> Path:
     """Write triangle meshes (and tessellated B-spline surfaces) as STL, PLY, OBJ or GLB.
 
     Parameters

@@ -13,6 +13,7 @@ unit (``SI_UNIT``, ISO 10303-41) and the model resolution (``UNCERTAINTY_MEASURE
 from __future__ import annotations
 
 import datetime as _dt
+import os
 from pathlib import Path
 
 import numpy as np
@@ -174,8 +175,9 @@ def step_text(curves: list[CurveData], surfaces: list[SurfaceData], units: str =
     return "\n".join(header + body + ["ENDSEC;", "END-ISO-10303-21;"]) + "\n"
 
 
-def write_step(path, curves=(), surfaces=(), units: str = "m", *, tolerance: float | None = None,
-               product: str | None = None, author: str = "", organization: str = "") -> Path:
+def write_step(path: str | os.PathLike, curves: object = (), surfaces: object = (),
+               units: str = "m", *, tolerance: float | None = None, product: str | None = None,
+               author: str = "", organization: str = "") -> Path:
     """Write B-spline curves and surfaces to a STEP AP214 file.
 
     Parameters
