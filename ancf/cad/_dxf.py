@@ -13,7 +13,6 @@ import os
 import re
 from pathlib import Path
 
-
 from ancf.cad._common import CadError, atomic_path, curve_records, unit
 
 __all__ = ["write_dxf"]
