@@ -11,6 +11,7 @@ directory entry (2.2.4.4.18) and, in full, a Name property pointed to from its p
 from __future__ import annotations
 
 import datetime as _dt
+import os
 from pathlib import Path
 
 import numpy as np
@@ -41,15 +42,17 @@ def _pack(tokens: list[str], width: int) -> list[str]:
             split.extend([t] if len(t) <= width else
                          [t[i:i + width] for i in range(0, len(t), width)])
         tokens = split
-    lens = np.fromiter((len(t) for t in tokens), dtype=np.int64, count=len(tokens))
-    cum = np.concatenate([[0], np.cumsum(lens)])
-    lines = []
-    i = 0
-    n = len(tokens)
-    while i < n:
-        j = int(np.searchsorted(cum, cum[i] + width, side="right")) - 1
-        lines.append("".join(tokens[i:j]))
-        i = j
+    lines: list[str] = []
+    cur: list[str] = []
+    used = 0
+    for t in tokens:  # greedy: string formatting, one pass over the tokens
+        if used + len(t) > width and cur:
+            lines.append("".join(cur))
+            cur, used = [], 0
+        cur.append(t)
+        used += len(t)
+    if cur:
+        lines.append("".join(cur))
     return lines
 
 
@@ -169,8 +172,9 @@ def iges_text(curves: list[CurveData], surfaces: list[SurfaceData], units: str =
     return "\n".join(out) + "\n"
 
 
-def write_iges(path, curves=(), surfaces=(), units: str = "m", *, tolerance: float | None = None,
-               product: str | None = None, author: str = "", organization: str = "") -> Path:
+def write_iges(path: str | os.PathLike, curves: object = (), surfaces: object = (),
+               units: str = "m", *, tolerance: float | None = None, product: str | None = None,
+               author: str = "", organization: str = "") -> Path:
     """Write B-spline curves and surfaces to an IGES 5.3 file.
 
     Parameters
