@@ -16,7 +16,7 @@ class Tolerances:
     wheel_step: float = 1e-4
     #: lateral step at which the search scans the gap for its minima (a multiple of
     #: ``wheel_step``); minima closer than about twice this merge
-    scan_step: float = 4e-4
+    scan_step: float = 5e-4
     #: lateral step of the rail cross-section table (the rail is evaluated there)
     rail_step: float = 1e-4
     #: sampling step of the analytic S1002 profile between its section joins
@@ -26,6 +26,9 @@ class Tolerances:
     prominence: float = 1e-6
     #: gap minima more than this above the lowest one of the wheel are not reported
     report_window: float = 2e-3
+    #: rigid-contact tables (Delta r): refine only the minima within this of the lowest one
+    #: (above the sampling error of a minimum's gap at ``scan_step``, about 2e-6 m)
+    table_window: float = 2e-5
     #: most contact points reported per wheel
     max_contacts: int = 6
     #: golden-section refinement of a gap minimum: bracket width at which it stops

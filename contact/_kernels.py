@@ -88,39 +88,52 @@ def _linear(x, xs, f):
 
 
 @numba.jit(**JIT)
-def _locus_point(yw, zw, dzw, rnom, e, M, o):
+def _locus_constants(M):
+    """``(cos alpha, sin alpha, t_y / R)`` of the contact locus for the placement ``M``:
+    the rail axis in wheel coordinates is ``t = M[0]``, ``R = sqrt(t_x^2 + t_z^2)``,
+    ``alpha = atan2(t_z, t_x)``."""
+    tx = M[0, 0]
+    ty = M[0, 1]
+    tz = M[0, 2]
+    R = math.sqrt(tx * tx + tz * tz)
+    return tx / R, tz / R, ty / R
+
+
+@numba.jit(**JIT)
+def _locus_point(yw, zw, dzw, rnom, e, M, o, ca, sa, kty):
     """Point of the wheel circle through profile point ``yw`` whose wheel normal is
     perpendicular to the rail's local X axis (the contact locus), in rail-local coordinates.
 
     Wheel body coordinates (mirrored so that y runs to this wheel's field side):
     ``p = (rho sin th, e + yw, -rho cos th)``, ``rho = rnom - zw``; local ``L = M p + o``.
+    The locus condition :math:`t_x \\sin\\theta - t_z \\cos\\theta = -z_w' t_y` gives
+    :math:`\\theta = \\alpha + \\beta`, :math:`\\sin\\beta = -z_w' t_y / R` (no trigonometric
+    call per point); returns ``(X, Y, Z, sin th, cos th, rho)``.
     """
-    tx = M[0, 0]
-    ty = M[0, 1]
-    tz = M[0, 2]
-    R = math.sqrt(tx * tx + tz * tz)
-    alpha = math.atan2(tz, tx)
-    arg = -dzw * ty / R
-    if arg > 1.0:
-        arg = 1.0
-    if arg < -1.0:
-        arg = -1.0
-    th = alpha + math.asin(arg)
+    sb = -dzw * kty
+    if sb > 1.0:
+        sb = 1.0
+    if sb < -1.0:
+        sb = -1.0
+    cb = math.sqrt(1.0 - sb * sb)
+    sth = sa * cb + ca * sb
+    cth = ca * cb - sa * sb
     rho = rnom - zw
-    px = rho * math.sin(th)
+    px = rho * sth
     py = e + yw
-    pz = -rho * math.cos(th)
+    pz = -rho * cth
     X = M[0, 0] * px + M[0, 1] * py + M[0, 2] * pz + o[0]
     Y = M[1, 0] * px + M[1, 1] * py + M[1, 2] * pz + o[1]
     Z = M[2, 0] * px + M[2, 1] * py + M[2, 2] * pz + o[2]
-    return X, Y, Z, th, rho
+    return X, Y, Z, sth, cth, rho
 
 
 @numba.jit(**JIT)
 def _gap_at(yw, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row):
     """Gap of the locus point of wheel coordinate ``yw``; fills ``row`` when given."""
     zw, dzw, ddzw = _hermite(yw, wy, wz, wdz, wddz)
-    X, Y, Z, th, rho = _locus_point(yw, zw, dzw, rnom, e, M, o)
+    ca, sa, kty = _locus_constants(M)
+    X, Y, Z, sth, cth, rho = _locus_point(yw, zw, dzw, rnom, e, M, o, ca, sa, kty)
     if Y < ry[0] or Y > ry[ry.shape[0] - 1]:
         return np.inf
     zr, dzr, ddzr = _hermite(Y, ry, rz, rdz, rddz)
@@ -128,7 +141,7 @@ def _gap_at(yw, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row):
     g = Z - (zr - 0.5 * kl * X * X)
     if row.shape[0] > 0:
         row[C_YW] = yw
-        row[C_THETA] = th
+        row[C_THETA] = math.atan2(sth, cth)
         row[C_X] = X
         row[C_Y] = Y
         row[C_Z] = Z
@@ -157,12 +170,20 @@ def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
     g = np.empty(n)
     ys = np.empty(n)
     empty = np.empty(0)
+    ca, sa, kty = _locus_constants(M)
+    # wheel samples whose lateral position can fall on the rail section (Y is e + y_w
+    # times M[1, 1] plus terms of the order of the radius times small angles)
+    span = 0.2 * rnom * (abs(M[1, 0]) + abs(M[1, 2])) + 1e-3
     for i in range(n):
         iw = i * stride
         ys[i] = wy[iw]
+        ylin = M[1, 1] * (e + wy[iw]) + o[1]
+        if ylin < ry[0] - span or ylin > ry[ry.shape[0] - 1] + span:
+            g[i] = np.inf
+            continue
         zw = wz[iw]
         dzw = wdz[iw]
-        X, Y, Z, th, rho = _locus_point(wy[iw], zw, dzw, rnom, e, M, o)
+        X, Y, Z, sth, cth, rho = _locus_point(wy[iw], zw, dzw, rnom, e, M, o, ca, sa, kty)
         if Y < ry[0] or Y > ry[ry.shape[0] - 1]:
             g[i] = np.inf
         else:
@@ -253,3 +274,196 @@ def _search_poses(wy, wz, wdz, wddz, rnom, e, Ms, os, ry, rz, rdz, rddz, rkl,
         counts[p] = _search_wheel(wy, wz, wdz, wddz, rnom, e, Ms[p], os[p], ry, rz, rdz,
                                   rddz, rkl, prominence, window, refine_abs, stride,
                                   out[p])
+
+
+# ---------------------------------------------------------------------- Hertz (hot path)
+# columns appended to a contact row by :func:`_evaluate_wheelset`
+C_DELTA = N_COLS  # contact angle (rad)
+C_PEN = N_COLS + 1  # normal penetration (m)
+C_KW0 = N_COLS + 2  # wheel curvatures (rolling, lateral)
+C_KW1 = N_COLS + 3
+C_KR0 = N_COLS + 4  # rail curvatures (rolling, lateral; lateral floored for Hertz)
+C_KR1 = N_COLS + 5
+C_A = N_COLS + 6  # relative curvatures
+C_B = N_COLS + 7
+C_N = N_COLS + 8  # normal force (N)
+C_SA = N_COLS + 9  # semi-axes a (rolling), b (lateral) (m)
+C_SB = N_COLS + 10
+C_PMAX = N_COLS + 11  # peak pressure (Pa)
+N_COLS_HERTZ = N_COLS + 12
+
+
+@numba.jit(**JIT)
+def _carlson_rf(x, y, z):
+    """Carlson's symmetric elliptic integral R_F (duplication; Carlson, Numer. Algorithms 10,
+    1995, algorithm 1)."""
+    for _ in range(100):
+        lam = math.sqrt(x * y) + math.sqrt(y * z) + math.sqrt(z * x)
+        x = 0.25 * (x + lam)
+        y = 0.25 * (y + lam)
+        z = 0.25 * (z + lam)
+        mu = (x + y + z) / 3.0
+        dx = 1.0 - x / mu
+        dy = 1.0 - y / mu
+        dz = 1.0 - z / mu
+        if max(abs(dx), abs(dy), abs(dz)) < 1e-4:
+            break
+    e2 = dx * dy - dz * dz
+    e3 = dx * dy * dz
+    return (1.0 - e2 / 10.0 + e3 / 14.0 + e2 * e2 / 24.0 - 3.0 * e2 * e3 / 44.0) / math.sqrt(mu)
+
+
+@numba.jit(**JIT)
+def _carlson_rd(x, y, z):
+    """Carlson's R_D (duplication; Carlson 1995, algorithm 4)."""
+    s = 0.0
+    f = 1.0
+    for _ in range(100):
+        lam = math.sqrt(x * y) + math.sqrt(y * z) + math.sqrt(z * x)
+        s += f / (math.sqrt(z) * (z + lam))
+        f *= 0.25
+        x = 0.25 * (x + lam)
+        y = 0.25 * (y + lam)
+        z = 0.25 * (z + lam)
+        mu = (x + y + 3.0 * z) / 5.0
+        dx = 1.0 - x / mu
+        dy = 1.0 - y / mu
+        dz = 1.0 - z / mu
+        if max(abs(dx), abs(dy), abs(dz)) < 1e-4:
+            break
+    ea = dx * dy
+    eb = dz * dz
+    ec = ea - eb
+    ed = ea - 6.0 * eb
+    ee = ed + ec + ec
+    t = (1.0 + ed * (-3.0 / 14.0 + 9.0 / 88.0 * ed - 4.5 / 26.0 * dz * ee)
+         + dz * (ee / 6.0 + dz * (-9.0 / 22.0 * ec + dz * 3.0 / 26.0 * ea)))
+    return 3.0 * s + f * t / (mu * math.sqrt(mu))
+
+
+@numba.jit(**JIT)
+def _log_ratio(t):
+    p = math.exp(t)
+    rf = _carlson_rf(0.0, p, 1.0)
+    rd = _carlson_rd(0.0, p, 1.0)
+    return math.log((3.0 * rf - rd) / (p * rd))
+
+
+@numba.jit(**JIT)
+def _hertz_p(ratio):
+    """``p = (minor/major)^2`` of the Hertz ellipse for a curvature ratio ``>= 1``:
+    ``(3 R_F - R_D)/(p R_D) = ratio`` (Johnson 1985, section 4.2), bracketed Newton in log p."""
+    if ratio <= 1.0:
+        return 1.0
+    target = math.log(ratio)
+    lo = math.log(min(1.0, ratio ** -2.0 * 1e-3))
+    hi = 0.0
+    t = max(lo, min(hi, -4.0 / 3.0 * target))
+    h = 1e-7
+    for _ in range(60):
+        f = _log_ratio(t) - target
+        if f > 0.0:
+            lo = t
+        else:
+            hi = t
+        df = (_log_ratio(t + h) - _log_ratio(t - h)) / (2.0 * h)
+        tn = t - f / df
+        if not (lo < tn < hi) or not math.isfinite(tn):
+            tn = 0.5 * (lo + hi)
+        if abs(tn - t) <= 1e-14 * max(1.0, abs(t)) or f == 0.0:
+            t = tn
+            break
+        t = tn
+    return min(math.exp(t), 1.0)
+
+
+@numba.jit(**JIT)
+def _hertz_row(row, yaw, Es, floor):
+    """Relative curvatures, load from the penetration and the ellipse of one contact row."""
+    dzr = row[C_DZR]
+    dzw = row[C_DZW]
+    cr = 1.0 / math.sqrt(1.0 + dzr * dzr)
+    cw = 1.0 / math.sqrt(1.0 + dzw * dzw)
+    rho = row[C_RHO]
+    row[C_DELTA] = math.atan(dzr)
+    row[C_PEN] = -row[C_GAP] * cr
+    kw0 = cw / rho
+    kw1 = row[C_DDZW] * cw * cw * cw
+    kr0 = row[C_KLR]
+    kr1 = -row[C_DDZR] * cr * cr * cr
+    row[C_KW0] = kw0
+    row[C_KW1] = kw1
+    row[C_KR0] = kr0
+    row[C_KR1] = kr1
+    if kw1 + kr1 < floor:
+        kr1 = floor - kw1
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    hxx = 0.5 * (kw0 + kr0 * c * c + kr1 * s * s)
+    hyy = 0.5 * (kw1 + kr0 * s * s + kr1 * c * c)
+    hxy = 0.5 * (kr0 - kr1) * s * c
+    mean = 0.5 * (hxx + hyy)
+    rad = math.hypot(0.5 * (hxx - hyy), hxy)
+    sg = 1.0 if hxx >= hyy else -1.0
+    A = mean + sg * rad
+    B = mean - sg * rad
+    row[C_A] = A
+    row[C_B] = B
+    row[C_N] = 0.0
+    row[C_SA] = 0.0
+    row[C_SB] = 0.0
+    row[C_PMAX] = 0.0
+    d = row[C_PEN]
+    if d <= 0.0 or A <= 0.0 or B <= 0.0:
+        return
+    a_major = A <= B
+    ratio = B / A if a_major else A / B
+    p = _hertz_p(ratio)
+    rf = _carlson_rf(0.0, p, 1.0)
+    rd = _carlson_rd(0.0, p, 1.0)
+    amin = min(A, B)
+    alpha = (rd / (2.0 * math.pi * Es * amin)) ** (1.0 / 3.0)
+    N = (2.0 * math.pi * alpha * Es * d / (3.0 * rf)) ** 1.5
+    major = alpha * N ** (1.0 / 3.0)
+    minor = major * math.sqrt(p)
+    a = major if a_major else minor
+    b = minor if a_major else major
+    row[C_N] = N
+    row[C_SA] = a
+    row[C_SB] = b
+    row[C_PMAX] = 3.0 * N / (2.0 * math.pi * a * b)
+
+
+@numba.jit(**JIT)
+def _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, rzs,
+                       rdzs, rddzs, rkls, nrs, Es, floor, prominence, window, refine_abs,
+                       stride, out, counts):
+    """Search and Hertz of both wheels for one pose ``(y, z, roll, yaw, pitch)``.
+
+    Wheel ``w`` (0 left, 1 right) uses table rows ``[:nws[w]]`` of ``wys[w]`` etc., the rail
+    rows ``[:nrs[w]]``; ``Q (2, 3, 3)``, ``q0 (2, 3)`` map track to rail-local coordinates;
+    ``out (2, max_contacts, N_COLS_HERTZ)``.
+    """
+    y, z, roll, yaw, pitch = pose[0], pose[1], pose[2], pose[3], pose[4]
+    cz, sz = math.cos(yaw), math.sin(yaw)
+    cx, sx = math.cos(roll), math.sin(roll)
+    cy, sy = math.cos(pitch), math.sin(pitch)
+    Rz = np.array([[cz, -sz, 0.0], [sz, cz, 0.0], [0.0, 0.0, 1.0]])
+    Rx = np.array([[1.0, 0.0, 0.0], [0.0, cx, -sx], [0.0, sx, cx]])
+    Ry = np.array([[cy, 0.0, sy], [0.0, 1.0, 0.0], [-sy, 0.0, cy]])
+    B = Rz @ Rx @ Ry
+    c = np.array([0.0, y, rbar + z])
+    for w in range(2):
+        M = Q[w] @ B
+        if w == 1:
+            for i in range(3):
+                M[i, 1] = -M[i, 1]
+        o = Q[w] @ c + q0[w]
+        nw = nws[w]
+        nr = nrs[w]
+        cnt = _search_wheel(wys[w, :nw], wzs[w, :nw], wdzs[w, :nw], wddzs[w, :nw], r0s[w], e,
+                            M, o, rys[w, :nr], rzs[w, :nr], rdzs[w, :nr], rddzs[w, :nr],
+                            rkls[w, :nr], prominence, window, refine_abs, stride, out[w])
+        counts[w] = cnt
+        for k in range(cnt):
+            _hertz_row(out[w, k], yaw, Es, floor)

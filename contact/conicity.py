@@ -29,7 +29,7 @@ a linear :math:`\Delta r`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -37,7 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 from contact import _kernels as K
 from contact._config import TOL
 from contact.errors import ContactError, NoContactError
-from contact.search import SIDES, TrackSection, _search
+from contact.search import SIDES, TrackSection
 from contact.wheels import Wheelset, WheelsetPose
 
 __all__ = ["RollingRadiusTable", "rolling_radius_table", "equivalent_conicity"]
@@ -98,8 +98,30 @@ def rolling_radius_table(wheelset: Wheelset, section: TrackSection, y: ArrayLike
     if yy.size == 0 or not np.all(np.isfinite(yy)):
         raise ContactError("lateral shifts must be a non-empty array of finite numbers")
     base = wheelset.pose if pose is None else pose
-    poses = [replace(base, y=float(v), z=0.0) for v in yy]
-    raw = _search(wheelset, section, poses, tol)
+    # one rotation for all shifts; the axle centre moves along j only
+    B = base.rotation()
+    rbar = 0.5 * sum(wheelset.radii)
+    c = np.zeros((yy.size, 3))
+    c[:, 1] = yy
+    c[:, 2] = rbar
+    raw = {}
+    e = wheelset.taping_line_offset
+    stride = max(1, int(round(tol.scan_step / tol.wheel_step)))
+    for side, r0 in zip(SIDES, wheelset.radii):
+        Dw = np.diag([1.0, 1.0 if side == "left" else -1.0, 1.0])
+        Q = section._Q[side]
+        M = np.ascontiguousarray(np.broadcast_to(Q @ B @ Dw, (yy.size, 3, 3)))
+        o = np.ascontiguousarray(c @ Q.T + section._q0[side])
+        w = wheelset.profile(side).table(tol.wheel_step)
+        rail = section.rails[side]
+        rows = np.zeros((yy.size, tol.max_contacts, K.N_COLS))
+        counts = np.zeros(yy.size, dtype=np.int64)
+        # only the lowest minimum matters: refine the minima whose sampled gap is within
+        # ``tol.table_window`` of the lowest (the sampling error of a minimum's gap is smaller)
+        K._search_poses(w.y, w.z, w.dz, w.ddz, r0, e, M, o, rail.y, rail.z, rail.dz,
+                        rail.ddz, rail.k_long, tol.prominence, tol.table_window,
+                        tol.refine_abs, stride, rows, counts)
+        raw[side] = (rows, counts)
     cols = {}
     for side in SIDES:
         rows, counts = raw[side]
@@ -154,7 +176,6 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     [0.05, 0.05]
     """
     from scipy.interpolate import CubicSpline
-    from scipy.optimize import brentq
 
     yy = np.asarray(y, dtype=np.float64).reshape(-1)
     dr = np.asarray(delta_r, dtype=np.float64).reshape(-1)
@@ -188,32 +209,33 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     left_y, left_S = fine[: j0 + 1][::-1], np.maximum.accumulate(Sf[: j0 + 1][::-1])
     right_y, right_S = fine[j0:], np.maximum.accumulate(Sf[j0:])
     Smin, Cmax = Sf[j0], min(left_S[-1], right_S[-1])
-
-    def turning(C):
-        return np.interp(C, left_S, left_y), np.interp(C, right_S, right_y)
-
-    def root(C, ys, Ss):
-        k = int(np.clip(np.searchsorted(Ss, C), 1, ys.size - 1))
-        a, b = sorted((ys[k - 1], ys[k]))
-        return brentq(lambda v: float(spline(v)) - C, a, b, xtol=1e-15, rtol=1e-15)
-
-    tt = (np.arange(n_period) + 0.5) * np.pi / n_period
+    fits = 0.5 * (np.interp(Cmax, right_S, right_y) - np.interp(Cmax, left_S, left_y)) >= amp
     out = np.full(amp.size, np.nan)
-    for k, a in enumerate(amp):
-        y1, y2 = turning(Cmax)
-        if 0.5 * (y2 - y1) < a:
-            continue
-        lo, hi = Smin, Cmax
-        for _ in range(60):
-            C = 0.5 * (lo + hi)
-            y1, y2 = turning(C)
-            lo, hi = (C, hi) if 0.5 * (y2 - y1) < a else (lo, C)
+    if not np.any(fits):
+        return out
+    a = amp[fits]
+    # level C of each amplitude: vectorised bisection on the sampled S
+    lo = np.full(a.size, Smin)
+    hi = np.full(a.size, Cmax)
+    for _ in range(60):
         C = 0.5 * (lo + hi)
-        y1, y2 = root(C, left_y, left_S), root(C, right_y, right_S)
-        half_amp, mid = 0.5 * (y2 - y1), 0.5 * (y1 + y2)
-        yg = mid - half_amp * np.cos(tt)
-        psi = np.sqrt(np.maximum(C - spline(yg), 1e-300))  # times 1/sqrt(e0 r0)
-        half = np.sum(half_amp * np.sin(tt) / psi) * np.pi / n_period  # times sqrt(e0 r0)
-        # lambda = 2 half sqrt(e0 r0); tan g = 4 pi^2 e0 r0 / lambda^2 = pi^2 / half^2
-        out[k] = (np.pi / half) ** 2
+        half = 0.5 * (np.interp(C, right_S, right_y) - np.interp(C, left_S, left_y))
+        small = half < a
+        lo = np.where(small, C, lo)
+        hi = np.where(small, hi, C)
+    C = 0.5 * (lo + hi)
+    # turning points: roots of the spline S(y) = C, Newton from the sampled ones
+    dS = spline.derivative()
+    y1 = np.interp(C, left_S, left_y)
+    y2 = np.interp(C, right_S, right_y)
+    for _ in range(8):
+        y1 = y1 - (spline(y1) - C) / dS(y1)
+        y2 = y2 - (spline(y2) - C) / dS(y2)
+    half_amp, mid = 0.5 * (y2 - y1), 0.5 * (y1 + y2)
+    tt = (np.arange(n_period) + 0.5) * np.pi / n_period
+    yg = mid[:, None] - half_amp[:, None] * np.cos(tt)[None, :]
+    psi = np.sqrt(np.maximum(C[:, None] - spline(yg), 1e-300))  # times 1/sqrt(e0 r0)
+    half = np.sum(half_amp[:, None] * np.sin(tt)[None, :] / psi, axis=1) * np.pi / n_period
+    # lambda = 2 half sqrt(e0 r0); tan g = 4 pi^2 e0 r0 / lambda^2 = pi^2 / half^2
+    out[fits] = (np.pi / half) ** 2
     return out

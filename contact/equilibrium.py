@@ -29,14 +29,15 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
+from contact import _kernels as K
 from contact import hertz
 from contact._config import TOL
 from contact.errors import ConvergenceError, LoadError, MaterialError
 from contact.search import SIDES, ContactSet, TrackSection, wheelset_contacts
 from contact.wheels import Wheelset, WheelsetPose
 
-__all__ = ["Material", "NormalContact", "Equilibrium", "normal_contact", "rigid_contact",
-           "equilibrium", "CURVATURE_FLOOR"]
+__all__ = ["Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact",
+           "rigid_contact", "equilibrium", "CURVATURE_FLOOR"]
 
 #: smallest lateral curvature sum k_wheel + k_rail (1/m) used for Hertz (conformal contacts)
 CURVATURE_FLOOR = 2.0
@@ -290,3 +291,80 @@ def equilibrium(wheelset: Wheelset, section: TrackSection, loads: tuple[float, f
     raise ConvergenceError(
         f"wheelset equilibrium did not converge: relative residual "
         f"{float(np.max(np.abs(r) / q23))}", residual=float(np.max(np.abs(r) / q23)))
+
+
+class ContactEvaluator:
+    """Fast evaluation of a wheelset's contact (search and Hertz) at one station.
+
+    The tables of both wheels and rails and the track-to-rail maps are packed once; each
+    :meth:`evaluate` is one numba kernel call (``contact._kernels._evaluate_wheelset``): the
+    locus search of both wheels, then per contact the penetration, curvatures, relative
+    curvatures (yaw as the angle between the principal axes, lateral sum floored at
+    :data:`CURVATURE_FLOOR`), the Hertz load from the penetration and the ellipse.  The
+    results equal :func:`wheelset_contacts` followed by :func:`normal_contact`.
+
+    Parameters
+    ----------
+    wheelset : Wheelset
+    section : TrackSection
+    material : Material
+
+    Examples
+    --------
+    See ``benchmarks/bench_contact.py``.
+    """
+
+    #: column indices of the rows returned by :meth:`evaluate`
+    columns = {name.lower()[2:]: getattr(K, name) for name in dir(K)
+               if name.startswith("C_")}
+
+    def __init__(self, wheelset: Wheelset, section: TrackSection,
+                 material: Material = Material(), tol=TOL):
+        self.wheelset = wheelset
+        self.section = section
+        self.tol = tol
+        wt = [wheelset.profile(s).table(tol.wheel_step) for s in SIDES]
+        rs = [section.rails[s] for s in SIDES]
+        nw = max(t.y.size for t in wt)
+        nr = max(r.y.size for r in rs)
+
+        def pack(arrs, n):
+            out = np.zeros((2, n))
+            for i, a in enumerate(arrs):
+                out[i, :a.size] = a
+            return out
+
+        self._w = tuple(pack([getattr(t, f) for t in wt], nw) for f in ("y", "z", "dz", "ddz"))
+        self._nw = np.array([t.y.size for t in wt], dtype=np.int64)
+        self._r = tuple(pack([getattr(r, f) for r in rs], nr)
+                        for f in ("y", "z", "dz", "ddz", "k_long"))
+        self._nr = np.array([r.y.size for r in rs], dtype=np.int64)
+        self._Q = np.ascontiguousarray(np.stack([section._Q[s] for s in SIDES]))
+        self._q0 = np.ascontiguousarray(np.stack([section._q0[s] for s in SIDES]))
+        self._r0 = np.array(wheelset.radii, dtype=np.float64)
+        self._rbar = float(np.mean(self._r0))
+        self._e = wheelset.taping_line_offset
+        self._Es = float(hertz.effective_modulus(material.E1, material.nu1, material.E2,
+                                                 material.nu2))
+        self._stride = max(1, int(round(tol.scan_step / tol.wheel_step)))
+        self._out = np.zeros((2, tol.max_contacts, K.N_COLS_HERTZ))
+        self._counts = np.zeros(2, dtype=np.int64)
+
+    def evaluate(self, pose: WheelsetPose) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        """Contacts of both wheels at ``pose``.
+
+        Returns
+        -------
+        rows : (2, max_contacts, n_columns) float
+            Row ``rows[w, k]`` (``w`` 0 left, 1 right; ``k < counts[w]``, by increasing gap)
+            with the columns of :attr:`columns` (``"yw"``, ``"pen"``, ``"n"``, ``"sa"``,
+            ``"sb"``, ``"pmax"``, ...).  A view of an internal buffer: copy to keep it.
+        counts : (2,) int
+        """
+        p = np.array([pose.y, pose.z, pose.roll, pose.yaw, pose.pitch])
+        t = self.tol
+        K._evaluate_wheelset(p, self._rbar, self._e, self._Q, self._q0, *self._w, self._nw,
+                             self._r0, *self._r, self._nr, self._Es, CURVATURE_FLOOR,
+                             t.prominence, t.report_window, t.refine_abs, self._stride,
+                             self._out, self._counts)
+        return self._out, self._counts
