@@ -34,7 +34,7 @@ class Tolerances:
     #: golden-section refinement of a gap minimum: bracket width at which it stops
     refine_abs: float = 1e-11
     #: Newton iteration of the full 3D search: tolerance on the parameters (m or rad)
-    newton_abs: float = 1e-12
+    newton_abs: float = 1e-11
     newton_iterations: int = 30
     #: wheelset equilibrium: force residual relative to the load
     equilibrium_rel: float = 1e-6

@@ -193,9 +193,13 @@ def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
     # discrete local minima (interior samples)
     cand = np.empty(n, dtype=np.int64)
     nc = 0
+    # a minimum next to an end of the rail section is the section's edge, not a contact,
+    # except at a steep gauge-side end (slope above 45 deg: a flange on the gauge face below
+    # the last point of the profile)
+    gauge_edge = rdz[0] > 1.0
     for i in range(1, n - 1):
-        # (a minimum next to the end of the rail section is the section's edge, not a contact)
-        if g[i] < g[i - 1] and g[i] <= g[i + 1] and g[i - 1] < np.inf and g[i + 1] < np.inf:
+        if (g[i] < g[i - 1] and g[i] <= g[i + 1] and g[i + 1] < np.inf
+                and (g[i - 1] < np.inf or gauge_edge)):
             cand[nc] = i
             nc += 1
     if nc == 0:

@@ -37,7 +37,7 @@ from numpy.typing import NDArray
 
 from contact import _kernels as K
 from contact._config import TOL
-from contact.errors import ContactError, NoContactError, WheelsetError
+from contact.errors import ContactError, ConvergenceError, NoContactError, WheelsetError
 from contact.wheels import Wheelset, WheelsetPose
 
 __all__ = ["RailSection", "TrackSection", "ContactSet", "wheelset_contacts", "search_3d",
@@ -378,7 +378,6 @@ def search_3d(wheelset: Wheelset, section: TrackSection, pose: WheelsetPose | No
         cs = contacts[side]
         surf = section.surfaces[side]
         prof = surf.profile
-        rail = section.rails[side]
         r0 = wheelset.radii[0 if side == "left" else 1]
         rows = []
         for k in range(len(cs)):
@@ -392,7 +391,10 @@ def search_3d(wheelset: Wheelset, section: TrackSection, pose: WheelsetPose | No
                 return np.array([d @ ev.s_u, d @ ev.s_s, nw @ ev.s_u, nw @ ev.s_s])
 
             scale = np.array([1.0, r0, 1.0, 1.0])
-            for _ in range(tol.newton_iterations):
+            for _ in range(tol.newton_iterations + 1):
+                if _ == tol.newton_iterations:
+                    raise ConvergenceError(f"3D search on the {side} wheel did not converge "
+                                           f"from y_w={float(cs.wheel_y[k])} m")
                 f = resid(x)
                 J = np.empty((4, 4))
                 for j in range(4):
@@ -415,17 +417,17 @@ def search_3d(wheelset: Wheelset, section: TrackSection, pose: WheelsetPose | No
             F = np.asarray(surf.rail.sweep(x[2], der=0).frame).reshape(3, 3)
             nl = F.T @ nr
             delta = float(np.arctan2(-surf.sign * nl[1], nl[2]))
-            z = float(prof.z(0.0)) * 0 + float(wheelset.profile(side).z(x[0]))
+            z = float(wheelset.profile(side).z(x[0]))
             dzw = float(wheelset.profile(side).z(x[0], der=1))
             ddzw = float(wheelset.profile(side).z(x[0], der=2))
             rho = r0 - z
             cw = 1.0 / np.sqrt(1.0 + dzw * dzw)
-            rows.append(dict(wheel_y=x[0], theta=x[1], u=x[2], rail_y=float(ev_y(prof, x[3])),
+            rows.append(dict(wheel_y=x[0], theta=x[1], u=x[2],
+                             rail_y=float(prof.evaluate(x[3])[0]),
                              position=ev.point, normal=nr, delta=delta, rho=rho,
                              kw=(cw / rho, ddzw * cw**3), kr=tuple(ev.curvatures),
                              gap=gap_n / np.cos(delta), pen=-gap_n))
         rows.sort(key=lambda r: -r["wheel_y"])
-        del rail
         out[side] = ContactSet(
             side=side, wheel_y=np.array([r["wheel_y"] for r in rows]),
             rail_y=np.array([r["rail_y"] for r in rows]),
@@ -440,8 +442,3 @@ def search_3d(wheelset: Wheelset, section: TrackSection, pose: WheelsetPose | No
             gap=np.array([r["gap"] for r in rows]),
             penetration=np.array([r["pen"] for r in rows]))
     return out
-
-
-def ev_y(profile, s):
-    """Lateral profile coordinate of the profile parameter ``s``."""
-    return profile.evaluate(s)[..., 0]

@@ -113,3 +113,26 @@ def test_unloaded_contacts_have_zero_force(conical):
     cs = wheelset_contacts(ws, sec, WheelsetPose(station=STATION, z=0.01))  # lifted
     nc = normal_contact(cs["left"])
     assert np.all(nc.N == 0.0) and nc.vertical_force == 0.0
+
+
+@pytest.mark.parametrize("y, yaw", [(-0.003, 0.0), (-0.005, -0.012), (0.0065, 0.0156)])
+def test_contact_evaluator_equals_search_plus_hertz(manchester, y, yaw):
+    from contact.equilibrium import ContactEvaluator
+
+    ws, sec = manchester
+    mat = Material.from_shear(82e9, 0.28)
+    pose, _ = rigid_contact(ws, sec, WheelsetPose(station=STATION, y=y, yaw=yaw))
+    pose = WheelsetPose(**{**pose.__dict__, "z": pose.z - 4e-5})
+    rows, counts = ContactEvaluator(ws, sec, mat).evaluate(pose)
+    C = ContactEvaluator.columns
+    cs = wheelset_contacts(ws, sec, pose)
+    for w, side in enumerate(("left", "right")):
+        nc = normal_contact(cs[side], mat, yaw)
+        r = rows[w, : counts[w]]
+        r = r[np.argsort(-r[:, C["yw"]])]  # field side first, as ContactSet
+        assert_allclose(r[:, C["yw"]], cs[side].wheel_y, atol=1e-15)
+        assert_allclose(r[:, C["pen"]], cs[side].penetration, atol=1e-15)
+        assert_allclose(r[:, C["n"]], nc.N, rtol=1e-10, atol=1e-9)
+        assert_allclose(r[:, C["sa"]], nc.a, rtol=1e-10, atol=1e-15)
+        assert_allclose(r[:, C["sb"]], nc.b, rtol=1e-10, atol=1e-15)
+        assert_allclose(r[:, C["pmax"]], nc.pmax, rtol=1e-10, atol=1e-3)

@@ -315,3 +315,60 @@ def test_bad_query_values_named():
         prof.z(np.nan)
     with pytest.raises(GeometryError, match="profile parameter s must be a real number, got str"):
         prof.evaluate("a")
+
+
+# ---------------------------------------------------------------------------- shared base
+def test_plane_profile_is_the_base_of_rail_profiles():
+    from track.profiles import PlaneProfile
+
+    prof = circle_profile()
+    assert isinstance(prof, PlaneProfile)
+    assert type(prof.mirrored()) is RailProfile and type(prof.translated(0.0, 1.0)) is RailProfile
+
+
+def test_material_side_flips_normal_and_curvature():
+    from track.profiles import PlaneProfile
+
+    class Above(PlaneProfile):
+        material_below = False
+
+    pts = circle_profile().points
+    below, above = RailProfile(pts), Above(pts)
+    s = below.s_of_y(0.01)
+    assert_allclose(above.normal(s), -below.normal(s), atol=1e-15)
+    assert_allclose(above.curvature(s), -below.curvature(s), atol=1e-12)
+    assert_allclose(below.curvature(s), 1 / R_CIRCLE, rtol=1e-6)
+    assert type(above.mirrored()) is Above
+
+
+def test_readers_return_the_requested_profile_class(tmp_path):
+    from track.profiles import PlaneProfile
+
+    class Other(PlaneProfile):
+        pass
+
+    path = tmp_path / "p.txt"
+    np.savetxt(path, circle_profile().points * 1e3)
+    assert type(read_columns(path, profile_class=Other)) is Other
+    with pytest.raises(GeometryError, match="PlaneProfile"):
+        read_columns(path, profile_class=dict)
+
+
+def test_gauge_point_of_a_circle_and_placement():
+    # crown arc R: the point 14 mm below the top lies at y = -sqrt(R^2 - (R - d)^2)
+    prof = circle_profile(half_angle=0.4)
+    d = 0.014
+    g = prof.gauge_point(d)
+    assert_allclose(g, [-np.sqrt(R_CIRCLE**2 - (R_CIRCLE - d) ** 2), -d], atol=1e-9)
+    placed = prof.placed_for_gauge(gauge=1.435, rail_head_distance=1.5, depth=d)
+    assert_allclose(placed.gauge_point(d), [-0.0325, -d], atol=1e-9)
+    assert_allclose(placed.highest_point(), [0.0 - 0.0325 - g[0], 0.0], atol=1e-9)
+    with pytest.raises(GeometryError):
+        prof.gauge_point(-1.0)
+
+
+def test_uic60_gauge_point_is_on_the_gauge_face():
+    # 60E1: the gauge point 14 mm below the top sits near the head's gauge-side edge,
+    # about 35 mm from the head centre (head width 72 mm)
+    g = RailProfile.uic60().gauge_point()
+    assert -0.0365 < g[0] < -0.034
