@@ -29,6 +29,7 @@ ContactSet -- contact points of one wheel
 Normal contact and equilibrium (:mod:`contact.hertz`, :mod:`contact.equilibrium`)
 --------------------------------------------------------------------------------
 Material, normal_contact, rigid_contact, equilibrium -- Hertz loads shared by penetration
+ContactEvaluator -- search and Hertz of a wheelset in one numba kernel (the hot path)
 
 Tables (:mod:`contact.conicity`)
 --------------------------------
@@ -43,6 +44,7 @@ LoadError, ConvergenceError
 
 from contact.conicity import RollingRadiusTable, equivalent_conicity, rolling_radius_table
 from contact.equilibrium import (
+    ContactEvaluator,
     Equilibrium,
     Material,
     NormalContact,
@@ -65,7 +67,7 @@ from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
 __all__ = [
     "WheelProfile", "Wheelset", "WheelsetPose", "s1002_height",
     "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
-    "Material", "NormalContact", "Equilibrium", "normal_contact", "rigid_contact",
+    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact", "rigid_contact",
     "equilibrium", "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
     "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
     "LoadError", "ConvergenceError",

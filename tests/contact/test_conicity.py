@@ -64,8 +64,8 @@ def ode_conicity(dr, amplitude, e0=0.75, r0=0.46):
 
     back.direction = -1.0  # y' crosses zero downwards: the right turning point, half a period
     y1 = -amplitude
-    sol = solve_ivp(rhs, (0.0, 500.0), [y1, 0.0], events=back, rtol=1e-12, atol=1e-15,
-                    max_step=0.5)
+    sol = solve_ivp(rhs, (0.0, 500.0), [y1, 0.0], method="DOP853", events=back, rtol=1e-11,
+                    atol=1e-14)
     period = 2.0 * sol.t_events[0][0]
     return 4 * np.pi**2 * e0 * r0 / period**2
 

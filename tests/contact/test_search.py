@@ -78,17 +78,22 @@ def test_conical_wheel_on_crown_closed_form(conical_case, y):
 
 
 def naive_planar_gap(ws, rail, y_shift, side, dy=2e-7):
-    """Brute force: the lowest vertical gap over a fine grid of wheel points (zero roll)."""
+    """Brute force: the lowest vertical gap over the wheel points (zero roll), on a 10 um grid
+    over the whole profile, then on a ``dy`` grid around the best coarse point."""
     w = ws.profile(side)
     lo, hi = w.graph_range
-    yw = np.arange(lo, hi, dy)
     sgn = 1.0 if side == "left" else -1.0
-    Y = yw + sgn * y_shift
     rlo, rhi = rail.graph_range
-    m = (Y > rlo) & (Y < rhi)
-    g = w.z(yw[m]) - rail.z(Y[m])
-    k = int(np.argmin(g))
-    return yw[m][k], g[k]
+
+    def lowest(yw):
+        Y = yw + sgn * y_shift
+        m = (Y > rlo) & (Y < rhi)
+        g = w.z(yw[m]) - rail.z(Y[m])
+        k = int(np.argmin(g))
+        return yw[m][k], g[k]
+
+    y0, _ = lowest(np.arange(lo, hi, 1e-5))
+    return lowest(np.arange(max(lo, y0 - 2e-5), min(hi, y0 + 2e-5), dy))
 
 
 @pytest.mark.parametrize("y", [-0.003, 0.0015])
