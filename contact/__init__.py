@@ -1,9 +1,11 @@
-"""Wheel-rail contact on ANCF rail surfaces: wheel profiles, contact search, normal contact.
+"""Wheel-rail contact on ANCF rail surfaces: wheel profiles, contact search, normal and
+tangential contact.
 
 Conventions
 -----------
 Units
-    SI inside (m, N, Pa, rad); profile files in mm are converted on load.
+    SI inside (m, N, Pa, rad; the spin creepage in 1/m); profile files in mm are converted on
+    load.
 Profiles
     ``(n, 2)`` arrays of ``(y, z)`` in the rail or wheel profile frame, ``y`` towards the
     field side, ``z`` up; wheel origin at the taping line (rolling radius ``r0 - z``).
@@ -12,6 +14,9 @@ Track and wheelset
     (``j`` to the left, ``k`` up); each rail is searched in its own profile frame.
 Curvatures
     Principal curvatures are convex positive; index 0 the rolling direction, 1 lateral.
+Forces
+    On the wheel, in the contact frame ``[t, l, n]``, with the sign of Kalker's linear theory
+    (``Fx = -G c^2 C11 xi``).
 
 Wheels (:mod:`contact.wheels`)
 ------------------------------
@@ -28,6 +33,7 @@ ContactSet -- contact points of one wheel
 
 Normal contact and equilibrium (:mod:`contact.hertz`, :mod:`contact.equilibrium`)
 --------------------------------------------------------------------------------
+HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach -- Hertz
 Material, normal_contact, rigid_contact, equilibrium -- Hertz loads shared by penetration
 ContactEvaluator -- search and Hertz of a wheelset in one numba kernel (the hot path)
 
@@ -36,39 +42,63 @@ Tables (:mod:`contact.conicity`)
 rolling_radius_table -- Delta r, contact angles and positions over lateral shift
 equivalent_conicity -- EN 15302 Annex B
 
+Tangential contact (:mod:`contact.kalker`, :mod:`contact.creep`, :mod:`contact.creepage`)
+----------------------------------------------------------------------------------------
+CreepCoefficients, coefficients, linear_forces -- Kalker's creep coefficients, linear theory
+CreepForces, contact_creep, fastsim, flexibilities, shen_hedrick_elkins, polach, to_track,
+    y_over_q, nadal_limit -- creep force laws, frames, derailment
+Creepages, contact_frames, creepages, wheelset_velocity, rolling_moment, solve_pitch_rate --
+    creepages from the wheelset's velocities
+
 Errors (:mod:`contact.errors`)
 ------------------------------
 ContactError and its subclasses ProfileError, WheelsetError, NoContactError, MaterialError,
-LoadError, ConvergenceError
+LoadError, ConvergenceError, ...
 """
 
 from contact.conicity import RollingRadiusTable, equivalent_conicity, rolling_radius_table
+from contact.creep import (
+    CreepForces, contact_creep, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins,
+    to_track, y_over_q,
+)
+from contact.creepage import (
+    Creepages, contact_frames, creepages, rolling_moment, solve_pitch_rate, wheelset_velocity,
+)
 from contact.equilibrium import (
-    ContactEvaluator,
-    Equilibrium,
-    Material,
-    NormalContact,
-    equilibrium,
-    normal_contact,
+    ContactEvaluator, Equilibrium, Material, NormalContact, equilibrium, normal_contact,
     rigid_contact,
 )
 from contact.errors import (
-    ContactError,
-    ConvergenceError,
-    LoadError,
-    MaterialError,
-    NoContactError,
-    ProfileError,
+    ContactError, ConvergenceError, LoadError, MaterialError, NoContactError, ProfileError,
     WheelsetError,
 )
+from contact.hertz import (
+    HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach,
+)
+from contact.kalker import CreepCoefficients, coefficients, linear_forces
 from contact.search import ContactSet, RailSection, TrackSection, search_3d, wheelset_contacts
 from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
 
-__all__ = [
+__all__: list[str] = [
+    # wheels
     "WheelProfile", "Wheelset", "WheelsetPose", "s1002_height",
+    # contact search
     "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
-    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact", "rigid_contact",
-    "equilibrium", "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
+    # normal contact (Hertz) and equilibrium
+    "HertzEllipse", "combined_curvatures", "effective_modulus", "ellipse", "load_from_approach",
+    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact",
+    "rigid_contact", "equilibrium",
+    # tables
+    "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
+    # Kalker's linear theory
+    "CreepCoefficients", "coefficients", "linear_forces",
+    # creep force laws, frames, derailment
+    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach",
+    "to_track", "y_over_q", "nadal_limit",
+    # creepages
+    "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",
+    "solve_pitch_rate",
+    # errors
     "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
     "LoadError", "ConvergenceError",
 ]
