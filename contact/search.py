@@ -63,7 +63,11 @@ class RailSection:
     origin : (3,) float
         Rail curve point ``r(u)`` (global).
     frame : (3, 3) float
-        Local axes as columns in global coordinates: ``T``, ``sign * j_p``, ``k_p``.
+        Local axes as columns in global coordinates: ``T``, ``sign * j_p``, ``k_p`` (the
+        local ``Y`` runs to this rail's field side).
+    profile_frame : (3, 3) float
+        The rail's profile frame ``[T, j_p, k_p]`` itself (``j_p`` to the left on both rails),
+        the reference frame of :func:`contact.creepage.contact_frames`.
     """
 
     side: str
@@ -75,6 +79,7 @@ class RailSection:
     k_long: NDArray[np.float64]
     origin: NDArray[np.float64]
     frame: NDArray[np.float64]
+    profile_frame: NDArray[np.float64]
 
     @classmethod
     def from_surface(cls, surface, station: float, step: float = TOL.rail_step
@@ -116,7 +121,8 @@ class RailSection:
         ddz = -ev.curvatures[:, 1] * (1.0 + dz * dz) ** 1.5
         side = "left" if sign > 0 else "right"
         return cls(side=side, station=u, y=Y, z=Z, dz=dz, ddz=ddz,
-                   k_long=np.ascontiguousarray(ev.curvatures[:, 0]), origin=r, frame=F_loc)
+                   k_long=np.ascontiguousarray(ev.curvatures[:, 0]), origin=r, frame=F_loc,
+                   profile_frame=F)
 
 
 class TrackSection:
