@@ -4,7 +4,8 @@ tangential contact.
 Conventions
 -----------
 Units
-    SI inside (m, N, Pa, rad); profile files in mm are converted on load.
+    SI inside (m, N, Pa, rad; the spin creepage in 1/m); profile files in mm are converted on
+    load.
 Profiles
     ``(n, 2)`` arrays of ``(y, z)`` in the rail or wheel profile frame, ``y`` towards the
     field side, ``z`` up; wheel origin at the taping line (rolling radius ``r0 - z``).
@@ -32,21 +33,22 @@ ContactSet -- contact points of one wheel
 
 Normal contact and equilibrium (:mod:`contact.hertz`, :mod:`contact.equilibrium`)
 --------------------------------------------------------------------------------
-HertzEllipse, combined_curvatures, ellipse, load_from_approach, effective_modulus -- Hertz
+HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach -- Hertz
 Material, normal_contact, rigid_contact, equilibrium -- Hertz loads shared by penetration
-
-Tangential contact (:mod:`contact.kalker`, :mod:`contact.creep`, :mod:`contact.creepage`)
-----------------------------------------------------------------------------------------
-CreepCoefficients, coefficients, linear_forces -- Kalker's creep coefficients, linear theory
-CreepForces, fastsim, flexibilities, shen_hedrick_elkins, polach -- creep force laws
-contact_creep -- frames, creepages and FASTSIM for all contacts in one call
-to_track, y_over_q, nadal_limit -- forces in the track frame, derailment quotient
-Creepages, contact_frames, creepages, wheelset_velocity, rolling_moment, solve_pitch_rate
+ContactEvaluator -- search and Hertz of a wheelset in one numba kernel (the hot path)
 
 Tables (:mod:`contact.conicity`)
 --------------------------------
 rolling_radius_table -- Delta r, contact angles and positions over lateral shift
 equivalent_conicity -- EN 15302 Annex B
+
+Tangential contact (:mod:`contact.kalker`, :mod:`contact.creep`, :mod:`contact.creepage`)
+----------------------------------------------------------------------------------------
+CreepCoefficients, coefficients, linear_forces -- Kalker's creep coefficients, linear theory
+CreepForces, contact_creep, fastsim, flexibilities, shen_hedrick_elkins, polach, to_track,
+    y_over_q, nadal_limit -- creep force laws, frames, derailment
+Creepages, contact_frames, creepages, wheelset_velocity, rolling_moment, solve_pitch_rate --
+    creepages from the wheelset's velocities
 
 Errors (:mod:`contact.errors`)
 ------------------------------
@@ -56,73 +58,46 @@ LoadError, CreepError, ConvergenceError, ConformalContactError
 
 from contact.conicity import RollingRadiusTable, equivalent_conicity, rolling_radius_table
 from contact.creep import (
-    CreepForces,
-    contact_creep,
-    fastsim,
-    flexibilities,
-    nadal_limit,
-    polach,
-    shen_hedrick_elkins,
-    to_track,
-    y_over_q,
+    CreepForces, contact_creep, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins,
+    to_track, y_over_q,
 )
 from contact.creepage import (
-    Creepages,
-    contact_frames,
-    creepages,
-    rolling_moment,
-    solve_pitch_rate,
-    wheelset_velocity,
+    Creepages, contact_frames, creepages, rolling_moment, solve_pitch_rate, wheelset_velocity,
 )
 from contact.equilibrium import (
-    Equilibrium,
-    Material,
-    NormalContact,
-    equilibrium,
-    normal_contact,
+    ContactEvaluator, Equilibrium, Material, NormalContact, equilibrium, normal_contact,
     rigid_contact,
 )
 from contact.errors import (
-    ConformalContactError,
-    ContactError,
-    ConvergenceError,
-    CreepError,
-    LoadError,
-    MaterialError,
-    NoContactError,
-    ProfileError,
-    WheelsetError,
+    ConformalContactError, ContactError, ConvergenceError, CreepError, LoadError, MaterialError,
+    NoContactError, ProfileError, WheelsetError,
 )
 from contact.hertz import (
-    HertzEllipse,
-    combined_curvatures,
-    effective_modulus,
-    ellipse,
-    load_from_approach,
+    HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach,
 )
 from contact.kalker import CreepCoefficients, coefficients, linear_forces
 from contact.search import ContactSet, RailSection, TrackSection, search_3d, wheelset_contacts
 from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
 
-__all__ = [
+__all__: list[str] = [
     # wheels
     "WheelProfile", "Wheelset", "WheelsetPose", "s1002_height",
     # contact search
     "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
     # normal contact (Hertz) and equilibrium
     "HertzEllipse", "combined_curvatures", "effective_modulus", "ellipse", "load_from_approach",
-    "Material", "NormalContact", "Equilibrium", "normal_contact", "rigid_contact",
-    "equilibrium",
+    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact",
+    "rigid_contact", "equilibrium",
+    # tables
+    "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
     # Kalker's linear theory
     "CreepCoefficients", "coefficients", "linear_forces",
     # creep force laws, frames, derailment
-    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach", "to_track",
-    "y_over_q", "nadal_limit",
+    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach",
+    "to_track", "y_over_q", "nadal_limit",
     # creepages
     "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",
     "solve_pitch_rate",
-    # tables
-    "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
     # errors
     "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
     "LoadError", "CreepError", "ConvergenceError", "ConformalContactError",
