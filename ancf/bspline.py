@@ -35,6 +35,7 @@ from scipy.interpolate import BSpline, make_interp_spline
 from ancf._config import TOL
 from ancf.elements import cable_for_order
 from ancf.errors import BSplineError, ParameterError
+from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh, _c1_nodes
 
 __all__ = [
@@ -69,7 +70,7 @@ class RationalBSpline:
         if w.ndim != 1 or w.size != c.shape[0]:
             raise BSplineError(f"weights must have shape ({c.shape[0]},), got {w.shape}")
         if not np.isfinite(w).all() or (w <= 0).any():
-            raise BSplineError(f"weights must be positive and finite, got min {w.min()!r}")
+            raise BSplineError(f"weights must be positive and finite, got min {_plain(w.min())!r}")
         object.__setattr__(self, "weights", w)
 
     @classmethod
@@ -382,7 +383,7 @@ def _check_spline(spline) -> tuple[NDArray, NDArray, int]:
     vals, counts = np.unique(inner, return_counts=True)
     if (counts > k).any():
         raise BSplineError(
-            f"interior knot {vals[counts > k][0]!r} has multiplicity {counts[counts > k][0]} > degree {k}: "
+            f"interior knot {_plain(vals[counts > k][0])!r} has multiplicity {counts[counts > k][0]} > degree {k}: "
             "the curve is disconnected there"
         )
     return t, c, k
@@ -445,7 +446,7 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
     try:
         el = cable_for_order(p)
     except ParameterError:
-        raise BSplineError(f"order must be 3 or 5, got {order!r}") from None
+        raise BSplineError(f"order must be 3 or 5, got {_plain(order)!r}") from None
     if k > p:
         raise BSplineError(f"cannot represent degree {k} exactly with order-{p} elements")
     nvec = el.vectors_per_node

@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from ancf._generated import cable3 as _g3
 from ancf._generated import cable5 as _g5
 from ancf.errors import ParameterError
+from ancf.errors import plain as _plain
 
 
 class Element:
@@ -84,7 +85,7 @@ class Element:
     def vector_index(cls, name: str) -> int:
         """Position of the nodal vector ``name`` (e.g. ``"r_x"``) within a node."""
         if name not in cls.vector_names:
-            raise ParameterError(f"{cls.name} has no nodal vector {name!r} (it has {cls.vector_names})")
+            raise ParameterError(f"{cls.name} has no nodal vector {_plain(name)!r} (it has {cls.vector_names})")
         return cls.vector_names.index(name)
 
     @classmethod
@@ -121,7 +122,7 @@ class Element:
         """
         xi = np.atleast_1d(np.asarray(xi, dtype=float))
         if der not in range(6):
-            raise ParameterError(f"derivative order must be an integer 0..5, got {der!r}")
+            raise ParameterError(f"derivative order must be an integer 0..5, got {_plain(der)!r}")
         if not np.isfinite(length) or length <= 0:
             raise ParameterError(f"element length must be positive and finite, got {length}")
         n = cls.n_nodes * cls.vectors_per_node
@@ -197,7 +198,7 @@ def cable_for_order(order: int) -> type[Element]:
     for e in ELEMENTS:
         if e.is_curve() and e.degree == order and not isinstance(order, bool):
             return e
-    raise ParameterError(f"order must be 3 (Cable3) or 5 (Cable5), got {order!r}")
+    raise ParameterError(f"order must be 3 (Cable3) or 5 (Cable5), got {_plain(order)!r}")
 
 
 def cable_for_vectors(names: tuple[str, ...]) -> type[Element]:

@@ -6,6 +6,20 @@ its message names the offending value and what was expected.
 
 from __future__ import annotations
 
+import numpy as np
+
+
+def plain(v):
+    """``v`` for a message: numpy scalars as plain numbers (``5.0``, not ``np.float64(5.0)``),
+    arrays, lists and tuples as lists of them; anything else unchanged."""
+    if isinstance(v, np.generic):
+        return v.item()
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, (list, tuple)):
+        return type(v)(plain(x) for x in v)
+    return v
+
 
 class AncfError(ValueError):
     """Base class of all errors raised by :mod:`ancf` for bad input or failed computations."""

@@ -78,6 +78,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ancf import _kernels
 from ancf.errors import ParameterError
+from ancf.errors import plain as _plain
 
 __all__ = [
     "c2_spline_rule",
@@ -108,9 +109,9 @@ def quadrature(kind: str, n: int) -> tuple[NDArray[np.float64], NDArray[np.float
     x, w : (n,) float
     """
     if kind not in ("gauss", "lobatto", "assumed"):
-        raise ParameterError(f"quadrature kind must be 'gauss' or 'lobatto', got {kind!r}")
+        raise ParameterError(f"quadrature kind must be 'gauss' or 'lobatto', got {_plain(kind)!r}")
     if int(n) != n or n < (1 if kind == "gauss" else 2) or n > 20:
-        raise ParameterError(f"number of {kind} points must be an integer in range, got {n!r}")
+        raise ParameterError(f"number of {kind} points must be an integer in range, got {_plain(n)!r}")
     n = int(n)
     if kind == "gauss":
         x, w = np.polynomial.legendre.leggauss(n)

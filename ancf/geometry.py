@@ -24,6 +24,7 @@ from scipy.spatial import cKDTree
 from ancf import _kernels
 from ancf._config import TOL
 from ancf.errors import AncfError, MeshError, ParameterError
+from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh, _real_array
 
 __all__ = ["curvature", "torsion", "frenet", "arc_length", "closest_point", "fit"]
@@ -44,7 +45,7 @@ def _check_regular(speed, x):
     bad = speed <= 0
     if np.any(bad):
         xa = np.broadcast_to(np.asarray(x, dtype=float), np.shape(speed))
-        raise MeshError(f"the curve is singular (r' = 0) at x = {xa[bad].ravel()[0]!r}")
+        raise MeshError(f"the curve is singular (r' = 0) at x = {_plain(xa[bad].ravel()[0])!r}")
 
 
 def torsion(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
@@ -83,7 +84,7 @@ def frenet(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     if np.any(bad):
         xa = np.broadcast_to(np.asarray(x, dtype=float), sp.shape)
         raise MeshError(
-            f"the Frenet frame is undefined where the curvature vanishes, e.g. x = {xa[bad].ravel()[0]!r}"
+            f"the Frenet frame is undefined where the curvature vanishes, e.g. x = {_plain(xa[bad].ravel()[0])!r}"
         )
     b = b / nb[..., None]
     n = np.cross(b, t)
@@ -243,7 +244,7 @@ def _eval_curve(curve, x, nu):
     if v.shape != (x.size, 3):
         raise ParameterError(f"curve(x, {nu}) must return shape ({x.size}, 3), got {v.shape}")
     if not np.isfinite(v).all():
-        raise ParameterError(f"curve(x, {nu}) returned NaN or inf at x = {x[~np.isfinite(v).all(axis=1)][0]!r}")
+        raise ParameterError(f"curve(x, {nu}) returned NaN or inf at x = {_plain(x[~np.isfinite(v).all(axis=1)][0])!r}")
     return v
 
 
@@ -279,7 +280,9 @@ def fit(
     ----------
     curve : callable
         ``curve(x, nu)`` returns the ``nu``-th derivative at the parameters ``x`` (m,) with
-        shape (m, 3); a 3-D ``scipy.interpolate.BSpline`` is such a callable.
+        shape (m, 3): scipy's ``BSpline.__call__(x, nu)`` protocol (hence ``nu`` here, where
+        the package's own methods say ``der``), so a 3-D ``scipy.interpolate.BSpline`` is such
+        a callable.
     x_nodes : (n,) float
         Node parameters, non-decreasing; a repeated value makes a C0 joint whose two nodes
         take the one-sided derivatives of the curve (Taylor expansion from a point at
@@ -319,7 +322,7 @@ def fit(
         raise ParameterError(f"curve must be a callable curve(x, nu), got {type(curve).__name__}")
     x = _node_params(x_nodes)
     if order not in (3, 5):
-        raise ParameterError(f"order must be 3 or 5, got {order!r}")
+        raise ParameterError(f"order must be 3 or 5, got {_plain(order)!r}")
     if c2 and order != 3:
         raise ParameterError("c2=True applies to order=3 only (order=5 is C2 by construction)")
     nvec = 3 if order == 5 else 2

@@ -21,6 +21,7 @@ from ancf import _kernels
 from ancf._config import TOL
 from ancf.elements import Element, cable_for_order, cable_for_vectors
 from ancf.errors import AncfError, MeshError
+from ancf.errors import plain as _plain
 
 
 def _real_array(name: str, a) -> NDArray[np.float64]:
@@ -47,17 +48,17 @@ def _as_points(name: str, a, n: int) -> NDArray[np.float64]:
 def _check_params(x: NDArray[np.float64], lo: float, hi: float, what: str = "parameter"):
     bad = ~np.isfinite(x)
     if bad.any():
-        raise MeshError(f"{what} {x[bad][0]!r} is not finite")
+        raise MeshError(f"{what} {_plain(x[bad][0])!r} is not finite")
     span = hi - lo
     tol = 1e-12 * max(span, abs(lo), abs(hi), 1.0)
     out = (x < lo - tol) | (x > hi + tol)
     if out.any():
-        raise MeshError(f"{what} {x[out][0]!r} outside the mesh range [{lo!r}, {hi!r}]")
+        raise MeshError(f"{what} {_plain(x[out][0])!r} outside the mesh range [{_plain(lo)!r}, {_plain(hi)!r}]")
 
 
 def _check_der(der) -> None:
     if isinstance(der, bool) or der not in range(6):
-        raise MeshError(f"der must be an integer 0..5, got {der!r}")
+        raise MeshError(f"der must be an integer 0..5, got {_plain(der)!r}")
 
 
 class CableMesh:
@@ -119,12 +120,12 @@ class CableMesh:
         if x.ndim != 1 or x.size < 2:
             raise MeshError(f"x must be a 1-D array of at least 2 node parameters, got shape {x.shape}")
         if not np.isfinite(x).all():
-            raise MeshError(f"node parameter {x[~np.isfinite(x)][0]!r} is not finite")
+            raise MeshError(f"node parameter {_plain(x[~np.isfinite(x)][0])!r} is not finite")
         dx = np.diff(x)
         if (dx < 0).any():
             i = int(np.argmax(dx < 0))
             raise MeshError(
-                f"node parameters must be non-decreasing: x[{i + 1}] = {x[i + 1]!r} < x[{i}] = {x[i]!r}"
+                f"node parameters must be non-decreasing: x[{i + 1}] = {_plain(x[i + 1])!r} < x[{i}] = {_plain(x[i])!r}"
             )
         n = x.size
         self._element: type[Element] = cable_for_vectors(("r", "r_x") if r_xx is None else ("r", "r_x", "r_xx"))
@@ -134,17 +135,17 @@ class CableMesh:
         joint = dx == 0
         if joint[0] or joint[-1]:
             i = 0 if joint[0] else n - 1
-            raise MeshError(f"the end parameter x = {x[i]!r} is repeated; a joint needs elements on both sides")
+            raise MeshError(f"the end parameter x = {_plain(x[i])!r} is repeated; a joint needs elements on both sides")
         if (joint[1:] & joint[:-1]).any():
             i = int(np.argmax(joint[1:] & joint[:-1]))
-            raise MeshError(f"node parameter x = {x[i + 1]!r} is given three times; a joint joins two nodes")
+            raise MeshError(f"node parameter x = {_plain(x[i + 1])!r} is given three times; a joint joins two nodes")
         scale = max(float(np.ptp(self._r, axis=0).max()), float(x[-1] - x[0]))
         tol = TOL.joint_rel * scale + TOL.joint_abs
         for i in np.flatnonzero(joint):
             gap = float(np.linalg.norm(self._r[i + 1] - self._r[i]))
             if gap > tol:
                 raise MeshError(
-                    f"joint at x = {x[i]!r} (nodes {i}, {i + 1}) has two different positions "
+                    f"joint at x = {_plain(x[i])!r} (nodes {i}, {i + 1}) has two different positions "
                     f"{self._r[i].tolist()} and {self._r[i + 1].tolist()} (gap {gap:.3g} > {tol:.3g})"
                 )
         self._x = x.copy()
@@ -158,6 +159,7 @@ class CableMesh:
         self._lens = np.ascontiguousarray(dx[starts])
         self._coords = self._element_coords()
         self._continuity, self._c1_nodes = self._check_record(continuity, c1_nodes)
+        self._length: float | None = None
 
     def _check_record(self, continuity, c1_nodes):
         """Validated, read-only continuity record (see :attr:`continuity`, :attr:`c1_nodes`)."""
@@ -190,7 +192,7 @@ class CableMesh:
         else:
             c1a = np.atleast_1d(np.asarray(c1_nodes))
             if c1a.ndim != 1 or (c1a.size and c1a.dtype.kind not in "iu"):
-                raise MeshError(f"c1_nodes must be node indices (integers), got {c1_nodes!r}")
+                raise MeshError(f"c1_nodes must be node indices (integers), got {_plain(c1_nodes)!r}")
             c1 = np.unique(c1a.astype(np.int64))
             inner = en[1:, 0][~at_joint]  # interior non-joint nodes
             bad = ~np.isin(c1, inner)
@@ -229,24 +231,24 @@ class CableMesh:
         ``direction`` is normalised; nodal slopes are the unit direction (stress-free).
         """
         if not np.isfinite(length) or length <= 0:
-            raise MeshError(f"length must be positive and finite, got {length!r}")
+            raise MeshError(f"length must be positive and finite, got {_plain(length)!r}")
         if int(n_elements) != n_elements or n_elements < 1:
-            raise MeshError(f"n_elements must be a positive integer, got {n_elements!r}")
+            raise MeshError(f"n_elements must be a positive integer, got {_plain(n_elements)!r}")
         d = _real_array("direction", direction)
         nd = np.linalg.norm(d)
         if d.shape != (3,) or not np.isfinite(nd) or nd == 0:
-            raise MeshError(f"direction must be a non-zero 3-vector, got {direction!r}")
+            raise MeshError(f"direction must be a non-zero 3-vector, got {_plain(direction)!r}")
         d = d / nd
         o = _real_array("origin", origin)
         if o.shape != (3,) or not np.isfinite(o).all():
-            raise MeshError(f"origin must be a finite 3-vector, got {origin!r}")
+            raise MeshError(f"origin must be a finite 3-vector, got {_plain(origin)!r}")
         x = np.linspace(0.0, float(length), int(n_elements) + 1)
         r = o + x[:, None] * d
         r_x = np.tile(d, (x.size, 1))
         try:
             el = cable_for_order(order)
         except AncfError:
-            raise MeshError(f"order must be 3 or 5, got {order!r}") from None
+            raise MeshError(f"order must be 3 or 5, got {_plain(order)!r}") from None
         # a straight line is smooth everywhere: every breakpoint as smooth as a knot can be
         cont = np.full(int(n_elements) - 1, el.degree - 1, dtype=np.int64)
         higher = [np.zeros_like(r)] * (el.vectors_per_node - 2)  # r_xx, ... of a line
@@ -451,11 +453,19 @@ class CableMesh:
 
         return frenet(self, x)
 
+    @property
     def length(self) -> float:
-        """Arc length of the whole mesh (adaptive Gauss-Legendre quadrature)."""
-        from ancf.geometry import arc_length
+        """Arc length [m] of the whole mesh (adaptive Gauss-Legendre quadrature, rtol 1e-12),
+        a property as ``track.Alignment.length``.
 
-        return float(arc_length(self, self._x[-1]))
+        The value can still be called, ``mesh.length()``, for code written when this was a
+        method (a ``DeprecationWarning`` says so); it is a plain ``float`` otherwise.
+        """
+        if self._length is None:
+            from ancf.geometry import arc_length
+
+            self._length = float(arc_length(self, self._x[-1]))
+        return _Length(self._length)
 
     def arc_length(self, x: ArrayLike) -> NDArray[np.float64]:
         """Arc length from ``x[0]`` to ``x``; see :func:`ancf.geometry.arc_length`."""
@@ -472,6 +482,17 @@ class CableMesh:
 
 
 
+class _Length(float):
+    """The mesh length, a float that can still be called as the former method."""
+
+    def __call__(self) -> float:
+        import warnings
+
+        warnings.warn("CableMesh.length is a property now: write mesh.length, not mesh.length()",
+                      DeprecationWarning, stacklevel=2)
+        return float(self)
+
+
 def _c1_nodes(x: NDArray[np.float64], c1_at) -> NDArray[np.int64]:
     """Indices of the interior, non-joint nodes at the parameters ``c1_at``."""
     if c1_at is None:
@@ -482,7 +503,7 @@ def _c1_nodes(x: NDArray[np.float64], c1_at) -> NDArray[np.int64]:
         hit = np.flatnonzero(x == v)
         if hit.size != 1 or hit[0] in (0, x.size - 1):
             raise MeshError(
-                f"c1_at value {v!r} is not the parameter of exactly one interior node "
+                f"c1_at value {_plain(v)!r} is not the parameter of exactly one interior node "
                 "(joints and end nodes need no C1 mark)"
             )
         idx.append(int(hit[0]))

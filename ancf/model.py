@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ancf._config import MECH
 from ancf.errors import ParameterError
+from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh
 
 
@@ -38,22 +39,22 @@ def _poisson(nu) -> float:
     try:
         f = float(nu)
     except (TypeError, ValueError):
-        raise ParameterError(f"Poisson's ratio nu must be a number, got {nu!r}") from None
+        raise ParameterError(f"Poisson's ratio nu must be a number, got {_plain(nu)!r}") from None
     if isinstance(nu, (bool, np.bool_)) or not np.isfinite(f) or not -1.0 < f <= 0.5:
-        raise ParameterError(f"Poisson's ratio nu must be in (-1, 0.5], got {nu!r}")
+        raise ParameterError(f"Poisson's ratio nu must be in (-1, 0.5], got {_plain(nu)!r}")
     return f
 
 
 def _positive(name: str, v, allow_zero: bool = False) -> float:
     if isinstance(v, (bool, np.bool_)):
-        raise ParameterError(f"{name} must be a number, got {v!r}")
+        raise ParameterError(f"{name} must be a number, got {_plain(v)!r}")
     try:
         f = float(v)
     except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number, got {v!r}") from None
+        raise ParameterError(f"{name} must be a number, got {_plain(v)!r}") from None
     if not np.isfinite(f) or f < 0 or (f == 0 and not allow_zero):
         need = "non-negative" if allow_zero else "positive"
-        raise ParameterError(f"{name} must be {need} and finite, got {v!r}")
+        raise ParameterError(f"{name} must be {need} and finite, got {_plain(v)!r}")
     return f
 
 
@@ -388,18 +389,18 @@ class Model:
         spline = self._axial_rule[0] == "spline"
         if spline and (not c2 or self._axial_rule != ("spline", 2)):
             raise ParameterError(
-                f"axial_quadrature {self._axial_rule!r}: the spline rule is ('spline', 2) (exact on "
+                f"axial_quadrature {_plain(self._axial_rule)!r}: the spline rule is ('spline', 2) (exact on "
                 "the C1 quadratic splines of a C2 cubic) and needs c2=True"
             )
         if isinstance(axial_blend, str):
             if axial_blend != "auto":
-                raise ParameterError(f"axial_blend must be a number, None or 'auto', got {axial_blend!r}")
+                raise ParameterError(f"axial_blend must be a number, None or 'auto', got {_plain(axial_blend)!r}")
             if axial_quadrature is None and el.blend_by_default and not c2:
                 axial_blend = MECH.axial_blend
             else:
                 axial_blend = None
         if axial_blend is not None and (not np.isfinite(axial_blend) or axial_blend <= 0):
-            raise ParameterError(f"axial_blend must be positive, got {axial_blend!r}")
+            raise ParameterError(f"axial_blend must be positive, got {_plain(axial_blend)!r}")
         self.axial_blend = axial_blend
         ne = mesh.n_elements
         if spline:  # per-element weights (the chain's end elements differ)
@@ -432,7 +433,7 @@ class Model:
         self._distributed: list = []
         self._system = None
         if joints not in ("rigid", "hinge"):
-            raise ParameterError(f"joints must be 'rigid' or 'hinge', got {joints!r}")
+            raise ParameterError(f"joints must be 'rigid' or 'hinge', got {_plain(joints)!r}")
         self.joints = joints
         self.joint_stiffness = _positive("joint_stiffness", joint_stiffness)
         from ancf.system import KinkJoints
@@ -503,13 +504,13 @@ class Model:
         """Normalise a node index (negative counts from the end); raises on out of range."""
         n = self.mesh.n_nodes
         if isinstance(node, (bool, np.bool_)):
-            raise ParameterError(f"node must be an integer index, got the bool {node!r}")
+            raise ParameterError(f"node must be an integer index, got the bool {_plain(node)!r}")
         try:
             i = int(node)
         except (TypeError, ValueError):
-            raise ParameterError(f"node must be an integer index, got {node!r}") from None
+            raise ParameterError(f"node must be an integer index, got {_plain(node)!r}") from None
         if i != node or not -n <= i < n:
-            raise ParameterError(f"node {node!r} outside the mesh's nodes 0..{n - 1} (or -{n}..-1)")
+            raise ParameterError(f"node {_plain(node)!r} outside the mesh's nodes 0..{n - 1} (or -{n}..-1)")
         return i % n
 
     def _dof(self, node: int, vector: int, comp: int) -> int:
@@ -520,9 +521,9 @@ class Model:
         try:
             a = np.asarray(v, dtype=float)
         except (TypeError, ValueError):
-            raise ParameterError(f"{name} must be a finite 3-vector of numbers, got {v!r}") from None
+            raise ParameterError(f"{name} must be a finite 3-vector of numbers, got {_plain(v)!r}") from None
         if a.shape != (3,) or not np.isfinite(a).all():
-            raise ParameterError(f"{name} must be a finite 3-vector, got {v!r}")
+            raise ParameterError(f"{name} must be a finite 3-vector, got {_plain(v)!r}")
         return a
 
     def _changed(self):
@@ -579,7 +580,7 @@ class Model:
         """
         d = np.atleast_1d(np.asarray(dofs))
         if d.dtype.kind not in "iu" or d.ndim != 1 or d.size == 0:
-            raise ParameterError(f"dofs must be a 1-D array of integer indices, got {dofs!r}")
+            raise ParameterError(f"dofs must be a 1-D array of integer indices, got {_plain(dofs)!r}")
         n = self.mesh.n_dofs
         if ((d < -n) | (d >= n)).any():
             raise ParameterError(f"dof {d[(d < -n) | (d >= n)][0]} outside 0..{n - 1}")
@@ -591,10 +592,10 @@ class Model:
                 v = np.broadcast_to(np.asarray(values, dtype=float), d.shape)
             except (TypeError, ValueError):
                 raise ParameterError(
-                    f"values must be numbers broadcastable to the {d.size} dofs, got {values!r}"
+                    f"values must be numbers broadcastable to the {d.size} dofs, got {_plain(values)!r}"
                 ) from None
             if not np.isfinite(v).all():
-                raise ParameterError(f"values must be finite, got {values!r}")
+                raise ParameterError(f"values must be finite, got {_plain(values)!r}")
         for k, val in zip(d, v):
             self._rows.append((np.array([int(k)]), np.array([1.0]), float(val)))
         self._changed()
@@ -604,7 +605,7 @@ class Model:
         """A general linear constraint ``sum_k c_k q[dofs_k] = value``."""
         d = np.atleast_1d(np.asarray(dofs))
         if d.dtype.kind not in "iu" or d.ndim != 1 or d.size == 0:
-            raise ParameterError(f"constrain: dofs must be a 1-D array of integer indices, got {dofs!r}")
+            raise ParameterError(f"constrain: dofs must be a 1-D array of integer indices, got {_plain(dofs)!r}")
         n = self.mesh.n_dofs
         if ((d < -n) | (d >= n)).any():
             raise ParameterError(f"constrain: dof {d[(d < -n) | (d >= n)][0]} outside 0..{n - 1} (or -{n}..-1)")
@@ -613,12 +614,12 @@ class Model:
             val = float(value)
         except (TypeError, ValueError):
             raise ParameterError(
-                f"constrain: coefficients and value must be numbers, got {coefficients!r}, {value!r}"
+                f"constrain: coefficients and value must be numbers, got {_plain(coefficients)!r}, {_plain(value)!r}"
             ) from None
         if d.shape != c.shape or not np.isfinite(c).all() or not np.isfinite(val):
             raise ParameterError(
-                f"constrain needs matching 1-D dofs and finite coefficients, got dofs {dofs!r}, "
-                f"coefficients {coefficients!r}, value {value!r}"
+                f"constrain needs matching 1-D dofs and finite coefficients, got dofs {_plain(dofs)!r}, "
+                f"coefficients {_plain(coefficients)!r}, value {_plain(value)!r}"
             )
         self._rows.append((d.astype(np.int64) % n, c, val))
         self._changed()
@@ -660,17 +661,17 @@ class Model:
         frame). A negative scalar is refused (ParameterError): give the vector form, e.g.
         ``(0, 0, 9.81)``, for gravity along +z."""
         if isinstance(g, (bool, np.bool_)):
-            raise ParameterError(f"g must be a magnitude or a 3-vector, got {g!r}")
+            raise ParameterError(f"g must be a magnitude or a 3-vector, got {_plain(g)!r}")
         if np.ndim(g) == 0:
             try:
                 mag = float(g)
             except (TypeError, ValueError):
-                raise ParameterError(f"g must be a magnitude or a 3-vector, got {g!r}") from None
+                raise ParameterError(f"g must be a magnitude or a 3-vector, got {_plain(g)!r}") from None
             if not np.isfinite(mag):
-                raise ParameterError(f"g must be finite, got {g!r}")
+                raise ParameterError(f"g must be finite, got {_plain(g)!r}")
             if mag < 0:
                 raise ParameterError(
-                    f"g = {g!r}: a scalar g is the magnitude of gravity along -z and must be "
+                    f"g = {_plain(g)!r}: a scalar g is the magnitude of gravity along -z and must be "
                     "non-negative; give the vector form, e.g. (0, 0, 9.81), for another direction"
                 )
             a = np.array([0.0, 0.0, -mag])
@@ -687,7 +688,7 @@ class Model:
         if callable(f):
             self._distributed.append(f)
         elif isinstance(f, str):
-            raise ParameterError(f"f must be a finite 3-vector or a callable, got {f!r}")
+            raise ParameterError(f"f must be a finite 3-vector or a callable, got {_plain(f)!r}")
         else:
             self._distributed.append(self._vec3("f", f))
         self._changed()

@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 from ancf import _kernels
 from ancf._config import MECH as TOL
 from ancf.errors import ConvergenceError, ParameterError
+from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh
 from ancf.system import System, as_system
 
@@ -37,7 +38,7 @@ __all__ = ["DynamicResult", "StaticResult", "eigen", "solve_dynamic", "solve_sta
 def _count(name: str, v, minimum: int = 1) -> int:
     """An integer parameter ``>= minimum`` (bools and non-integral values refused)."""
     if isinstance(v, (bool, np.bool_)):
-        raise ParameterError(f"{name} must be an integer, got {v!r}")
+        raise ParameterError(f"{name} must be an integer, got {_plain(v)!r}")
     try:
         i = int(v)
         ok = i == v
@@ -45,20 +46,20 @@ def _count(name: str, v, minimum: int = 1) -> int:
         ok = False
     if not ok or i < minimum:
         need = "a positive integer" if minimum == 1 else f"an integer >= {minimum}"
-        raise ParameterError(f"{name} must be {need}, got {v!r}")
+        raise ParameterError(f"{name} must be {need}, got {_plain(v)!r}")
     return i
 
 
 def _real(name: str, v, positive: bool = True) -> float:
     """A finite real parameter (positive unless told otherwise)."""
     if isinstance(v, (bool, np.bool_)):
-        raise ParameterError(f"{name} must be a number, got {v!r}")
+        raise ParameterError(f"{name} must be a number, got {_plain(v)!r}")
     try:
         f = float(v)
     except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number, got {v!r}") from None
+        raise ParameterError(f"{name} must be a number, got {_plain(v)!r}") from None
     if not np.isfinite(f) or (positive and f <= 0):
-        raise ParameterError(f"{name} must be {'positive and ' if positive else ''}finite, got {v!r}")
+        raise ParameterError(f"{name} must be {'positive and ' if positive else ''}finite, got {_plain(v)!r}")
     return f
 
 
@@ -67,7 +68,7 @@ def _state(name: str, v, n: int) -> NDArray[np.float64]:
     try:
         a = np.asarray(v, dtype=float)
     except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be an array of numbers of shape ({n},), got {v!r}") from None
+        raise ParameterError(f"{name} must be an array of numbers of shape ({n},), got {_plain(v)!r}") from None
     if a.shape != (n,):
         raise ParameterError(f"{name} must have shape ({n},), got {a.shape}")
     bad = ~np.isfinite(a)
@@ -487,7 +488,7 @@ def solve_dynamic(
     max_iter = _count("max_iter", max_iter)
     tol = _real("tol", tol)
     if newton not in ("full", "modified"):
-        raise ParameterError(f"newton must be 'full' or 'modified', got {newton!r}")
+        raise ParameterError(f"newton must be 'full' or 'modified', got {_plain(newton)!r}")
     system = as_system(model)
     model = system.model
     if model.section.rho <= 0:

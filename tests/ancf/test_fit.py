@@ -25,7 +25,7 @@ def errors(name, order, c2, n):
     xs = np.linspace(0, L, 40 * n + 1)
     pos = np.linalg.norm(m.evaluate(xs) - curve(xs), axis=1).max()
     kap = np.abs(m.curvature(xs) - exact_kappa(name, xs)).max()
-    length = abs(m.length() - L)
+    length = abs(m.length - L)
     return pos, kap, length
 
 

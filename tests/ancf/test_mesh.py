@@ -68,7 +68,26 @@ def test_joint_is_kink_and_right_continuous(rng):
     assert_allclose(m.evaluate(1.0, 1), [0, 1, 0])  # from the right
     assert_allclose(m.evaluate_element(0, 1.0, 1), [1, 0, 0])  # left side
     assert_allclose(m.evaluate([0.5, 1.5]), [[0.5, 0, 0], [1, 0.5, 0]], atol=1e-15)
-    assert_allclose(m.length(), 2.0, rtol=1e-13)
+    assert_allclose(m.length, 2.0, rtol=1e-13)
+
+
+def test_length_is_a_property_still_callable_with_a_warning():
+    m = CableMesh.straight(3.0, 6)
+    assert isinstance(m.length, float)
+    assert_allclose(m.length, 3.0, rtol=1e-14)
+    with pytest.warns(DeprecationWarning, match="property"):
+        assert_allclose(m.length(), 3.0, rtol=1e-14)
+
+
+def test_messages_print_plain_numbers():
+    """Numbers in error messages are plain (5.0), not numpy reprs (np.float64(5.0))."""
+    m = CableMesh.straight(1.0, 2)
+    with pytest.raises(MeshError) as exc:
+        m.evaluate(np.float64(1.5))
+    assert "1.5" in str(exc.value) and "np." not in str(exc.value)
+    with pytest.raises(MeshError) as exc:
+        CableMesh.straight(np.float64(-2.0), 2)
+    assert "-2.0" in str(exc.value) and "np." not in str(exc.value)
 
 
 def test_straight():
@@ -76,7 +95,7 @@ def test_straight():
     assert m.n_elements == 6 and m.order == 5
     assert_allclose(m.evaluate(1.5), [0, 0.9, 1.2], atol=1e-15)
     assert_allclose(m.curvature(np.linspace(0, 3, 7)), 0.0, atol=1e-14)
-    assert_allclose(m.length(), 3.0, rtol=1e-14)
+    assert_allclose(m.length, 3.0, rtol=1e-14)
 
 
 def test_helix_geometry_closed_forms():
@@ -92,7 +111,7 @@ def test_helix_geometry_closed_forms():
     assert_allclose(F[:, :, 0], t, atol=1e-8)
     assert_allclose(F[:, :, 1], n, atol=1e-5)
     assert_allclose(np.einsum("mij,mik->mjk", F, F), np.broadcast_to(np.eye(3), F.shape), atol=1e-13)
-    assert_allclose(m.length(), 20.0, rtol=1e-9)
+    assert_allclose(m.length, 20.0, rtol=1e-9)
     assert_allclose(m.arc_length([5.0, 12.5]), [5.0, 12.5], rtol=1e-9)
 
 
