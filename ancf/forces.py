@@ -151,7 +151,8 @@ def c2_spline_rule(mesh) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Axial-strain rule of a C2-constrained cubic cable: ``n + 2`` points per chain, exact on
     the C1 quadratic splines.
 
-    A joint-free chain of ``n`` elements kept C2 (``q = B d``) has axial displacements in the
+    A chain of ``n`` elements kept C2 (``q = B d``; chains end at joints and at the mesh's
+    recorded C1 nodes, :attr:`ancf.CableMesh.c1_nodes`) has axial displacements in the
     C2 cubic splines, so ``u'`` lies in the space ``S2`` of C1 quadratic splines (simple knots
     at the nodes, triple end knots; ``n + 2`` functions), and a pinned or clamped chain has
     ``n + 2`` axial freedoms. The rule samples ``eps`` at ``n + 2`` points: the midpoint of
@@ -188,8 +189,16 @@ def c2_spline_rule(mesh) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     ne = mesh.n_elements
     G = np.zeros((ne, _SPLINE_POINTS.size, _SPLINE_POINTS.size))
     xg, wg = quadrature("gauss", 3)
+    # chains [a, b) of nodes: split at joints, and at recorded C1 nodes (u' has a C0 break
+    # there, one more freedom; the node ends one chain and starts the next, sampled by both)
     bounds = np.concatenate([[0], np.asarray(mesh.joints, dtype=np.int64) + 1, [mesh.n_nodes]])
-    for a, b in itertools.pairwise(bounds):  # joint-free chains (setup only)
+    chains = []
+    for a, b in itertools.pairwise(bounds):
+        cuts = [int(c) for c in mesh.c1_nodes if a < c < b - 1]
+        starts = [a] + cuts
+        ends = [c + 1 for c in cuts] + [b]
+        chains += list(zip(starts, ends))
+    for a, b in chains:  # setup only
         ce = np.flatnonzero((en[:, 0] >= a) & (en[:, 1] < b))
         n = ce.size
         if n == 0:

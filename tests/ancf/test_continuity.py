@@ -196,3 +196,24 @@ def test_interpolate_far_from_the_origin_equals_the_shifted_mesh():
     positions over an element (1e5 eps / h = 3e-12; measured 1.3e-12)."""
     near, far = rail_mesh(0.0), rail_mesh(1e5)
     assert_allclose(far.r_x, near.r_x, rtol=0, atol=1e5 * np.finfo(float).eps / 7.0)
+
+
+def test_c2_axial_rule_restarts_at_recorded_c1_nodes():
+    """A C1 node ends one C2 chain and starts the next, so the axial strain u' has a C0 break
+    there and one more freedom; the spline rule samples each chain (n + 2 points per chain,
+    22 here) and the clamped-clamped C2 rail has no spurious soft mode: its three lowest
+    frequencies equal those of an independent quintic (Cable5, C1 joints at the tangent
+    points) to 1e-4 (measured 5e-6 .. 5.3e-5 with 8 m elements; sampling the whole rail as
+    one chain gave a spurious 0.196 rad/s below the true 0.502 rad/s)."""
+    from ancf.forces import c2_spline_rule
+
+    sec = ancf.Section(E=2.1e11, A=7.7e-3, I=3.0e-5, rho=7850.0)
+    mesh = rail_mesh()
+    _, G = c2_spline_rule(mesh)
+    assert (G.diagonal(axis1=1, axis2=2) > 0).sum() == mesh.n_elements + 2 * 3
+    w3, _ = ancf.eigen(ancf.Model(mesh, sec, c2=True, relative_strain=True).clamp(0).clamp(-1), 3)
+    x5 = np.sort(np.concatenate([nodes(), [S1, S2]]))
+    quintic = ancf.fit(line_arc_line(), x5, order=5, c1_at=[S1, S2])
+    assert quintic.joints.size == 2 and quintic.continuity.tolist().count(1) == 2
+    w5, _ = ancf.eigen(ancf.Model(quintic, sec, relative_strain=True).clamp(0).clamp(-1), 3)
+    assert_allclose(w3, w5, rtol=1e-4)
