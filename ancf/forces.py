@@ -70,6 +70,7 @@ use; the solvers assemble in the reduced coordinates ``d`` (``q = q_p + T d``) t
 
 from __future__ import annotations
 
+import functools
 import itertools
 
 import numpy as np
@@ -112,7 +113,12 @@ def quadrature(kind: str, n: int) -> tuple[NDArray[np.float64], NDArray[np.float
         raise ParameterError(f"quadrature kind must be 'gauss' or 'lobatto', got {_plain(kind)!r}")
     if int(n) != n or n < (1 if kind == "gauss" else 2) or n > 20:
         raise ParameterError(f"number of {kind} points must be an integer in range, got {_plain(n)!r}")
-    n = int(n)
+    x, w = _rule(kind if kind != "assumed" else "lobatto", int(n))
+    return x.copy(), w.copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _rule(kind: str, n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     if kind == "gauss":
         x, w = np.polynomial.legendre.leggauss(n)
     else:

@@ -172,9 +172,14 @@ class System:
         self.F_dead_r = self.reduce(self.dead.F)
         self._mass_e = None
         self._mass_band = None
-        TtT = (T.T @ T).tocsr()
-        diag = TtT.diagonal()
-        self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
+        # T^T T is diagonal when no row of T couples two columns (the usual case: single
+        # fixed or tied coordinates); project is then a scaled T^T
+        if np.all(np.diff(T.indptr) <= 1):
+            self._diag_normal = np.bincount(T.indices, weights=T.data**2, minlength=self.n)
+        else:
+            TtT = (T.T @ T).tocsr()
+            diag = TtT.diagonal()
+            self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
         self._no_vel = np.zeros(0)
 
     # ------------------------------------------------------------ coordinates
@@ -370,6 +375,10 @@ def _build_reduction(model):
         for k in range(len(rows)):
             groups.setdefault(find(k), []).append(k)
         for members in groups.values():
+            if len(members) == 1 and rows[members[0]][0].size == 1:  # one coordinate fixed
+                c0, a0, g0 = rows[members[0]]
+                d_p[c0[0]] = g0 / a0[0]
+                continue
             cols = np.unique(np.concatenate([rows[k][0] for k in members]))
             pos = {c: j for j, c in enumerate(cols.tolist())}
             As = np.zeros((len(members), cols.size))
@@ -409,10 +418,15 @@ def _build_reduction(model):
     T0 = sps.csr_matrix(
         (np.concatenate(v_i), (np.concatenate(r_i), np.concatenate(c_i))), shape=(n0, keys.size)
     )
-    T = sps.csr_matrix(B0 @ T0)
+    identity = (B0.shape[0] == B0.shape[1] and B0.nnz == B0.shape[0]
+                and np.array_equal(B0.indices, np.arange(n)) and np.all(B0.data == 1.0))
+    if identity:  # no joints, no C2 basis
+        T, q_p = T0, d_p
+    else:
+        T = sps.csr_matrix(B0 @ T0)
+        q_p = np.asarray(B0 @ d_p).ravel()
     T.eliminate_zeros()
     T.sort_indices()
-    q_p = np.asarray(B0 @ d_p).ravel()
     # bandwidth of T^T K T for element-local K (and the dofs coupled by joints and moments)
     ed = model.mesh.element_dofs
     cmin = np.full(n, np.iinfo(np.int64).max)
