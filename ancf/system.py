@@ -332,9 +332,16 @@ def _build_reduction(model):
     :meth:`ancf.Model.reduction`)."""
     from ancf.model import Reduction
 
-    B0 = model.base_basis()
-    n0 = B0.shape[1]
     n = model.mesh.n_dofs
+    identity = not model.c2 and model.mesh.joints.size == 0  # B0 = I: skip it
+    if identity:
+        ar = np.arange(n + 1, dtype=np.int64)
+        B0r = (ar, ar[:-1], np.ones(n))
+        n0 = n
+    else:
+        B0 = model.base_basis()
+        B0r = (B0.indptr, B0.indices, B0.data)
+        n0 = B0.shape[1]
     d_p = np.zeros(n0)
     new_cols: list[tuple[float, NDArray, NDArray]] = []  # (position key, rows, values)
     touched = np.zeros(0, dtype=np.int64)
@@ -342,7 +349,6 @@ def _build_reduction(model):
     if constraints:
         # each constraint row c . q[dofs] = g becomes a sparse row over the columns of B0
         rows = []
-        B0r = (B0.indptr, B0.indices, B0.data)
         for dofs, coef, val in constraints:
             acc: dict[int, float] = {}
             for dof, cf in zip(dofs.tolist(), coef.tolist()):
@@ -410,17 +416,16 @@ def _build_reduction(model):
     order = np.argsort(keys, kind="stable")
     newpos = np.empty(keys.size, dtype=np.int64)
     newpos[order] = np.arange(keys.size)
-    r_i = [untouched] + [r for _, r, _ in new_cols]
-    c_i = [newpos[: untouched.size]] + [
+    r_i = np.concatenate([untouched] + [r for _, r, _ in new_cols])
+    c_i = np.concatenate([newpos[: untouched.size]] + [
         np.full(r.size, newpos[untouched.size + m]) for m, (_, r, _) in enumerate(new_cols)
-    ]
-    v_i = [np.ones(untouched.size)] + [v for _, _, v in new_cols]
-    T0 = sps.csr_matrix(
-        (np.concatenate(v_i), (np.concatenate(r_i), np.concatenate(c_i))), shape=(n0, keys.size)
-    )
-    identity = (B0.shape[0] == B0.shape[1] and B0.nnz == B0.shape[0]
-                and np.array_equal(B0.indices, np.arange(n)) and np.all(B0.data == 1.0))
-    if identity:  # no joints, no C2 basis
+    ]).astype(np.int64)
+    v_i = np.concatenate([np.ones(untouched.size)] + [v for _, _, v in new_cols])
+    # T0 in CSR straight from the triplets (rows of T0 are the columns of B0)
+    o = np.lexsort((c_i, r_i))
+    indptr = np.concatenate([[0], np.cumsum(np.bincount(r_i, minlength=n0))]).astype(np.int64)
+    T0 = sps.csr_matrix((v_i[o], c_i[o], indptr), shape=(n0, keys.size))
+    if identity:
         T, q_p = T0, d_p
     else:
         T = sps.csr_matrix(B0 @ T0)
