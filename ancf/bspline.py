@@ -442,7 +442,11 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
     if isinstance(spline, RationalBSpline):
         return _from_rational(spline, order, tol)
     t, c, k = _check_spline(spline)
-    p = order if order is not None else (3 if k <= 3 else 5)
+    if order is None:  # the lowest-degree cable element that holds degree k exactly
+        from ancf.elements import ELEMENTS
+
+        order = min((e.degree for e in ELEMENTS if e.is_curve() and e.degree >= k), default=k)
+    p = order
     try:
         el = cable_for_order(p)
     except ParameterError:

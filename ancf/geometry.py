@@ -321,11 +321,12 @@ def fit(
     if not callable(curve):
         raise ParameterError(f"curve must be a callable curve(x, nu), got {type(curve).__name__}")
     x = _node_params(x_nodes)
-    if order not in (3, 5):
-        raise ParameterError(f"order must be 3 or 5, got {_plain(order)!r}")
-    if c2 and order != 3:
-        raise ParameterError("c2=True applies to order=3 only (order=5 is C2 by construction)")
-    nvec = 3 if order == 5 else 2
+    from ancf.elements import cable_for_order
+
+    el = cable_for_order(order)  # ParameterError for anything but 3 or 5
+    if c2 and not el.c2_reducible:
+        raise ParameterError(f"c2=True applies to order=3 only (order={el.degree} is C{el.continuity} by construction)")
+    nvec = el.vectors_per_node
     vals = [_eval_curve(curve, x, nu) for nu in range(nvec)]
     joint = np.flatnonzero(np.diff(x) == 0)
     if joint.size:
@@ -340,4 +341,4 @@ def fit(
             vals[nu][right] = _one_sided(curve, x[right], nu, +1, np.where(hr > 0, hr, h))
         # the position is continuous at a joint: take one value for both nodes
         vals[0][right] = vals[0][left]
-    return interpolate(x, vals[0], vals[1], vals[2] if order == 5 else None, c2=c2, c1_at=c1_at)
+    return interpolate(x, vals[0], vals[1], vals[2] if nvec == 3 else None, c2=c2, c1_at=c1_at)
