@@ -737,21 +737,6 @@ def _reduce_banded(k_e, edofs, indptr, indices, data, kl, ku, ab):
 
 
 @nb.njit(**JIT)
-def _banded_matvec(ab, kl, ku, x, out):
-    """``out = A x`` for ``A`` in LAPACK ``gbtrf`` storage (see :func:`_reduce_banded`)."""
-    n = x.size
-    off = kl + ku
-    for i in range(n):
-        out[i] = 0.0
-    for j in range(n):
-        xj = x[j]
-        lo = max(0, j - ku)
-        hi = min(n, j + kl + 1)
-        for i in range(lo, hi):
-            out[i] += ab[off + i - j, j] * xj
-
-
-@nb.njit(**JIT)
 def _csr_expand(indptr, indices, data, q_p, d, out):
     """``out = q_p + T d`` for ``T`` in CSR arrays."""
     for i in range(q_p.size):
