@@ -21,6 +21,9 @@ class Tolerances:
     c2_rel: float = 1e-9
     #: first derivatives on both sides agree to this for a node to count as C1.
     c1_rel: float = 1e-9
+    #: a derivative jump below this many ulps of the rounding of its two evaluations is
+    #: round-off (continuity detection of meshes without a record, :func:`ancf.to_bspline`).
+    rounding_ulps: float = 64.0
     #: adaptive quadrature for arc length.
     arc_length_rel: float = 1e-12
     #: closest-point Newton iteration.

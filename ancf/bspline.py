@@ -214,11 +214,12 @@ def _detected_continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
     """Continuity order at each interior breakpoint (between consecutive elements), detected
     from the jumps of the end derivatives.
 
-    Derivative ``k`` counts as continuous where its jump is at most ``rel`` times the scale of
-    that derivative over the whole mesh (its largest end value; a jump of round-off size on a
-    straight part, where ``r_xx`` is itself round-off, stays continuous) plus the rounding
-    bound of the two evaluations (translation invariant up to the rounding of the coordinates
-    themselves).
+    Derivative ``k`` counts as continuous where its jump is at most ``rel`` times its
+    magnitude there (so tiny elements next to long ones are judged on their own scale) plus
+    ``TOL.rounding_ulps`` times the rounding of the two evaluations, ``eps sum_i |N_i^(k)
+    e_i|`` over both sums: the floor scales with the coordinates of the mesh, so a jump of a
+    few ulps (a straight part whose ``r_xx`` is itself round-off) stays continuous, at any
+    distance from the origin (positions are taken relative to the breakpoint).
     """
     p = mesh.order
     ne = mesh.n_elements
@@ -228,8 +229,8 @@ def _detected_continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
     done = np.zeros(ne - 1, dtype=bool)
     for k in range(p):
         left, right, bound = _end_derivatives(mesh, k)
-        scale = float(np.maximum(np.abs(left), np.abs(right)).max())
-        tol = rel * scale + 2 * np.finfo(float).eps * bound.max(axis=1)
+        mag = np.maximum(np.abs(left), np.abs(right)).max(axis=1)
+        tol = rel * mag + TOL.rounding_ulps * np.finfo(float).eps * bound.max(axis=1)
         jump = np.abs(left - right).max(axis=1) > tol
         cont[jump & ~done] = k - 1
         done |= jump

@@ -217,3 +217,22 @@ def test_c2_axial_rule_restarts_at_recorded_c1_nodes():
     assert quintic.joints.size == 2 and quintic.continuity.tolist().count(1) == 2
     w5, _ = ancf.eigen(ancf.Model(quintic, sec, relative_strain=True).clamp(0).clamp(-1), 3)
     assert_allclose(w3, w5, rtol=1e-4)
+
+
+@pytest.mark.parametrize("n_vectors", [2, 3])
+def test_detection_on_graded_raw_meshes_keeps_the_spline_equal_to_the_mesh(n_vectors):
+    """Without a record the continuity is detected. Random nodal vectors on randomly graded
+    elements (lengths from 1e-6 to 5 m, genuine jumps everywhere): every jump is judged on the
+    local scale of its derivative, so the spline equals the mesh (a tolerance from the largest
+    derivative of the whole mesh, dominated by the shortest element, would call real jumps
+    continuous elsewhere and break the equality)."""
+    rng = np.random.default_rng(7)
+    x = np.sort(np.concatenate([[0.0, 1000.0], rng.uniform(0.0, 1000.0, 199)]))
+    x[50] = x[49] + 1e-6  # one very short element
+    # r, r_x (Cable3) or r, r_x, r_xx (Cable5)
+    mesh = CableMesh(x, *[rng.normal(size=(x.size, 3)) for _ in range(n_vectors)])
+    assert mesh.continuity is None
+    spl = ancf.to_bspline(mesh)
+    xs = np.linspace(0.0, 1000.0, 20001)
+    ref = mesh.evaluate(xs)
+    assert_allclose(spl(xs), ref, rtol=0, atol=1e-12 * np.abs(ref).max())
