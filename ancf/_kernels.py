@@ -770,6 +770,7 @@ def _band_lu(ab, kl, ku, ipiv):
     """
     n = ab.shape[1]
     kv = kl + ku
+    m = 0  # largest pivot offset so far: U's rows reach at most ku + m past the diagonal
     for k in range(n):
         iend = min(n, k + kl + 1)
         p = k
@@ -782,7 +783,8 @@ def _band_lu(ab, kl, ku, ipiv):
         ipiv[k] = p
         if big == 0.0:
             return k + 1
-        jend = min(n, k + kv + 1)
+        m = max(m, p - k)
+        jend = min(n, k + ku + m + 1)
         if p != k:
             for j in range(k, jend):
                 t = ab[kv + k - j, j]
@@ -802,9 +804,15 @@ def _band_lu(ab, kl, ku, ipiv):
 
 @nb.njit(**JIT)
 def _band_lu_solve(ab, kl, ku, ipiv, b):
-    """Solve ``A x = b`` with the factors of :func:`_band_lu`; ``b`` (n,) becomes ``x``."""
+    """Solve ``A x = b`` with the factors of :func:`_band_lu`; ``b`` (n,) becomes ``x``.
+
+    The rows of ``U`` reach at most ``ku + m`` past the diagonal, ``m`` the largest pivot
+    offset ``ipiv[k] - k`` (``ku`` without row interchanges)."""
     n = b.size
     kv = kl + ku
+    m = 0
+    for k in range(n):
+        m = max(m, ipiv[k] - k)
     for k in range(n):
         p = ipiv[k]
         if p != k:
@@ -817,7 +825,7 @@ def _band_lu_solve(ab, kl, ku, ipiv, b):
                 b[i] -= ab[kv + i - k, k] * bk
     for k in range(n - 1, -1, -1):
         s = b[k]
-        for j in range(k + 1, min(n, k + kv + 1)):
+        for j in range(k + 1, min(n, k + ku + m + 1)):
             s -= ab[kv + k - j, j] * b[j]
         b[k] = s / ab[kv, k]
 
