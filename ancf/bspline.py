@@ -35,6 +35,7 @@ from scipy.interpolate import BSpline, make_interp_spline
 from ancf._config import TOL
 from ancf.elements import cable_for_order
 from ancf.errors import BSplineError, ParameterError
+from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh, _c1_nodes
 
 __all__ = [
@@ -69,7 +70,7 @@ class RationalBSpline:
         if w.ndim != 1 or w.size != c.shape[0]:
             raise BSplineError(f"weights must have shape ({c.shape[0]},), got {w.shape}")
         if not np.isfinite(w).all() or (w <= 0).any():
-            raise BSplineError(f"weights must be positive and finite, got min {w.min()!r}")
+            raise BSplineError(f"weights must be positive and finite, got min {_plain(w.min())!r}")
         object.__setattr__(self, "weights", w)
 
     @classmethod
@@ -213,11 +214,12 @@ def _detected_continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
     """Continuity order at each interior breakpoint (between consecutive elements), detected
     from the jumps of the end derivatives.
 
-    Derivative ``k`` counts as continuous where its jump is at most ``rel`` times the scale of
-    that derivative over the whole mesh (its largest end value; a jump of round-off size on a
-    straight part, where ``r_xx`` is itself round-off, stays continuous) plus the rounding
-    bound of the two evaluations (translation invariant up to the rounding of the coordinates
-    themselves).
+    Derivative ``k`` counts as continuous where its jump is at most ``rel`` times its
+    magnitude there (so tiny elements next to long ones are judged on their own scale) plus
+    ``TOL.rounding_ulps`` times the rounding of the two evaluations, ``eps sum_i |N_i^(k)
+    e_i|`` over both sums: the floor scales with the coordinates of the mesh, so a jump of a
+    few ulps (a straight part whose ``r_xx`` is itself round-off) stays continuous, at any
+    distance from the origin (positions are taken relative to the breakpoint).
     """
     p = mesh.order
     ne = mesh.n_elements
@@ -227,8 +229,8 @@ def _detected_continuity(mesh: CableMesh, rel: float) -> NDArray[np.int64]:
     done = np.zeros(ne - 1, dtype=bool)
     for k in range(p):
         left, right, bound = _end_derivatives(mesh, k)
-        scale = float(np.maximum(np.abs(left), np.abs(right)).max())
-        tol = rel * scale + 2 * np.finfo(float).eps * bound.max(axis=1)
+        mag = np.maximum(np.abs(left), np.abs(right)).max(axis=1)
+        tol = rel * mag + TOL.rounding_ulps * np.finfo(float).eps * bound.max(axis=1)
         jump = np.abs(left - right).max(axis=1) > tol
         cont[jump & ~done] = k - 1
         done |= jump
@@ -382,7 +384,7 @@ def _check_spline(spline) -> tuple[NDArray, NDArray, int]:
     vals, counts = np.unique(inner, return_counts=True)
     if (counts > k).any():
         raise BSplineError(
-            f"interior knot {vals[counts > k][0]!r} has multiplicity {counts[counts > k][0]} > degree {k}: "
+            f"interior knot {_plain(vals[counts > k][0])!r} has multiplicity {counts[counts > k][0]} > degree {k}: "
             "the curve is disconnected there"
         )
     return t, c, k
@@ -441,11 +443,15 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
     if isinstance(spline, RationalBSpline):
         return _from_rational(spline, order, tol)
     t, c, k = _check_spline(spline)
-    p = order if order is not None else (3 if k <= 3 else 5)
+    if order is None:  # the lowest-degree cable element that holds degree k exactly
+        from ancf.elements import ELEMENTS
+
+        order = min((e.degree for e in ELEMENTS if e.is_curve() and e.degree >= k), default=k)
+    p = order
     try:
         el = cable_for_order(p)
     except ParameterError:
-        raise BSplineError(f"order must be 3 or 5, got {order!r}") from None
+        raise BSplineError(f"order must be 3 or 5, got {_plain(order)!r}") from None
     if k > p:
         raise BSplineError(f"cannot represent degree {k} exactly with order-{p} elements")
     nvec = el.vectors_per_node
