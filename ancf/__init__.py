@@ -61,7 +61,8 @@ write_iges, write_step, write_dxf, write_mesh, write -- IGES 5.3, STEP AP214, DX
 
 Errors
 ------
-AncfError, MeshError, ParameterError, BSplineError, ConvergenceError
+AncfError, MeshError, ParameterError, BSplineError, ConvergenceError, LimitError;
+set_limits -- the size limits checked before allocation (``ancf._validate.LIMITS``)
 """
 
 from ancf.bspline import (
@@ -74,7 +75,8 @@ from ancf.bspline import (
 )
 from ancf.bspline_surface import BSplineSurface
 from ancf.elements import Cable3, Cable5
-from ancf.errors import AncfError, BSplineError, ConvergenceError, MeshError, ParameterError
+from ancf.errors import AncfError, BSplineError, ConvergenceError, LimitError, MeshError, ParameterError
+from ancf._validate import set_limits
 from ancf.forces import elastic_forces, mass_matrix, strain_energy
 from ancf.geometry import arc_length, closest_point, curvature, fit, frenet, torsion
 from ancf._interpolate import interpolate
@@ -130,4 +132,6 @@ __all__ = [
     "ParameterError",
     "BSplineError",
     "ConvergenceError",
+    "LimitError",
+    "set_limits",
 ]

@@ -15,6 +15,7 @@ from scipy.interpolate import make_interp_spline
 
 from ancf._config import TOL
 from ancf.errors import MeshError, ParameterError
+from ancf._validate import check_size
 from ancf.mesh import CableMesh, _real_array
 
 __all__ = ["interpolate"]
@@ -24,8 +25,10 @@ def _node_params(x_nodes) -> NDArray[np.float64]:
     x = _real_array("x", x_nodes)
     if x.ndim != 1 or x.size < 2:
         raise MeshError(f"x must be 1-D with at least 2 node parameters, got shape {x.shape}")
+    check_size("x", x.size, "max_nodes", f"{x.size} node parameters")
     if not np.isfinite(x).all():
-        raise MeshError(f"node parameter {float(x[~np.isfinite(x)][0])} is not finite")
+        i = int(np.flatnonzero(~np.isfinite(x))[0])
+        raise MeshError(f"node parameter x[{i}] = {float(x[i])} is not finite")
     dx = np.diff(x)
     if (dx < 0).any():
         i = int(np.argmax(dx < 0))
@@ -117,6 +120,8 @@ def interpolate(
     >>> bool(abs(mesh.evaluate(np.pi / 2)[1] - 1.0) < 1e-14)
     True
     """
+    if not isinstance(c2, (bool, np.bool_)):
+        raise ParameterError(f"c2 must be True or False, got {type(c2).__name__} {c2!r}")
     xv = _node_params(x)
     n = xv.size
     quintic = r_xx is not None

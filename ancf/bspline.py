@@ -34,6 +34,7 @@ from scipy.interpolate import BSpline, make_interp_spline
 
 from ancf._config import TOL
 from ancf.elements import cable_for_order
+from ancf._validate import check_mesh, check_size, integer, option, real_array, real_number
 from ancf.errors import BSplineError, ParameterError
 from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh, _c1_nodes
@@ -65,24 +66,34 @@ class RationalBSpline:
     weights: NDArray[np.float64]
 
     def __post_init__(self):
-        w = np.asarray(self.weights, dtype=float)
+        if not isinstance(self.spline, BSpline):
+            raise BSplineError(f"spline must be a scipy BSpline, got {type(self.spline).__name__}")
+        w = real_array("weights", self.weights, BSplineError)
         c = np.asarray(self.spline.c)
         if w.ndim != 1 or w.size != c.shape[0]:
             raise BSplineError(f"weights must have shape ({c.shape[0]},), got {w.shape}")
-        if not np.isfinite(w).all() or (w <= 0).any():
-            raise BSplineError(f"weights must be positive and finite, got min {_plain(w.min())!r}")
+        if (w <= 0).any():
+            i = int(np.flatnonzero(w <= 0)[0])
+            raise BSplineError(f"weights must be positive, got weights[{i}] = {_plain(w[i])!r}")
         object.__setattr__(self, "weights", w)
 
     @classmethod
     def from_points(cls, t: ArrayLike, points: ArrayLike, weights: ArrayLike, k: int) -> "RationalBSpline":
         """Build from control points ``P_i`` (n, 3) and weights ``w_i`` (n,)."""
-        p = np.asarray(points, dtype=float)
-        w = np.asarray(weights, dtype=float)
+        p = real_array("points", points, BSplineError)
+        w = real_array("weights", weights, BSplineError)
+        k = integer("k", k, 1, 5, BSplineError)
+        t = real_array("t", t, BSplineError)
         if p.ndim != 2 or p.shape[1] != 3 or w.shape != (p.shape[0],):
             raise BSplineError(
                 f"points must have shape (n, 3) and weights (n,), got {p.shape} and {w.shape}"
             )
-        return cls(BSpline(np.asarray(t, dtype=float), p * w[:, None], k), w)
+        try:
+            spl = BSpline(t, p * w[:, None], k)
+        except ValueError as exc:
+            raise BSplineError(f"knots t ({t.size} values) and {p.shape[0]} points of degree {k} "
+                               f"do not form a B-spline: {exc}") from None
+        return cls(spl, w)
 
     @property
     def k(self) -> int:
@@ -99,7 +110,9 @@ class RationalBSpline:
 
     def __call__(self, x: ArrayLike, nu: int = 0) -> NDArray[np.float64]:
         """``nu``-th derivative of ``C(x) = A(x) / w(x)`` (Leibniz rule, Piegl & Tiller 4.8)."""
-        x = np.asarray(x, dtype=float)
+        x = real_array("x", x, BSplineError)
+        nu = integer("nu", nu, 0, None, BSplineError)
+        check_size("x", x.size, "max_points", x.shape)
         wspl = BSpline(self.spline.t, self.weights, self.spline.k)
         A = [self.spline(x, j) for j in range(nu + 1)]
         W = [wspl(x, j) for j in range(nu + 1)]
@@ -271,12 +284,26 @@ def knot_multiplicities(mesh: CableMesh, rel: float | None = None, reduce: bool 
     >>> ancf.knot_multiplicities(ancf.CableMesh.straight(3.0, 3)).tolist()
     [1, 1]
     """
-    rel = TOL.c2_rel if rel is None else rel
+    check_mesh("mesh", mesh)
+    rel = _check_rel(rel)
+    if not isinstance(reduce, (bool, np.bool_)):
+        raise BSplineError(f"reduce must be True or False, got {type(reduce).__name__} {_plain(reduce)!r}")
     p = mesh.order
     cont = _continuity(mesh, rel)
     if not reduce:
         cont = np.minimum(cont, mesh.element.continuity)
     return np.clip(p - cont, 1, p)
+
+
+def _check_rel(rel) -> float:
+    """The detection tolerance ``rel``: ``None`` (the default ``TOL.c2_rel``) or a finite
+    number >= 0."""
+    if rel is None:
+        return TOL.c2_rel
+    r = real_number("rel", rel, BSplineError)
+    if r < 0:
+        raise BSplineError(f"rel must be >= 0, got {r!r}")
+    return r
 
 
 # ------------------------------------------------------------------------ mesh -> spline
@@ -317,6 +344,7 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
     """
     if not isinstance(mesh, CableMesh):
         raise BSplineError(f"expected a CableMesh, got {type(mesh).__name__}")
+    check_size("mesh", 2 * mesh.n_nodes + 8, "max_nodes", f"{mesh.n_nodes} nodes")
     p = mesh.order
     mult = knot_multiplicities(mesh, rel, reduce)
     xb = np.concatenate([mesh.element_starts, [mesh.x[-1]]])
@@ -344,13 +372,12 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
 def _check_spline(spline) -> tuple[NDArray, NDArray, int]:
     if not isinstance(spline, BSpline):
         raise BSplineError(f"expected a scipy BSpline or RationalBSpline, got {type(spline).__name__}")
-    if np.iscomplexobj(spline.c) or np.iscomplexobj(spline.t):
-        raise BSplineError("knots and coefficients must be real, got complex values")
-    t = np.asarray(spline.t, dtype=float)
-    c = np.asarray(spline.c, dtype=float)
-    k = int(spline.k)
-    if not 1 <= k <= 5:
-        raise BSplineError(f"degree must be 1..5, got {k}")
+    t = real_array("knots", spline.t, BSplineError, finite=None)
+    c = real_array("coefficients", spline.c, BSplineError, finite=None)
+    k = integer("degree", spline.k, 1, 5, BSplineError)
+    if t.ndim != 1:
+        raise BSplineError(f"knots must be 1-D, got shape {t.shape}")
+    check_size("spline", t.size, "max_nodes", f"{t.size} knots")
     if c.ndim != 2 or c.shape[1] != 3:
         raise BSplineError(f"coefficients must have shape (n, 3), got {c.shape}")
     if getattr(spline, "extrapolate", True) == "periodic":
@@ -362,10 +389,17 @@ def _check_spline(spline) -> tuple[NDArray, NDArray, int]:
     if c.shape[0] < n:
         raise BSplineError(f"{c.shape[0]} coefficients for {n} basis functions")
     c = c[:n]
-    if not np.isfinite(t).all() or not np.isfinite(c).all():
-        raise BSplineError("knots or coefficients contain NaN or inf")
+    if not np.isfinite(t).all():
+        i = int(np.flatnonzero(~np.isfinite(t))[0])
+        raise BSplineError(f"knot t[{i}] = {float(t[i])!r} is not finite (NaN or inf)")
+    if not np.isfinite(c).all():
+        i, j = (int(v) for v in np.argwhere(~np.isfinite(c))[0])
+        raise BSplineError(f"coefficient c[{i}, {j}] = {float(c[i, j])!r} (control point {i}, "
+                           f"component {'xyz'[j]}) is not finite (NaN or inf)")
     if (np.diff(t) < 0).any():
-        raise BSplineError(f"knots must be non-decreasing, got {t.tolist()}")
+        i = int(np.flatnonzero(np.diff(t) < 0)[0])
+        raise BSplineError(f"knots must be non-decreasing: t[{i + 1}] = {float(t[i + 1])!r} < "
+                           f"t[{i}] = {float(t[i])!r}")
     # end knots repeated more than k + 1 times carry basis functions of zero width (scipy
     # evaluates them as zero on the domain): drop them with their coefficients
     lead = int(np.sum(t == t[0])) - (k + 1)
@@ -440,6 +474,11 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
         (:attr:`CableMesh.continuity`; C1-only nodes of a cubic mesh in
         :attr:`CableMesh.c1_nodes`), so :func:`to_bspline` gives the same knots back.
     """
+    if order is not None:
+        order = option("order", order, (3, 5), BSplineError)
+    tol = real_number("tol", tol, BSplineError)
+    if tol <= 0:
+        raise BSplineError(f"tol must be positive, got {tol!r}")
     if isinstance(spline, RationalBSpline):
         return _from_rational(spline, order, tol)
     t, c, k = _check_spline(spline)
@@ -497,6 +536,7 @@ def _from_rational(curve: RationalBSpline, order, tol):
     kinks = vals[counts >= k]
     size = float(np.ptp(curve.points, axis=0).max()) or 1.0
     for _ in range(12):
+        check_size("rational curve refinement (tol)", 2 * (xb.size + kinks.size), "max_nodes", tol)
         x = np.sort(np.concatenate([xb, kinks]))
         mesh = fit(curve, x, order=p)
         xs = np.linspace(xb[0], xb[-1], 16 * mesh.n_elements + 1)
@@ -529,6 +569,7 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
     scipy.sparse.csr_matrix, shape (n_constraints, n_dofs)
     """
     nd = mesh.n_dofs
+    check_mesh("mesh", mesh)
     k = mesh.dofs_per_node
     rows, cols, vals = [], [], []
     nrow = 0
@@ -592,6 +633,7 @@ def c2_basis(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_matrix:
     -------
     scipy.sparse.csr_matrix, shape (n_dofs, n_free)
     """
+    check_mesh("mesh", mesh)
     k = mesh.dofs_per_node
     if not mesh.element.c2_reducible:
         keep = np.ones(mesh.n_dofs, dtype=bool)

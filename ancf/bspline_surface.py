@@ -18,7 +18,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import BSpline
 
-from ancf.errors import BSplineError
+from ancf._validate import check_size, integer, real_array
+from ancf.errors import BSplineError, plain
 
 __all__ = ["BSplineSurface"]
 
@@ -71,33 +72,42 @@ class BSplineSurface:
     weights: NDArray[np.float64] | None = None
 
     def __post_init__(self) -> None:
-        try:
-            tu = np.asarray(self.knots_u, dtype=np.float64)
-            tv = np.asarray(self.knots_v, dtype=np.float64)
-            c = np.asarray(self.control, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise BSplineError("knots and control net must be arrays of real numbers") from None
+        tu = real_array("knots_u", self.knots_u, BSplineError, finite=None)
+        tv = real_array("knots_v", self.knots_v, BSplineError, finite=None)
+        c = real_array("control", self.control, BSplineError, finite=None)
         if c.ndim != 3 or c.shape[2] != 3:
             raise BSplineError(f"control net must have shape (nu, nv, 3), got {c.shape}")
         degrees = []
         for name, t, k, n in (("u", tu, self.degree_u, c.shape[0]),
                               ("v", tv, self.degree_v, c.shape[1])):
             if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)) or k < 1:
-                raise BSplineError(f"degree_{name} {k!r}: expected a positive integer")
+                raise BSplineError(f"degree_{name} {plain(k)!r}: expected a positive integer")
             k = int(k)
             degrees.append(k)
             if t.ndim != 1 or t.size != n + k + 1:
                 raise BSplineError(
                     f"knots_{name} has {t.size} values, expected n + degree + 1 = {n + k + 1}")
-            if not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
-                raise BSplineError(f"knots_{name} must be finite and non-decreasing")
+            if not np.all(np.isfinite(t)):
+                i = int(np.flatnonzero(~np.isfinite(t))[0])
+                raise BSplineError(f"knots_{name}[{i}] = {float(t[i])!r} is not finite")
+            if np.any(np.diff(t) < 0):
+                i = int(np.flatnonzero(np.diff(t) < 0)[0])
+                raise BSplineError(f"knots_{name} must be non-decreasing: knots_{name}[{i + 1}] = "
+                                   f"{float(t[i + 1])!r} < knots_{name}[{i}] = {float(t[i])!r}")
+            if t[-k - 1] <= t[k]:
+                raise BSplineError(f"knots_{name} span an empty domain [{float(t[k])!r}, "
+                                   f"{float(t[-k - 1])!r}]")
         if not np.all(np.isfinite(c)):
-            raise BSplineError("control net contains NaN or inf")
+            i, j, m = (int(a) for a in np.argwhere(~np.isfinite(c))[0])
+            raise BSplineError(f"control[{i}, {j}, {m}] = {float(c[i, j, m])!r} is not finite")
         w = None
         if self.weights is not None:
-            w = np.asarray(self.weights, dtype=np.float64)
-            if w.shape != c.shape[:2] or not np.all(np.isfinite(w)) or np.any(w <= 0):
-                raise BSplineError(f"weights must be positive with shape {c.shape[:2]}")
+            w = real_array("weights", self.weights, BSplineError)
+            if w.shape != c.shape[:2]:
+                raise BSplineError(f"weights must have shape {c.shape[:2]}, got {w.shape}")
+            if np.any(w <= 0):
+                i, j = (int(a) for a in np.argwhere(w <= 0)[0])
+                raise BSplineError(f"weights must be positive, got weights[{i}, {j}] = {float(w[i, j])!r}")
         object.__setattr__(self, "knots_u", tu)
         object.__setattr__(self, "knots_v", tv)
         object.__setattr__(self, "degree_u", degrees[0])
@@ -127,7 +137,8 @@ class BSplineSurface:
                    else (self.knots_v, self.degree_v, self.shape[1]))
         (lo, hi) = self.domain[0 if which == "u" else 1]
         if not np.all(np.isfinite(x)):
-            raise BSplineError(f"{which} parameter is not finite")
+            i = int(np.flatnonzero(~np.isfinite(x))[0])
+            raise BSplineError(f"{which} parameter {float(x[i])!r} (index {i}) is not finite")
         eps = 1e-12 * max(1.0, abs(hi - lo))
         bad = (x < lo - eps) | (x > hi + eps)
         if np.any(bad):
@@ -150,8 +161,16 @@ class BSplineSurface:
         -------
         (m, 3) float
         """
-        uu, vv = np.broadcast_arrays(np.asarray(u, dtype=np.float64),
-                                     np.asarray(v, dtype=np.float64))
+        du = integer("du", du, 0, None, BSplineError)
+        dv = integer("dv", dv, 0, None, BSplineError)
+        ua = real_array("u", u, BSplineError, finite=None)
+        va = real_array("v", v, BSplineError, finite=None)
+        try:
+            bshape = np.broadcast_shapes(ua.shape, va.shape)
+        except ValueError:
+            raise BSplineError(f"u of shape {ua.shape} and v of shape {va.shape} do not broadcast") from None
+        check_size("u, v", float(np.prod(bshape, dtype=float)), "max_points", bshape)
+        uu, vv = np.broadcast_arrays(ua, va)
         shape = uu.shape
         uu, vv = uu.reshape(-1), vv.reshape(-1)
         Nu = self._basis("u", uu, du)
@@ -168,8 +187,9 @@ class BSplineSurface:
 
     def grid(self, u: ArrayLike, v: ArrayLike) -> NDArray[np.float64]:
         """Points on the grid ``u x v``, shape ``(mu, mv, 3)``."""
-        uu = np.asarray(u, dtype=np.float64).reshape(-1)
-        vv = np.asarray(v, dtype=np.float64).reshape(-1)
+        uu = real_array("u", u, BSplineError, finite=None).reshape(-1)
+        vv = real_array("v", v, BSplineError, finite=None).reshape(-1)
+        check_size("grid u x v", float(uu.size) * float(vv.size), "max_points", (uu.size, vv.size))
         Nu, Nv = self._basis("u", uu, 0), self._basis("v", vv, 0)
         if self.weights is None:
             return np.einsum("ai,bj,ijk->abk", Nu, Nv, self.control)

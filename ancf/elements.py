@@ -120,11 +120,16 @@ class Element:
         (m, 2 * vectors_per_node) float
             ``N_i``; the position is ``r = sum_i N_i e_i`` over the nodal vectors ``e_i``.
         """
-        xi = np.atleast_1d(np.asarray(xi, dtype=float))
-        if der not in range(6):
-            raise ParameterError(f"derivative order must be an integer 0..5, got {_plain(der)!r}")
-        if not np.isfinite(length) or length <= 0:
-            raise ParameterError(f"element length must be positive and finite, got {length}")
+        from ancf._validate import check_size, integer, real_array
+
+        xi = np.atleast_1d(real_array("xi", xi))
+        check_size("xi", xi.size, "max_points", xi.shape)
+        bad = (xi < 0) | (xi > 1)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise ParameterError(f"local coordinates xi must lie in [0, 1], got {float(xi.ravel()[i])!r} (index {i})")
+        der = integer("derivative order der", der, 0, 5)
+        length = _element_length(length)
         n = cls.n_nodes * cls.vectors_per_node
         out = np.empty((xi.size, n))
         buf = np.empty(n)
@@ -136,6 +141,7 @@ class Element:
     @classmethod
     def mass_integrals(cls, length: float) -> NDArray[np.float64]:
         """``L int_0^1 N_i N_j dxi`` (multiply by ``rho A`` and the 3x3 identity)."""
+        length = _element_length(length)
         n = cls.n_nodes * cls.vectors_per_node
         out = np.empty((n, n))
         cls._mass(float(length), out)
@@ -144,6 +150,7 @@ class Element:
     @classmethod
     def load_integrals(cls, length: float) -> NDArray[np.float64]:
         """``L int_0^1 N_i dxi``, the consistent nodal load of a unit uniform line load."""
+        length = _element_length(length)
         n = cls.n_nodes * cls.vectors_per_node
         out = np.empty(n)
         cls._load(float(length), out)
@@ -190,6 +197,17 @@ class Cable5(Element):
 
 #: every element type, the registry that generic code and tests loop over
 ELEMENTS: tuple[type[Element], ...] = (Cable3, Cable5)
+
+
+def _element_length(length) -> float:
+    """``length`` checked to be a real number in ``[1e-60, 1e60]`` (its fifth power, in the
+    shape functions' derivatives, stays a normal float); :class:`ParameterError` otherwise."""
+    from ancf._validate import real_number
+
+    L = real_number("element length", length, ParameterError, finite=False)
+    if not (1e-60 <= L <= 1e60):
+        raise ParameterError(f"element length must be positive and finite (1e-60 .. 1e60), got {L!r}")
+    return L
 
 
 def cable_for_order(order: int) -> type[Element]:

@@ -2,6 +2,11 @@
 
 Every error caused by bad input derives from :class:`AncfError`, itself a ``ValueError``, and
 its message names the offending value and what was expected.
+
+Type rule at the public boundary (the same as :mod:`track`): numeric parameters are real
+numbers (``int``, ``float``, numpy integer or floating scalars, regular real arrays where
+arrays are meant). ``bool``, ``None``, complex numbers, ragged lists and strings are refused,
+numeric strings (``"5"``) included.
 """
 
 from __future__ import annotations
@@ -44,3 +49,9 @@ class ConvergenceError(AncfError):
         super().__init__(message)
         self.residual = residual
         self.history = history
+
+
+class LimitError(AncfError):
+    """A table, mesh, grid or parameter array derived from the input would exceed a size limit
+    of :data:`ancf._validate.LIMITS`; checked before anything is allocated. The message names
+    the value, the size it needs and the limit (raise it with :func:`ancf.set_limits`)."""

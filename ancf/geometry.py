@@ -25,6 +25,7 @@ from ancf import _kernels
 from ancf._config import TOL
 from ancf.errors import AncfError, MeshError, ParameterError
 from ancf.errors import plain as _plain
+from ancf._validate import check_mesh, check_size, integer, real_array
 from ancf.mesh import CableMesh, _real_array
 
 __all__ = ["curvature", "torsion", "frenet", "arc_length", "closest_point", "fit"]
@@ -34,6 +35,12 @@ _GL = {n: np.polynomial.legendre.leggauss(n) for n in (10, 20)}
 
 def curvature(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     """Curvature ``kappa(x) = |r' x r''| / |r'|^3`` of the mesh curve, shape of ``x``."""
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
     d1 = mesh.evaluate(x, 1)
     d2 = mesh.evaluate(x, 2)
     sp = np.linalg.norm(d1, axis=-1)
@@ -50,6 +57,12 @@ def _check_regular(speed, x):
 
 def torsion(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     """Torsion ``tau(x)``; zero where the curvature vanishes (straight parts, by convention)."""
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
     d1 = mesh.evaluate(x, 1)
     d2 = mesh.evaluate(x, 2)
     d3 = mesh.evaluate(x, 3)
@@ -73,6 +86,12 @@ def frenet(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     MeshError
         Where the curvature vanishes (the normal is undefined), naming the parameter.
     """
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
+    check_mesh("mesh", mesh)
+    x = _real_array("x", x)
     d1 = mesh.evaluate(x, 1)
     d2 = mesh.evaluate(x, 2)
     sp = np.linalg.norm(d1, axis=-1)
@@ -124,11 +143,11 @@ def _integrate_speed(mesh: CableMesh, elem, lo, hi) -> NDArray[np.float64]:
 
 def arc_length(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     """Arc length from the first node to ``x`` (adaptive Gauss-Legendre, rtol 1e-12)."""
-    xa = np.asarray(x, dtype=float)
+    check_mesh("mesh", mesh)
+    xa = _real_array("x", x)
     flat = xa.ravel()
-    mesh.evaluate(flat[:1] if flat.size else mesh.x[:1])  # validates range via evaluate below
     if flat.size:
-        mesh.evaluate(flat)
+        mesh.evaluate(flat)  # validates type, size and range
     ne = mesh.n_elements
     per_elem = _integrate_speed(mesh, np.arange(ne), np.zeros(ne), np.ones(ne))
     cum = np.concatenate([[0.0], np.cumsum(per_elem)])
@@ -163,7 +182,14 @@ def closest_point(
     """
     from ancf.bspline import _element_bezier
 
+    check_mesh("mesh", mesh)
+    samples_per_element = integer("samples_per_element", samples_per_element, 1, None)
+    candidates = integer("candidates", candidates, 1, None)
     p = _real_array("points", points)
+    check_size("points", p.size // 3 if p.ndim else 1, "max_points", p.shape)
+    check_size("samples_per_element", mesh.n_elements * (samples_per_element + 1), "max_points",
+               samples_per_element)
+    check_size("candidates", (p.size // 3 + 1) * candidates, "max_points", candidates)
     single = p.ndim == 1
     p = np.atleast_2d(p)
     if p.ndim != 2 or p.shape[1] != 3:
@@ -240,7 +266,7 @@ def closest_point(
 
 # ---------------------------------------------------------------------------- fitting
 def _eval_curve(curve, x, nu):
-    v = np.asarray(curve(x, nu), dtype=float)
+    v = real_array(f"curve(x, {nu})", curve(x, nu), ParameterError, finite=None)
     if v.shape != (x.size, 3):
         raise ParameterError(f"curve(x, {nu}) must return shape ({x.size}, 3), got {v.shape}")
     if not np.isfinite(v).all():
@@ -320,6 +346,8 @@ def fit(
 
     if not callable(curve):
         raise ParameterError(f"curve must be a callable curve(x, nu), got {type(curve).__name__}")
+    if not isinstance(c2, (bool, np.bool_)):
+        raise ParameterError(f"c2 must be True or False, got {type(c2).__name__} {_plain(c2)!r}")
     x = _node_params(x_nodes)
     from ancf.elements import cable_for_order
 

@@ -19,19 +19,16 @@ from numpy.typing import ArrayLike, NDArray
 
 from ancf import _kernels
 from ancf._config import TOL
+from ancf._validate import check_size, integer, real_array, real_number
 from ancf.elements import Element, cable_for_order, cable_for_vectors
 from ancf.errors import AncfError, MeshError
 from ancf.errors import plain as _plain
 
 
 def _real_array(name: str, a) -> NDArray[np.float64]:
-    """``a`` as a float64 array; non-numeric or complex input raises :class:`MeshError`."""
-    if np.iscomplexobj(a):
-        raise MeshError(f"{name} must be real, got complex values")
-    try:
-        return np.asarray(a, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise MeshError(f"{name} must be an array of real numbers: {exc}") from None
+    """``a`` as a float64 array by the type rule of :mod:`ancf.errors` (bools, ``None``,
+    strings, complex numbers and ragged lists raise :class:`MeshError`); values unchecked."""
+    return real_array(name, a, MeshError, finite=None)
 
 
 def _as_points(name: str, a, n: int) -> NDArray[np.float64]:
@@ -48,7 +45,7 @@ def _as_points(name: str, a, n: int) -> NDArray[np.float64]:
 def _check_params(x: NDArray[np.float64], lo: float, hi: float, what: str = "parameter"):
     bad = ~np.isfinite(x)
     if bad.any():
-        raise MeshError(f"{what} {_plain(x[bad][0])!r} is not finite")
+        raise MeshError(f"{what} {_plain(x[bad][0])!r} (index {int(np.flatnonzero(bad)[0])}) is not finite")
     span = hi - lo
     tol = 1e-12 * max(span, abs(lo), abs(hi), 1.0)
     out = (x < lo - tol) | (x > hi + tol)
@@ -57,8 +54,14 @@ def _check_params(x: NDArray[np.float64], lo: float, hi: float, what: str = "par
 
 
 def _check_der(der) -> None:
-    if isinstance(der, bool) or der not in range(6):
-        raise MeshError(f"der must be an integer 0..5, got {_plain(der)!r}")
+    integer("der", der, 0, 5, MeshError)
+
+
+#: shortest element relative to the parameter span of the mesh: shorter elements carry only
+#: a few significant bits of their length (``x`` is stored to ``eps |x|``) and their
+#: derivatives ``1/L^d`` lose all digits. Also the absolute floor (m): ``L^5`` stays normal.
+_MIN_LENGTH_REL = 1e-13
+_MIN_LENGTH_ABS = 1e-60
 
 
 class CableMesh:
@@ -128,6 +131,21 @@ class CableMesh:
                 f"node parameters must be non-decreasing: x[{i + 1}] = {_plain(x[i + 1])!r} < x[{i}] = {_plain(x[i])!r}"
             )
         n = x.size
+        check_size("x", n, "max_nodes", f"{n} node parameters")
+        span = float(x[-1] - x[0])
+        if not np.isfinite(span) or not np.isfinite(dx).all():
+            raise MeshError(
+                f"the parameter span x[-1] - x[0] = {_plain(x[-1])!r} - {_plain(x[0])!r} overflows "
+                "a float; shift or scale the parameters"
+            )
+        short = (dx > 0) & (dx < max(_MIN_LENGTH_REL * span, _MIN_LENGTH_ABS))
+        if short.any():
+            i = int(np.flatnonzero(short)[0])
+            raise MeshError(
+                f"element x[{i}] = {_plain(x[i])!r} .. x[{i + 1}] = {_plain(x[i + 1])!r} has the length "
+                f"{float(dx[i])!r}, below {_MIN_LENGTH_REL:g} of the mesh span {span!r} (or "
+                f"{_MIN_LENGTH_ABS:g}): merge the nodes or make them a joint (equal parameters)"
+            )
         self._element: type[Element] = cable_for_vectors(("r", "r_x") if r_xx is None else ("r", "r_x", "r_xx"))
         self._r = _as_points("r", r, n)
         self._r_x = _as_points("r_x", r_x, n)
@@ -230,10 +248,14 @@ class CableMesh:
 
         ``direction`` is normalised; nodal slopes are the unit direction (stress-free).
         """
-        if not np.isfinite(length) or length <= 0:
+        length = real_number("length", length, MeshError)
+        if length <= 0:
             raise MeshError(f"length must be positive and finite, got {_plain(length)!r}")
-        if int(n_elements) != n_elements or n_elements < 1:
-            raise MeshError(f"n_elements must be a positive integer, got {_plain(n_elements)!r}")
+        try:
+            n_elements = integer("n_elements", n_elements, 1, None, MeshError)
+        except MeshError as exc:
+            raise MeshError(str(exc).replace("an integer in 1..", "a positive integer")) from None
+        check_size("n_elements", n_elements + 1, "max_nodes", n_elements)
         d = _real_array("direction", direction)
         nd = np.linalg.norm(d)
         if d.shape != (3,) or not np.isfinite(nd) or nd == 0:
@@ -386,6 +408,7 @@ class CableMesh:
     # ------------------------------------------------------------------ evaluation
     def _params(self, x: ArrayLike) -> tuple[NDArray[np.float64], tuple[int, ...]]:
         xa = _real_array("parameter", x)
+        check_size("parameter array", xa.size, "max_points", xa.shape)
         shape = xa.shape
         flat = np.ascontiguousarray(xa.ravel())
         _check_params(flat, self._x[0], self._x[-1])
@@ -417,19 +440,31 @@ class CableMesh:
         Useful at joints and element ends, where :meth:`evaluate` must pick one side.
         """
         _check_der(der)
-        e0 = np.asarray(elem)
+        if elem is None or isinstance(elem, (str, bytes)):
+            raise MeshError(f"element indices must be integers, got {type(elem).__name__} {_plain(elem)!r}")
+        try:
+            e0 = np.asarray(elem)
+        except (TypeError, ValueError):
+            raise MeshError("element indices must be a regular array of integers, got a ragged sequence") from None
         if e0.dtype.kind not in "iu":
-            raise MeshError(f"element indices must be integers, got dtype {e0.dtype}")
+            raise MeshError(f"element indices must be integers, got dtype {e0.dtype}: {_plain(e0)!r}")
         e = e0.astype(np.int64)
         xi = _real_array("xi", xi)
+        try:
+            bshape = np.broadcast_shapes(e.shape, xi.shape)
+        except ValueError:
+            raise MeshError(f"element indices of shape {e.shape} and xi of shape {xi.shape} do not broadcast") from None
+        check_size("elem/xi", int(np.prod(bshape, dtype=float)), "max_points", bshape)
         e, xi = np.broadcast_arrays(e, xi)
         shape = xi.shape
         e = np.ascontiguousarray(e.ravel())
         xi = np.ascontiguousarray(xi.ravel())
         if ((e < 0) | (e >= self.n_elements)).any():
             raise MeshError(f"element index outside 0..{self.n_elements - 1}: {e[(e < 0) | (e >= self.n_elements)][0]}")
-        if not np.isfinite(xi).all() or (xi < 0).any() or (xi > 1).any():
-            raise MeshError("local coordinates xi must lie in [0, 1]")
+        bad = ~(np.isfinite(xi) & (xi >= 0) & (xi <= 1))
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise MeshError(f"local coordinates xi must lie in [0, 1], got {float(xi[i])!r} (index {i})")
         out = np.empty((xi.size, 3))
         _kernels._cable_eval_elem(self._lens, self._coords, self._element.kernel, e, xi, der, out)
         return out.reshape(shape + (3,))
@@ -497,7 +532,7 @@ def _c1_nodes(x: NDArray[np.float64], c1_at) -> NDArray[np.int64]:
     """Indices of the interior, non-joint nodes at the parameters ``c1_at``."""
     if c1_at is None:
         return np.zeros(0, dtype=np.int64)
-    c1_at = np.atleast_1d(np.asarray(c1_at, dtype=float))
+    c1_at = np.atleast_1d(_real_array("c1_at", c1_at))
     idx = []
     for v in c1_at:
         hit = np.flatnonzero(x == v)

@@ -24,6 +24,7 @@ import scipy.sparse as sps
 from numpy.typing import ArrayLike, NDArray
 
 from ancf._config import MECH
+from ancf._validate import integer, option, real_array, real_number
 from ancf.errors import ParameterError
 from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh
@@ -37,25 +38,46 @@ class AnisotropicSectionWarning(UserWarning):
 def _poisson(nu) -> float:
     """Poisson's ratio checked to be a real number in ``(-1, 0.5]``."""
     try:
-        f = float(nu)
-    except (TypeError, ValueError):
-        raise ParameterError(f"Poisson's ratio nu must be a number, got {_plain(nu)!r}") from None
-    if isinstance(nu, (bool, np.bool_)) or not np.isfinite(f) or not -1.0 < f <= 0.5:
+        f = real_number("Poisson's ratio nu", nu, ParameterError, finite=False)
+    except ParameterError as exc:
+        raise ParameterError(f"{exc} (Poisson's ratio nu must be a number in (-1, 0.5])") from None
+    if not np.isfinite(f) or not -1.0 < f <= 0.5:
         raise ParameterError(f"Poisson's ratio nu must be in (-1, 0.5], got {_plain(nu)!r}")
     return f
 
 
 def _positive(name: str, v, allow_zero: bool = False) -> float:
-    if isinstance(v, (bool, np.bool_)):
-        raise ParameterError(f"{name} must be a number, got {_plain(v)!r}")
-    try:
-        f = float(v)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number, got {_plain(v)!r}") from None
+    f = real_number(name, v, ParameterError, finite=False)
     if not np.isfinite(f) or f < 0 or (f == 0 and not allow_zero):
         need = "non-negative" if allow_zero else "positive"
         raise ParameterError(f"{name} must be {need} and finite, got {_plain(v)!r}")
     return f
+
+
+def _quadrature_rule(name: str, rule, kinds: tuple[str, ...]) -> tuple[str, int]:
+    """``rule`` as a ``(kind, n)`` pair with ``kind`` in ``kinds`` and ``n`` an integer
+    1..20; else :class:`ParameterError` naming the value and the allowed kinds."""
+    if isinstance(rule, (str, bytes)) or not isinstance(rule, (tuple, list)) or len(rule) != 2:
+        raise ParameterError(
+            f"{name} must be a pair (kind, n) with kind one of {', '.join(map(repr, kinds))}, "
+            f"got {type(rule).__name__} {_plain(rule)!r}"
+        )
+    kind = option(f"{name} kind", rule[0], kinds)
+    n = integer(f"{name} number of points", rule[1], 1, 20)
+    return kind, n
+
+
+def _int_array(name: str, v) -> NDArray:
+    """``v`` as a 1-D array of integers (bools, strings, ``None`` and floats refused)."""
+    if v is None or isinstance(v, (str, bytes)):
+        raise ParameterError(f"{name} must be a 1-D array of integer indices, got {type(v).__name__} {_plain(v)!r}")
+    try:
+        d = np.atleast_1d(np.asarray(v))
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name} must be a 1-D array of integer indices, got a ragged sequence") from None
+    if d.dtype.kind not in "iu":
+        raise ParameterError(f"{name} must be a 1-D array of integer indices, got {_plain(v)!r}")
+    return d
 
 
 @dataclass(frozen=True)
@@ -141,6 +163,13 @@ class Section:
             set_(k, _positive(k, getattr(self, k)))
         for k in ("damping_axial", "damping_bending"):
             set_(k, _positive(k, getattr(self, k), allow_zero=True))
+        for name, a, b in (("E A", self.E, self.A), ("E I", self.E, self.I), ("rho A", self.rho, self.A)):
+            prod = a * b
+            if not np.isfinite(prod) or (prod == 0 and name != "rho A"):
+                raise ParameterError(
+                    f"{name} = {a!r} * {b!r} = {prod!r} is not a positive finite number: give the "
+                    "section in SI units (Pa, m^2, m^4, kg/m^3)"
+                )
 
     @classmethod
     def rectangle(cls, width: float, height: float, E: float, nu: float, rho: float, **kw) -> Section:
@@ -356,6 +385,15 @@ class Model:
             raise ParameterError(f"mesh must be a CableMesh, got {type(mesh).__name__}")
         if not isinstance(section, Section):
             raise ParameterError(f"section must be a Section, got {type(section).__name__}")
+        for flag, value in (("relative_strain", relative_strain), ("c2", c2)):
+            if not isinstance(value, (bool, np.bool_)):
+                raise ParameterError(f"{flag} must be True or False, got {type(value).__name__} {_plain(value)!r}")
+        if axial_quadrature is not None:
+            axial_quadrature = _quadrature_rule("axial_quadrature", axial_quadrature,
+                                                ("gauss", "lobatto", "assumed", "spline"))
+        if bending_quadrature is not None:
+            bending_quadrature = _quadrature_rule("bending_quadrature", bending_quadrature,
+                                                  ("gauss", "lobatto"))
         if c2 and not mesh.element.c2_reducible:
             raise ParameterError(
                 f"c2=True applies to Cable3 meshes ({mesh.element.name} is C{mesh.element.continuity} "
@@ -399,6 +437,8 @@ class Model:
                 axial_blend = MECH.axial_blend
             else:
                 axial_blend = None
+        if axial_blend is not None:
+            axial_blend = real_number("axial_blend", axial_blend, ParameterError, finite=False)
         if axial_blend is not None and (not np.isfinite(axial_blend) or axial_blend <= 0):
             raise ParameterError(f"axial_blend must be positive, got {_plain(axial_blend)!r}")
         self.axial_blend = axial_blend
@@ -432,8 +472,7 @@ class Model:
         self._gravity = np.zeros(3)
         self._distributed: list = []
         self._system = None
-        if joints not in ("rigid", "hinge"):
-            raise ParameterError(f"joints must be 'rigid' or 'hinge', got {_plain(joints)!r}")
+        joints = option("joints", joints, ("rigid", "hinge"))
         self.joints = joints
         self.joint_stiffness = _positive("joint_stiffness", joint_stiffness)
         from ancf.system import KinkJoints
@@ -505,11 +544,10 @@ class Model:
         n = self.mesh.n_nodes
         if isinstance(node, (bool, np.bool_)):
             raise ParameterError(f"node must be an integer index, got the bool {_plain(node)!r}")
-        try:
-            i = int(node)
-        except (TypeError, ValueError):
-            raise ParameterError(f"node must be an integer index, got {_plain(node)!r}") from None
-        if i != node or not -n <= i < n:
+        if not isinstance(node, (int, np.integer)):
+            raise ParameterError(f"node must be an integer index, got {type(node).__name__} {_plain(node)!r}")
+        i = int(node)
+        if not -n <= i < n:
             raise ParameterError(f"node {_plain(node)!r} outside the mesh's nodes 0..{n - 1} (or -{n}..-1)")
         return i % n
 
@@ -519,9 +557,9 @@ class Model:
     @staticmethod
     def _vec3(name: str, v) -> NDArray[np.float64]:
         try:
-            a = np.asarray(v, dtype=float)
-        except (TypeError, ValueError):
-            raise ParameterError(f"{name} must be a finite 3-vector of numbers, got {_plain(v)!r}") from None
+            a = real_array(name, v, ParameterError, finite=None)
+        except ParameterError as exc:
+            raise ParameterError(f"{name} must be a finite 3-vector of numbers: {exc}") from None
         if a.shape != (3,) or not np.isfinite(a).all():
             raise ParameterError(f"{name} must be a finite 3-vector, got {_plain(v)!r}")
         return a
@@ -578,7 +616,7 @@ class Model:
         ``dofs`` index the flat vector ``q`` (node-major ``[r, r_x(, r_xx)]`` per node; e.g.
         ``6 * node + 4`` is ``r_x``'s y-component of a Cable3 node).
         """
-        d = np.atleast_1d(np.asarray(dofs))
+        d = _int_array("dofs", dofs)
         if d.dtype.kind not in "iu" or d.ndim != 1 or d.size == 0:
             raise ParameterError(f"dofs must be a 1-D array of integer indices, got {_plain(dofs)!r}")
         n = self.mesh.n_dofs
@@ -589,8 +627,8 @@ class Model:
             v = self.mesh.q[d]
         else:
             try:
-                v = np.broadcast_to(np.asarray(values, dtype=float), d.shape)
-            except (TypeError, ValueError):
+                v = np.broadcast_to(real_array("values", values, ParameterError, finite=None), d.shape)
+            except (ParameterError, ValueError):
                 raise ParameterError(
                     f"values must be numbers broadcastable to the {d.size} dofs, got {_plain(values)!r}"
                 ) from None
@@ -603,16 +641,16 @@ class Model:
 
     def constrain(self, dofs: ArrayLike, coefficients: ArrayLike, value: float = 0.0) -> Model:
         """A general linear constraint ``sum_k c_k q[dofs_k] = value``."""
-        d = np.atleast_1d(np.asarray(dofs))
+        d = _int_array("constrain: dofs", dofs)
         if d.dtype.kind not in "iu" or d.ndim != 1 or d.size == 0:
             raise ParameterError(f"constrain: dofs must be a 1-D array of integer indices, got {_plain(dofs)!r}")
         n = self.mesh.n_dofs
         if ((d < -n) | (d >= n)).any():
             raise ParameterError(f"constrain: dof {d[(d < -n) | (d >= n)][0]} outside 0..{n - 1} (or -{n}..-1)")
         try:
-            c = np.atleast_1d(np.asarray(coefficients, dtype=float))
-            val = float(value)
-        except (TypeError, ValueError):
+            c = np.atleast_1d(real_array("coefficients", coefficients, ParameterError, finite=None))
+            val = real_number("value", value, ParameterError, finite=False)
+        except ParameterError:
             raise ParameterError(
                 f"constrain: coefficients and value must be numbers, got {_plain(coefficients)!r}, {_plain(value)!r}"
             ) from None
@@ -662,11 +700,11 @@ class Model:
         ``(0, 0, 9.81)``, for gravity along +z."""
         if isinstance(g, (bool, np.bool_)):
             raise ParameterError(f"g must be a magnitude or a 3-vector, got {_plain(g)!r}")
-        if np.ndim(g) == 0:
+        if g is None or isinstance(g, (str, bytes)) or np.ndim(g) == 0:
             try:
-                mag = float(g)
-            except (TypeError, ValueError):
-                raise ParameterError(f"g must be a magnitude or a 3-vector, got {_plain(g)!r}") from None
+                mag = real_number("g", g, ParameterError, finite=False)
+            except ParameterError:
+                raise ParameterError(f"g must be a magnitude or a 3-vector, got {type(g).__name__} {_plain(g)!r}") from None
             if not np.isfinite(mag):
                 raise ParameterError(f"g must be finite, got {_plain(g)!r}")
             if mag < 0:
