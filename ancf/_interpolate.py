@@ -25,7 +25,7 @@ def _node_params(x_nodes) -> NDArray[np.float64]:
     x = _real_array("x", x_nodes)
     if x.ndim != 1 or x.size < 2:
         raise MeshError(f"x must be 1-D with at least 2 node parameters, got shape {x.shape}")
-    check_size("x", x.size, "max_nodes", f"{x.size} node parameters")
+    check_size("x", x.size, "max_nodes")
     if not np.isfinite(x).all():
         i = int(np.flatnonzero(~np.isfinite(x))[0])
         raise MeshError(f"node parameter x[{i}] = {float(x[i])} is not finite")

@@ -122,13 +122,27 @@ def real_array(name: str, value: object, error: type[AncfError] = ParameterError
         except (TypeError, ValueError) as exc:  # ragged sequences
             raise error(f"{name} must be a regular array of real numbers, got a ragged "
                         f"sequence ({exc})") from None
+    if raw.dtype.kind in "iuf" and not isinstance(value, np.ndarray) and raw.ndim:
+        # numpy turns a bool inside a list of numbers into 1 or 1.0: look at the entries
+        flags = [isinstance(v, (bool, np.bool_)) for v in np.asarray(value, dtype=object).flat]
+        if any(flags):
+            i = flags.index(True)
+            idx = np.unravel_index(i, raw.shape)
+            raise error(f"{name} must be real numbers, got bool "
+                        f"{bool(np.asarray(value, dtype=object).flat[i])} at index "
+                        f"{idx[0] if len(idx) == 1 else tuple(int(j) for j in idx)}")
     if raw.dtype.kind not in "iuf":
-        bad = None
-        if raw.dtype.kind == "O":
-            bad = next((v for v in raw.flat if not _is_real_scalar(v)), None)
-            if bad is not None and isinstance(bad, (list, tuple, np.ndarray)):
+        none = object()
+        bad = none
+        if raw.dtype.kind == "O" or (raw.dtype.kind in "USb" and not isinstance(value, np.ndarray)):
+            obj = raw if raw.dtype.kind == "O" else np.asarray(value, dtype=object)
+            bad = next((v for v in obj.flat if not _is_real_scalar(v)), none)
+            if isinstance(bad, (list, tuple, np.ndarray)):
                 raise error(f"{name} must be a regular array of real numbers, got a ragged "
                             f"sequence")
+            if bad is not none:
+                raise error(f"{name} must be real numbers, got {type(bad).__name__} {plain(bad)!r}"
+                            f" in {plain(value)!r}")
         elif raw.size:
             bad = raw.flat[0].item() if raw.dtype.kind != "c" else complex(raw.flat[0])
             i = 0
@@ -138,7 +152,7 @@ def real_array(name: str, value: object, error: type[AncfError] = ParameterError
                 bad = complex(raw.reshape(-1)[i])
         else:
             bad = "empty"
-        if bad is not None or raw.dtype.kind != "O":
+        if bad is not none or raw.dtype.kind != "O":
             kind = "complex" if raw.dtype.kind == "c" else type(bad).__name__
             raise error(f"{name} must be real numbers, got {kind} {plain(bad)!r}"
                         + (f" (dtype {raw.dtype})" if raw.dtype.kind != "O" else ""))

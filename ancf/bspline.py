@@ -344,7 +344,7 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
     """
     if not isinstance(mesh, CableMesh):
         raise BSplineError(f"expected a CableMesh, got {type(mesh).__name__}")
-    check_size("mesh", 2 * mesh.n_nodes + 8, "max_nodes", f"{mesh.n_nodes} nodes")
+    check_size(f"a spline of a mesh of {mesh.n_nodes} nodes", 2 * mesh.n_nodes + 8, "max_nodes")
     p = mesh.order
     mult = knot_multiplicities(mesh, rel, reduce)
     xb = np.concatenate([mesh.element_starts, [mesh.x[-1]]])
@@ -377,7 +377,7 @@ def _check_spline(spline) -> tuple[NDArray, NDArray, int]:
     k = integer("degree", spline.k, 1, 5, BSplineError)
     if t.ndim != 1:
         raise BSplineError(f"knots must be 1-D, got shape {t.shape}")
-    check_size("spline", t.size, "max_nodes", f"{t.size} knots")
+    check_size(f"a spline of {t.size} knots", t.size, "max_nodes")
     if c.ndim != 2 or c.shape[1] != 3:
         raise BSplineError(f"coefficients must have shape (n, 3), got {c.shape}")
     if getattr(spline, "extrapolate", True) == "periodic":
@@ -568,8 +568,8 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
     -------
     scipy.sparse.csr_matrix, shape (n_constraints, n_dofs)
     """
-    nd = mesh.n_dofs
     check_mesh("mesh", mesh)
+    nd = mesh.n_dofs
     k = mesh.dofs_per_node
     rows, cols, vals = [], [], []
     nrow = 0

@@ -195,7 +195,8 @@ def closest_point(
     if p.ndim != 2 or p.shape[1] != 3:
         raise ParameterError(f"points must have shape (m, 3), got {np.shape(points)}")
     if not np.isfinite(p).all():
-        raise ParameterError("points contain NaN or inf")
+        i = int(np.flatnonzero(~np.isfinite(p).all(axis=1))[0])
+        raise ParameterError(f"points contain NaN or inf: point {i} is {p[i].tolist()}")
     pts = np.ascontiguousarray(p)
     m = pts.shape[0]
     ne = mesh.n_elements

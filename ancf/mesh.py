@@ -39,6 +39,11 @@ def _as_points(name: str, a, n: int) -> NDArray[np.float64]:
     if bad.any():
         i = int(np.argwhere(bad)[0, 0])
         raise MeshError(f"{name} of node {i} is not finite: {arr[i].tolist()}")
+    big = np.abs(arr) > _MAX_ABS
+    if big.any():
+        i = int(np.argwhere(big)[0, 0])
+        raise MeshError(f"{name} of node {i} = {arr[i].tolist()} exceeds {_MAX_ABS:g} in magnitude "
+                        "(products of coordinates would overflow); give it in metres")
     return arr.copy()
 
 
@@ -62,6 +67,18 @@ def _check_der(der) -> None:
 #: derivatives ``1/L^d`` lose all digits. Also the absolute floor (m): ``L^5`` stays normal.
 _MIN_LENGTH_REL = 1e-13
 _MIN_LENGTH_ABS = 1e-60
+#: largest magnitude of a node parameter or nodal vector component: products of two of them
+#: (the strain ``r_x . r_x``, squared distances) stay finite floats.
+_MAX_ABS = 1e150
+
+
+def _check_output(out: NDArray[np.float64], x: NDArray[np.float64], der: int, what: str = "x") -> None:
+    """Refuse an evaluation that overflowed (a derivative ``~ r / L^der`` of a very short
+    element with large coordinates), naming the parameter."""
+    if not np.isfinite(out).all():
+        i = int(np.flatnonzero(~np.isfinite(out).all(axis=1))[0])
+        raise MeshError(f"derivative {der} at {what} = {float(x[i])!r} overflows a float "
+                        "(element too short for its coordinates)")
 
 
 class CableMesh:
@@ -124,6 +141,11 @@ class CableMesh:
             raise MeshError(f"x must be a 1-D array of at least 2 node parameters, got shape {x.shape}")
         if not np.isfinite(x).all():
             raise MeshError(f"node parameter {_plain(x[~np.isfinite(x)][0])!r} is not finite")
+        big = np.abs(x) > _MAX_ABS
+        if big.any():
+            i = int(np.flatnonzero(big)[0])
+            raise MeshError(f"node parameter x[{i}] = {_plain(x[i])!r} exceeds {_MAX_ABS:g} in magnitude "
+                            "(products of coordinates would overflow); scale the parameters")
         dx = np.diff(x)
         if (dx < 0).any():
             i = int(np.argmax(dx < 0))
@@ -131,7 +153,7 @@ class CableMesh:
                 f"node parameters must be non-decreasing: x[{i + 1}] = {_plain(x[i + 1])!r} < x[{i}] = {_plain(x[i])!r}"
             )
         n = x.size
-        check_size("x", n, "max_nodes", f"{n} node parameters")
+        check_size("x", n, "max_nodes")
         span = float(x[-1] - x[0])
         if not np.isfinite(span) or not np.isfinite(dx).all():
             raise MeshError(
@@ -432,6 +454,7 @@ class CableMesh:
         flat, shape = self._params(x)
         out = np.empty((flat.size, 3))
         _kernels._cable_eval(self._x0, self._lens, self._coords, self._element.kernel, flat, der, out)
+        _check_output(out, flat, der)
         return out.reshape(shape + (3,))
 
     def evaluate_element(self, elem: ArrayLike, xi: ArrayLike, der: int = 0) -> NDArray[np.float64]:
@@ -467,6 +490,7 @@ class CableMesh:
             raise MeshError(f"local coordinates xi must lie in [0, 1], got {float(xi[i])!r} (index {i})")
         out = np.empty((xi.size, 3))
         _kernels._cable_eval_elem(self._lens, self._coords, self._element.kernel, e, xi, der, out)
+        _check_output(out, xi, der, "xi")
         return out.reshape(shape + (3,))
 
     # geometry (implemented in ancf.geometry) ----------------------------------------

@@ -628,9 +628,9 @@ class Model:
         else:
             try:
                 v = np.broadcast_to(real_array("values", values, ParameterError, finite=None), d.shape)
-            except (ParameterError, ValueError):
+            except (ParameterError, ValueError) as exc:
                 raise ParameterError(
-                    f"values must be numbers broadcastable to the {d.size} dofs, got {_plain(values)!r}"
+                    f"values must be numbers broadcastable to the {d.size} dofs, got {_plain(values)!r} ({exc})"
                 ) from None
             if not np.isfinite(v).all():
                 raise ParameterError(f"values must be finite, got {_plain(values)!r}")
@@ -650,9 +650,10 @@ class Model:
         try:
             c = np.atleast_1d(real_array("coefficients", coefficients, ParameterError, finite=None))
             val = real_number("value", value, ParameterError, finite=False)
-        except ParameterError:
+        except ParameterError as exc:
             raise ParameterError(
-                f"constrain: coefficients and value must be numbers, got {_plain(coefficients)!r}, {_plain(value)!r}"
+                f"constrain: coefficients and value must be numbers, got {_plain(coefficients)!r}, "
+                f"{_plain(value)!r} ({exc})"
             ) from None
         if d.shape != c.shape or not np.isfinite(c).all() or not np.isfinite(val):
             raise ParameterError(
@@ -699,8 +700,8 @@ class Model:
         frame). A negative scalar is refused (ParameterError): give the vector form, e.g.
         ``(0, 0, 9.81)``, for gravity along +z."""
         if isinstance(g, (bool, np.bool_)):
-            raise ParameterError(f"g must be a magnitude or a 3-vector, got {_plain(g)!r}")
-        if g is None or isinstance(g, (str, bytes)) or np.ndim(g) == 0:
+            raise ParameterError(f"g must be a magnitude or a 3-vector, got bool {_plain(g)!r}")
+        if g is None or isinstance(g, (str, bytes)) or not isinstance(g, (list, tuple, np.ndarray)):
             try:
                 mag = real_number("g", g, ParameterError, finite=False)
             except ParameterError:
