@@ -82,6 +82,12 @@ def set_limits(**limits: int) -> dict[str, int]:
     return old
 
 
+def _show(v) -> str:
+    """``v`` for a message: plain numbers (:func:`ancf.errors.plain`), at most 80 characters."""
+    text = repr(plain(v))
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
 def _is_real_scalar(v) -> bool:
     if isinstance(v, (bool, np.bool_)):
         return False
@@ -95,11 +101,11 @@ def real_number(name: str, value: object, error: type[AncfError] = ParameterErro
     """``value`` as a float if it is a real number (the type rule above); otherwise, or if it
     is NaN (or infinite with ``finite=True``), ``error`` naming ``name`` and the value."""
     if not _is_real_scalar(value):
-        raise error(f"{name} must be a real number, got {type(value).__name__} {plain(value)!r}")
+        raise error(f"{name} must be a real number, got {type(value).__name__} {_show(value)}")
     try:
         f = float(value)  # type: ignore[arg-type]
     except OverflowError:
-        raise error(f"{name} = {plain(value)!r} is too large for a float") from None
+        raise error(f"{name} = {_show(value)} is too large for a float") from None
     if math.isnan(f) or (finite and math.isinf(f)):
         raise error(f"{name} must be {'finite' if finite else 'a number'}, got {f!r}")
     return f
@@ -113,7 +119,7 @@ def real_array(name: str, value: object, error: type[AncfError] = ParameterError
     names ``name``, the first offending value and its index."""
     if value is None or isinstance(value, (str, bytes)):
         raise error(f"{name} must be a real number or an array of them, got "
-                    f"{type(value).__name__} {plain(value)!r}")
+                    f"{type(value).__name__} {_show(value)}")
     if isinstance(value, np.ndarray) and value.dtype.kind in "iuf":
         raw = value
     else:
@@ -141,8 +147,8 @@ def real_array(name: str, value: object, error: type[AncfError] = ParameterError
                 raise error(f"{name} must be a regular array of real numbers, got a ragged "
                             f"sequence")
             if bad is not none:
-                raise error(f"{name} must be real numbers, got {type(bad).__name__} {plain(bad)!r}"
-                            f" in {plain(value)!r}")
+                raise error(f"{name} must be real numbers, got {type(bad).__name__} {_show(bad)}"
+                            f" in {_show(value)}")
         elif raw.size:
             bad = raw.flat[0].item() if raw.dtype.kind != "c" else complex(raw.flat[0])
             i = 0
@@ -154,7 +160,7 @@ def real_array(name: str, value: object, error: type[AncfError] = ParameterError
             bad = "empty"
         if bad is not none or raw.dtype.kind != "O":
             kind = "complex" if raw.dtype.kind == "c" else type(bad).__name__
-            raise error(f"{name} must be real numbers, got {kind} {plain(bad)!r}"
+            raise error(f"{name} must be real numbers, got {kind} {_show(bad)}"
                         + (f" (dtype {raw.dtype})" if raw.dtype.kind != "O" else ""))
     try:
         arr = np.asarray(raw, dtype=np.float64)
@@ -177,18 +183,18 @@ def integer(name: str, value: object, lo: int | None = None, hi: int | None = No
     """``value`` as an int if it is an integer (a real number of integral value, not a bool)
     within ``[lo, hi]``; otherwise ``error`` naming ``name``, the value and the range."""
     if not _is_real_scalar(value):
-        raise error(f"{name} must be an integer, got {type(value).__name__} {plain(value)!r}")
+        raise error(f"{name} must be an integer, got {type(value).__name__} {_show(value)}")
     if isinstance(value, numbers.Integral) or (isinstance(value, np.ndarray)
                                                  and value.dtype.kind in "iu"):
         i = int(value)  # type: ignore[arg-type]
     else:
         f = float(value)  # type: ignore[arg-type]
         if not math.isfinite(f) or f != math.floor(f):
-            raise error(f"{name} must be an integer, got {plain(value)!r}")
+            raise error(f"{name} must be an integer, got {_show(value)}")
         i = int(f)
     if (lo is not None and i < lo) or (hi is not None and i > hi):
         rng = f"{'' if lo is None else lo}..{'' if hi is None else hi}"
-        raise error(f"{name} must be an integer in {rng}, got {plain(value)!r}")
+        raise error(f"{name} must be an integer in {rng}, got {_show(value)}")
     return i
 
 
@@ -205,7 +211,7 @@ def option(name: str, value: object, allowed, error: type[AncfError] = Parameter
             except (TypeError, ValueError):
                 pass
     raise error(f"{name} must be one of {', '.join(repr(a) for a in allowed)}; "
-                f"got {plain(value)!r}")
+                f"got {_show(value)}")
 
 
 def check_size(what: str, need: float, limit: str, value: object = None) -> int:
@@ -214,7 +220,7 @@ def check_size(what: str, need: float, limit: str, value: object = None) -> int:
     limit; returns ``int(need)``."""
     cap = getattr(LIMITS, limit)
     if not need <= cap:  # also NaN
-        src = f"{what} = {plain(value)!r}" if value is not None else what
+        src = f"{what} = {_show(value)}" if value is not None else what
         size = f"{int(need)}" if math.isfinite(need) and need < 1e18 else f"{float(need):.3g}"
         raise LimitError(f"{src} needs {size} {_unit(limit)}, more than the limit "
                          f"{limit} = {cap} (raise it with ancf.set_limits)")
@@ -232,7 +238,7 @@ def check_mesh(name: str, mesh: object):
 
     if not isinstance(mesh, CableMesh):
         raise ParameterError(f"{name} must be a CableMesh, got {type(mesh).__name__} "
-                             f"{plain(mesh)!r}")
+                             f"{_show(mesh)}")
     return mesh
 
 
