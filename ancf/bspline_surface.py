@@ -89,7 +89,7 @@ class BSplineSurface:
                     f"knots_{name} has {t.size} values, expected n + degree + 1 = {n + k + 1}")
             if not np.all(np.isfinite(t)):
                 i = int(np.flatnonzero(~np.isfinite(t))[0])
-                raise BSplineError(f"knots_{name}[{i}] = {float(t[i])!r} is not finite")
+                raise BSplineError(f"knots_{name}[{i}] = {float(t[i])!r} is not finite (NaN or inf)")
             if np.any(np.diff(t) < 0):
                 i = int(np.flatnonzero(np.diff(t) < 0)[0])
                 raise BSplineError(f"knots_{name} must be non-decreasing: knots_{name}[{i + 1}] = "
@@ -99,7 +99,7 @@ class BSplineSurface:
                                    f"{float(t[-k - 1])!r}]")
         if not np.all(np.isfinite(c)):
             i, j, m = (int(a) for a in np.argwhere(~np.isfinite(c))[0])
-            raise BSplineError(f"control[{i}, {j}, {m}] = {float(c[i, j, m])!r} is not finite")
+            raise BSplineError(f"control[{i}, {j}, {m}] = {float(c[i, j, m])!r} is not finite (NaN or inf)")
         w = None
         if self.weights is not None:
             w = real_array("weights", self.weights, BSplineError)
