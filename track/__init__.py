@@ -50,6 +50,11 @@ Scenarios (:mod:`track.scenarios`)
 ----------------------------------
 default_alignment, default_track, TrackScenario -- the built-in default track of the main job
 
+Exports (:mod:`track.export`)
+-----------------------------
+export_rails -- both rails as IGES/STEP/DXF curves and surfaces, STL/PLY/OBJ/GLB meshes
+rail_curves, rail_surface_splines -- the rails' B-spline curves and head surfaces
+
 Input files (:mod:`track.io`)
 -----------------------------
 read_design_table, design_table_from_rows -- industry design tables (CSV, TOML, rows)
@@ -109,6 +114,7 @@ from track.rails import (
 )
 from track.surface import BSplineSurface, RailSurface, rail_surfaces
 from track.scenarios import TrackScenario, default_alignment, default_track
+from track.export import export_rails, rail_curves, rail_surface_splines
 from track.io import design_table_from_rows, read_design_table, read_ifc, read_landxml
 from track.transitions import LAWS, blend, blend_integral, canonical_law
 from track.units import convert
@@ -143,6 +149,10 @@ __all__ = [
     "default_alignment",
     "default_track",
     "TrackScenario",
+    # exports
+    "export_rails",
+    "rail_curves",
+    "rail_surface_splines",
     # input files
     "read_design_table",
     "design_table_from_rows",
