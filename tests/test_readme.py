@@ -2,6 +2,7 @@
 
 import contextlib
 import io
+import os
 import re
 from pathlib import Path
 
@@ -12,12 +13,17 @@ README = Path(__file__).resolve().parent.parent / "README.md"
 
 
 @pytest.fixture(scope="module")
-def tour():
-    """The namespace after running every ``python`` block of the README in order, once."""
+def tour(tmp_path_factory):
+    """The namespace after running every ``python`` block of the README in order, once (in a
+    temporary folder: the tour writes files)."""
     blocks = re.findall(r"```python\n(.*?)```", README.read_text(), re.S)
     assert blocks, "README has no python example"
     ns: dict = {}
-    with contextlib.redirect_stdout(io.StringIO()):
+    here = os.getcwd()
+    os.chdir(tmp_path_factory.mktemp("readme"))
+    with contextlib.ExitStack() as stack:
+        stack.callback(os.chdir, here)
+        stack.enter_context(contextlib.redirect_stdout(io.StringIO()))
         for code in blocks:
             exec(compile(code, "README.md", "exec"), ns)
     return ns
@@ -43,3 +49,16 @@ def test_readme_mechanics_and_track_claims(tour):
     np.testing.assert_allclose(abs(pitch[1]), 0.12 / 90, rtol=0.01)
     assert abs(pitch[0]) < 1e-12
     assert ns["meshes"]["left"].joints.size == 4
+
+
+def test_readme_contact_and_cad_claims(tour):
+    ns = tour
+    nc = ns["nc"]
+    # the right wheel's normal forces carry its 10 kN vertical load
+    vertical = np.sum(nc.N * np.cos(nc.contacts.contact_angle))
+    np.testing.assert_allclose(vertical, 1e4, rtol=0.02)
+    assert 0.0 < float(ns["equivalent_conicity"](ns["table"].y, ns["table"].delta_r,
+                                                 [0.003])[0]) < 1.0
+    assert sorted(f.name for f in ns["files"]) == ["left_rail.stl", "rails.dxf", "rails.igs",
+                                                     "rails.stp", "right_rail.stl"]
+    assert abs(ns["f"].Fx) > 0.0 and abs(ns["f"].Fx) <= 0.3 * nc.N[0]
