@@ -1,0 +1,337 @@
+"""Numba kernels of :mod:`contact.run`: the rigid contact of a wheelset at many stations.
+
+Each kernel takes arrays and scalars only, does no validation, and is paired with a public
+function that validates its input:
+
+* :func:`_rigid_stations` <-> :func:`contact.run.rigid_stations` (height and roll of the
+  wheelset at which both wheels touch their rails, for every station at once, with the
+  contact points of the locus search of :func:`contact.search.wheelset_contacts`).
+
+The wheel-on-rail search is the contact locus search of :func:`contact._kernels._search_wheel`
+(same output rows), written here for uniform profile tables (direct interval lookup) with a
+linear-time merge of the gap minima, so that thousands of stations run in milliseconds.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from contact._config import JIT
+from contact._kernels import (C_DDZR, C_DDZW, C_DZR, C_DZW, C_GAP, C_KLR, C_RHO, C_THETA,
+                              C_X, C_Y, C_YW, C_Z, C_ZR, C_ZW, N_COLS)
+
+__all__ = ["_rigid_stations", "N_COLS"]
+
+
+@numba.jit(**JIT)
+def _placement(A, R, F, r, sign, yaw, roll, y, zc, M, o):
+    """Wheel coordinates (mirrored for this wheel) -> the rail's local coordinates.
+
+    ``A`` track frame, ``R`` centreline point, ``F`` the rail's profile frame (columns
+    ``T, j_p, k_p``), ``r`` the rail point; the wheelset frame ``B = R_z(yaw) R_x(roll)``
+    relative to ``A``, its centre ``c = (0, y, zc)`` in track coordinates.  As
+    :meth:`contact.search.TrackSection.placements`: ``M = F_loc^T A B D_w``,
+    ``o = F_loc^T (R + A c - r)`` with ``F_loc = F diag(1, sign, 1)``,
+    ``D_w = diag(1, sign, 1)``.
+    """
+    cz = math.cos(yaw)
+    sz = math.sin(yaw)
+    cx = math.cos(roll)
+    sx = math.sin(roll)
+    B = np.empty((3, 3))
+    B[0, 0] = cz
+    B[0, 1] = -sz * cx
+    B[0, 2] = sz * sx
+    B[1, 0] = sz
+    B[1, 1] = cz * cx
+    B[1, 2] = -cz * sx
+    B[2, 0] = 0.0
+    B[2, 1] = sx
+    B[2, 2] = cx
+    # G = A B D_w: the wheelset's (mirrored) axes in global coordinates
+    G = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            s = A[i, 0] * B[0, j] + A[i, 1] * B[1, j] + A[i, 2] * B[2, j]
+            G[i, j] = sign * s if j == 1 else s
+    d0 = R[0] + A[0, 1] * y + A[0, 2] * zc - r[0]
+    d1 = R[1] + A[1, 1] * y + A[1, 2] * zc - r[1]
+    d2 = R[2] + A[2, 1] * y + A[2, 2] * zc - r[2]
+    for i in range(3):
+        fi = sign if i == 1 else 1.0
+        for j in range(3):
+            M[i, j] = fi * (F[0, i] * G[0, j] + F[1, i] * G[1, j] + F[2, i] * G[2, j])
+        o[i] = fi * (F[0, i] * d0 + F[1, i] * d1 + F[2, i] * d2)
+
+
+_GOLD = 0.5 * (3.0 - math.sqrt(5.0))
+#: bracket width (m) at which the golden-section refinement hands over to parabolic steps
+PARABOLA_START = 2e-5
+
+
+@numba.jit(**JIT)
+def _hermite_u(x, x0, h, f, df, ddf):
+    """Cubic Hermite value and slope, linear second derivative, on a uniform table."""
+    n = f.shape[0]
+    k = int((x - x0) / h)
+    if k < 0:
+        k = 0
+    if k > n - 2:
+        k = n - 2
+    t = (x - x0) / h - k
+    t2 = t * t
+    t3 = t2 * t
+    v = ((2.0 * t3 - 3.0 * t2 + 1.0) * f[k] + (t3 - 2.0 * t2 + t) * h * df[k]
+         + (-2.0 * t3 + 3.0 * t2) * f[k + 1] + (t3 - t2) * h * df[k + 1])
+    d = ((6.0 * t2 - 6.0 * t) / h * f[k] + (3.0 * t2 - 4.0 * t + 1.0) * df[k]
+         + (-6.0 * t2 + 6.0 * t) / h * f[k + 1] + (3.0 * t2 - 2.0 * t) * df[k + 1])
+    dd = (1.0 - t) * ddf[k] + t * ddf[k + 1]
+    return v, d, dd
+
+
+@numba.jit(**JIT)
+def _gap(yw, w, r0, e, M, o, r, row, fill):
+    """Gap of the contact-locus point of wheel coordinate ``yw`` (rows as
+    :func:`contact._kernels._gap_at`); ``w``/``r`` = (x0, h, f, df, ddf) tables."""
+    zw, dzw, ddzw = _hermite_u(yw, w[0][0], w[1][0], w[2], w[3], w[4])
+    tx = M[0, 0]
+    ty = M[0, 1]
+    tz = M[0, 2]
+    Rn = math.sqrt(tx * tx + tz * tz)
+    arg = -dzw * ty / Rn
+    if arg > 1.0:
+        arg = 1.0
+    if arg < -1.0:
+        arg = -1.0
+    th = math.atan2(tz, tx) + math.asin(arg)
+    rho = r0 - zw
+    px = rho * math.sin(th)
+    py = e + yw
+    pz = -rho * math.cos(th)
+    X = M[0, 0] * px + M[0, 1] * py + M[0, 2] * pz + o[0]
+    Y = M[1, 0] * px + M[1, 1] * py + M[1, 2] * pz + o[1]
+    Z = M[2, 0] * px + M[2, 1] * py + M[2, 2] * pz + o[2]
+    y0 = r[0][0]
+    y1 = y0 + r[1][0] * (r[2].shape[0] - 1)
+    if Y < y0 or Y > y1:
+        return np.inf
+    zr, dzr, ddzr = _hermite_u(Y, y0, r[1][0], r[2], r[3], r[4])
+    g = Z - zr
+    if fill:
+        row[C_YW] = yw
+        row[C_THETA] = th
+        row[C_X] = X
+        row[C_Y] = Y
+        row[C_Z] = Z
+        row[C_GAP] = g
+        row[C_ZR] = zr
+        row[C_DZR] = dzr
+        row[C_DDZR] = ddzr
+        row[C_KLR] = 0.0
+        row[C_ZW] = zw
+        row[C_DZW] = dzw
+        row[C_DDZW] = ddzw
+        row[C_RHO] = rho
+    return g
+
+
+@numba.jit(**JIT)
+def _refine(w, r0, e, M, o, r, a, b, xs, gs, refine_abs, row):
+    """Minimum of the gap on ``[a, b]``: golden section down to ``PARABOLA_START`` (m), then
+    successive parabolic steps to ``refine_abs``; fills ``row``, returns the gap.  ``xs``,
+    ``gs``: the best sample (kept if the refinement does not improve on it)."""
+    x1 = a + _GOLD * (b - a)
+    x2 = b - _GOLD * (b - a)
+    f1 = _gap(x1, w, r0, e, M, o, r, row, False)
+    f2 = _gap(x2, w, r0, e, M, o, r, row, False)
+    while b - a > PARABOLA_START:
+        if f1 <= f2:
+            b = x2
+            x2 = x1
+            f2 = f1
+            x1 = a + _GOLD * (b - a)
+            f1 = _gap(x1, w, r0, e, M, o, r, row, False)
+        else:
+            a = x1
+            x1 = x2
+            f1 = f2
+            x2 = b - _GOLD * (b - a)
+            f2 = _gap(x2, w, r0, e, M, o, r, row, False)
+    # three points around the minimum, then parabolic steps
+    if f1 <= f2:
+        xm, fm = x1, f1
+    else:
+        xm, fm = x2, f2
+    h = 0.5 * (b - a)
+    for _ in range(4):
+        fl = _gap(xm - h, w, r0, e, M, o, r, row, False)
+        fr = _gap(xm + h, w, r0, e, M, o, r, row, False)
+        den = fl - 2.0 * fm + fr
+        if not (den > 0.0) or not np.isfinite(den):
+            break
+        step = 0.5 * h * (fl - fr) / den
+        if abs(step) > h:
+            step = h if step > 0.0 else -h
+        xn = xm + step
+        fn = _gap(xn, w, r0, e, M, o, r, row, False)
+        if fn <= fm:
+            xm, fm = xn, fn
+        h = max(abs(step), refine_abs)
+        if abs(step) < refine_abs:
+            break
+    if fm <= gs:
+        return _gap(xm, w, r0, e, M, o, r, row, True)
+    return _gap(xs, w, r0, e, M, o, r, row, True)
+
+
+@numba.jit(**JIT)
+def _wheel_minima(w, r0, e, M, o, r, ns, prominence, window, refine_abs, out, g, ys):
+    """All gap minima of one wheel (``ns`` scan points); rows by increasing gap; count."""
+    x0 = w[0][0]
+    span = w[1][0] * (w[2].shape[0] - 1)
+    dy = span / (ns - 1)
+    for i in range(ns):
+        ys[i] = x0 + dy * i
+        g[i] = _gap(ys[i], w, r0, e, M, o, r, out[0], False)
+    # discrete interior minima, merged when the hump between them is below ``prominence``
+    maxc = out.shape[0]
+    cand = np.empty(ns, dtype=np.int64)
+    nc = 0
+    hump = -np.inf
+    for i in range(1, ns - 1):
+        if g[i] > hump:
+            hump = g[i]
+        if g[i] < g[i - 1] and g[i] <= g[i + 1] and g[i - 1] < np.inf and g[i + 1] < np.inf:
+            if nc > 0 and hump - max(g[cand[nc - 1]], g[i]) < prominence:
+                if g[i] < g[cand[nc - 1]]:
+                    cand[nc - 1] = i
+            else:
+                cand[nc] = i
+                nc += 1
+            hump = g[i]
+    if nc == 0:
+        return 0
+    gmin = np.inf
+    for c in range(nc):
+        if g[cand[c]] < gmin:
+            gmin = g[cand[c]]
+    count = 0
+    used = np.zeros(nc, dtype=np.bool_)
+    while count < maxc:
+        best = -1
+        for c in range(nc):
+            if not used[c] and (best < 0 or g[cand[c]] < g[cand[best]]):
+                best = c
+        if best < 0 or g[cand[best]] > gmin + window:
+            break
+        used[best] = True
+        i = cand[best]
+        _refine(w, r0, e, M, o, r, ys[i - 1], ys[i + 1], ys[i], g[i], refine_abs, out[count])
+        count += 1
+    # sort the rows by increasing gap (insertion sort, at most ``maxc`` rows)
+    for p in range(1, count):
+        q = p
+        while q > 0 and out[q, C_GAP] < out[q - 1, C_GAP]:
+            for c in range(out.shape[1]):
+                tmp = out[q, c]
+                out[q, c] = out[q - 1, c]
+                out[q - 1, c] = tmp
+            q -= 1
+    return count
+
+
+@numba.jit(**JIT)
+def _track_minima(w, r0, e, M, o, r, count, half, refine_abs, out):
+    """Re-refine ``count`` known minima (rows of ``out``) within ``+-half`` of their wheel
+    coordinate after a small change of the placement; rows re-sorted by gap."""
+    for c in range(count):
+        yc = out[c, C_YW]
+        gc = _gap(yc, w, r0, e, M, o, r, out[c], False)
+        _refine(w, r0, e, M, o, r, yc - half, yc + half, yc, gc, refine_abs, out[c])
+    for p in range(1, count):
+        q = p
+        while q > 0 and out[q, C_GAP] < out[q - 1, C_GAP]:
+            for k in range(out.shape[1]):
+                tmp = out[q, k]
+                out[q, k] = out[q - 1, k]
+                out[q - 1, k] = tmp
+            q -= 1
+    return count
+
+
+@numba.jit(**JIT)
+def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y, yaw, ns,
+                    prominence, window, refine_abs, gap_abs, max_iter, z, roll, rows, counts,
+                    iters):
+    """Rigid contact of a wheelset at ``n`` stations.
+
+    ``wL``, ``wR``, ``rL_tab``, ``rR_tab``: uniform profile tables ``(x0 (1,), h (1,), f, df,
+    ddf)`` of the wheels and rails.  Inputs per station ``i``: ``A[i]`` track frame, ``R[i]``
+    centreline point, ``FL[i]``, ``rL[i]``, ``FR[i]``, ``rR[i]`` the rails' profile frames and
+    points, ``y[i]`` lateral shift, ``yaw[i]``; ``z[i]``, ``roll[i]`` the start values,
+    overwritten with the solution (a station starts from the previous one's solution).  The
+    wheel heights ``v = z +- e sin(roll)`` are lowered by each wheel's smallest gap until both
+    gaps are below ``gap_abs`` (as :func:`contact.equilibrium.rigid_contact`).
+
+    Outputs: ``rows (n, 2, max_contacts, N_COLS)`` the contact rows of each wheel (0 left,
+    1 right) in the rail's local frame, ``counts (n, 2)``, ``iters (n,)`` (``-1``: a wheel
+    without contact, ``max_iter + 1``: not converged).
+    """
+    n = A.shape[0]
+    rbar = 0.5 * (r0L + r0R)
+    M = np.empty((3, 3))
+    o = np.empty(3)
+    g = np.empty(ns)
+    ys = np.empty(ns)
+    zi = z[0]
+    ri = roll[0]
+    span_local = 2.0 * (wL[1][0] * (wL[2].shape[0] - 1)) / (ns - 1)
+    for i in range(n):
+        vl = zi + e * math.sin(ri)
+        vr = zi - e * math.sin(ri)
+        it = 0
+        while True:
+            _placement(A[i], R[i], FL[i], rL[i], 1.0, yaw[i], ri, y[i], rbar + zi, M, o)
+            if it == 0:
+                cl = _wheel_minima(wL, r0L, e, M, o, rL_tab, ns, prominence, window,
+                                   refine_abs, rows[i, 0], g, ys)
+            else:
+                cl = _track_minima(wL, r0L, e, M, o, rL_tab, counts[i, 0], span_local,
+                                   refine_abs, rows[i, 0])
+            _placement(A[i], R[i], FR[i], rR[i], -1.0, yaw[i], ri, y[i], rbar + zi, M, o)
+            if it == 0:
+                cr = _wheel_minima(wR, r0R, e, M, o, rR_tab, ns, prominence, window,
+                                   refine_abs, rows[i, 1], g, ys)
+            else:
+                cr = _track_minima(wR, r0R, e, M, o, rR_tab, counts[i, 1], span_local,
+                                   refine_abs, rows[i, 1])
+            counts[i, 0] = cl
+            counts[i, 1] = cr
+            if cl == 0 or cr == 0:
+                it = -1
+                break
+            gl = rows[i, 0, 0, C_GAP]
+            gr = rows[i, 1, 0, C_GAP]
+            if abs(gl) < gap_abs and abs(gr) < gap_abs:
+                break
+            it += 1
+            if it > max_iter:
+                break
+            vl -= gl
+            vr -= gr
+            zi = 0.5 * (vl + vr)
+            s = (vl - vr) / (2.0 * e)
+            if s > 1.0:
+                s = 1.0
+            if s < -1.0:
+                s = -1.0
+            ri = math.asin(s)
+        z[i] = zi
+        roll[i] = ri
+        iters[i] = it
+        if it < 0:
+            zi = z[0]
+            ri = roll[0]
