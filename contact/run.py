@@ -75,7 +75,7 @@ REFINE_ABS = 1e-9
 #: gap tolerance of the rigid contact iteration (m)
 GAP_ABS = 1e-10
 #: pitch rate iteration: stop when the creepage changes by less than this
-PITCH_ABS = 1e-11
+PITCH_ABS = 1e-9
 #: station step of the central differences of the track frame (m)
 FRAME_STEP = 1e-3
 
@@ -521,9 +521,11 @@ def _evaluate(st: _Setup, geom: str, y: NDArray, yaw: NDArray, y_u: NDArray | No
         return np.bincount(wsid[sel], np.sum(Mv * ax[sel], axis=1), minlength=nws)
 
     # pitch rate for zero rolling moment: secant steps, FASTSIM only where not converged
-    Om0 = np.full(nws, st.V / r0)
+    rho_m = np.bincount(wsid, rho[idx] * Nm, minlength=nws) / np.maximum(
+        np.bincount(wsid, Nm, minlength=nws), 1e-300)
+    Om0 = st.V / np.where(rho_m > 0.0, rho_m, r0)  # rolling at the loaded mean radius
     f0 = moment(forces(Om0))
-    Om1 = Om0 * (1.0 + 1e-5)
+    Om1 = Om0 * (1.0 + 1e-6)
     fx = forces(Om1)
     f1 = moment(fx)
     Fx_c, Fy_c, Mz_c = fx.Fx.copy(), fx.Fy.copy(), fx.Mz.copy()
@@ -594,7 +596,8 @@ def _profile_of(value, u: NDArray, name: str) -> NDArray:
         v = np.asarray(value(u), dtype=np.float64)
     else:
         v = np.asarray(value, dtype=np.float64)
-    v = np.broadcast_to(v, u.shape).astype(np.float64) if v.ndim <= u.ndim else v
+    if v.ndim == 0:
+        v = np.full(u.shape, float(v))
     if v.shape != u.shape:
         raise ContactError(f"{name}: expected a number, a callable of u or an array of shape "
                            f"{u.shape}, got shape {v.shape}")

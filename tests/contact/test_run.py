@@ -1,0 +1,161 @@
+"""contact.run: exact against shared rail geometry along tangents, curves and spirals."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from contact.errors import ContactError
+from contact.run import SharedFrameSweep, Vehicle, run
+from track.alignment import Alignment, Arc, Cant, Grade, Line, Spiral
+from track.profiles import RailProfile
+from track.rails import RailPair
+from track.scenarios import TrackScenario
+
+FORCES = [f"{s}_{c}" for s in ("left", "right") for c in ("Fx", "Fy", "Fz", "Mz")]
+
+
+def _track(hand: float = 1.0, R: float = 500.0, Ls: float = 80.0, h: float = 0.12,
+           La: float = 60.0, Lt: float = 30.0) -> TrackScenario:
+    """Tangent, clothoid with a linear cant ramp, arc, at zero grade; ``hand=-1`` mirrors."""
+    k = hand / R
+    side = "right" if hand > 0 else "left"
+    horizontal = [Line(Lt), Spiral(Ls, 0.0, k), Arc(La, k)]
+    cants = [Cant.superelevation(Lt, 0.0, 0.0, side=side),
+             Cant.superelevation(Ls, 0.0, h, side=side),
+             Cant.superelevation(La, h, h, side=side)]
+    al = Alignment(horizontal, [Grade(Lt + Ls + La, 0.0)], cants, rail_head_distance=1.5)
+    return TrackScenario("test", al, RailPair(al), RailProfile.uic60(inclination="1:40"))
+
+
+@pytest.fixture(scope="module")
+def track_l():
+    return _track(1.0)
+
+
+@pytest.fixture(scope="module")
+def exact_run(track_l):
+    u = np.array([10.0, 20.0, 60.0, 90.0, 125.0, 150.0, 160.0])
+    return u, run(track_l, stations=u, rails="exact", grid=12, speed=25.0)
+
+
+def _scale(res, col):
+    return max(1.0, float(np.abs(res.table[f"{col}_exact"]).max()))
+
+
+def test_shared_frame_sweep_is_the_track_frame(track_l):
+    sw = SharedFrameSweep(track_l.rails.left, track_l.alignment)
+    u = np.array([5.0, 70.0, 120.0])
+    s = sw.sweep(u, 1)
+    np.testing.assert_allclose(s.frame, track_l.alignment.frame(u), atol=1e-15)
+    np.testing.assert_allclose(s.position, track_l.rails.left.position(u), atol=1e-15)
+    # frame derivative against a wider central difference
+    h = 1e-2
+    fd = (track_l.alignment.frame(u + h) - track_l.alignment.frame(u - h)) / (2 * h)
+    np.testing.assert_allclose(s.frame_u, fd, atol=1e-6)
+
+
+def test_difference_vanishes_on_tangent_and_constant_curve(exact_run):
+    u, res = exact_run
+    T = res.table
+    flat = (u < 30.0) | (u > 110.0)  # tangent and arc (constant cant, zero grade)
+    assert np.all(np.abs(T["relative_pitch"][flat]) < 1e-12)
+    for col in FORCES:
+        d = T[f"{col}_exact"][flat] - T[f"{col}_shared"][flat]
+        assert np.all(np.abs(d) <= 1e-7 * _scale(res, col)), (col, d)
+    assert np.all(np.abs(T["longitudinal_angle_exact"][flat]) < 1e-12)
+    assert np.all(np.abs(T["longitudinal_angle_shared"]) < 1e-14)
+
+
+def test_spiral_difference_appears_with_the_predicted_sign(exact_run):
+    u, res = exact_run
+    T = res.table
+    sp = (u > 30.0) & (u < 110.0)
+    # the exact longitudinal directions are pitched by the rails' relative pitch
+    np.testing.assert_allclose(T["longitudinal_angle_exact"][sp], T["relative_pitch"][sp],
+                               rtol=1e-9, atol=1e-13)
+    # cant rising on the right rail: left rail frame pitched down, right up (Delta beta < 0)
+    assert np.all(T["relative_pitch"][sp] < -1e-4)
+    # shared geometry: the wheels climb with the rails (roll of the track frame) while the
+    # contact plane stays level, a spurious lateral creepage of first order in the pitch:
+    # eta_shared - eta_exact = beta_side * sin(contact angle) on each wheel (left: +, right:
+    # mirrored), beta_L = -beta_R = Delta beta / 2
+    for side, sgn in (("left", 1.0), ("right", -1.0)):
+        beta = sgn * 0.5 * T["relative_pitch"][sp]
+        pred = sgn * beta * np.sin(T[f"{side}_contact_angle_exact"][sp])
+        got = T[f"{side}_eta_shared"][sp] - T[f"{side}_eta_exact"][sp]
+        np.testing.assert_allclose(got, pred, rtol=0.05)
+        assert np.all(np.abs(T[f"{side}_Fy_diff"][sp]) > 1e-3 * _scale(res, f"{side}_Fy"))
+
+
+def test_left_and_right_hand_spirals_mirror(track_l):
+    u = np.array([20.0, 55.0, 95.0, 140.0])
+    a = run(track_l, stations=u, rails="exact", grid=10, lateral_shift=0.002, yaw=1e-3).table
+    b = run(_track(-1.0), stations=u, rails="exact", grid=10, lateral_shift=-0.002,
+            yaw=-1e-3).table
+    np.testing.assert_allclose(b["relative_pitch"], -a["relative_pitch"], atol=1e-12)
+    for g in ("exact", "shared"):
+        np.testing.assert_allclose(b[f"longitudinal_angle_{g}"], -a[f"longitudinal_angle_{g}"],
+                                   atol=1e-12)
+        for comp, sgn in (("Fx", 1.0), ("Fy", -1.0), ("Fz", 1.0), ("Mz", -1.0), ("N", 1.0)):
+            for s, m in (("left", "right"), ("right", "left")):
+                ref = a[f"{s}_{comp}_{g}"]
+                np.testing.assert_allclose(b[f"{m}_{comp}_{g}"], sgn * ref,
+                                           atol=1e-6 * max(1.0, float(np.abs(ref).max())))
+
+
+def test_ancf_rails_converge_to_the_exact_rails(track_l):
+    u = np.array([45.0, 75.0, 100.0])
+    ex = run(track_l, stations=u, rails="exact", grid=10).table
+    errs = []
+    hs = [10.0, 5.0, 2.5]
+    for h in hs:
+        an = run(track_l, stations=u, rails="ancf", element_length=h, grid=10).table
+        errs.append(max(float(np.abs(an[f"{c}_exact"] - ex[f"{c}_exact"]).max())
+                        for c in FORCES))
+    assert errs[-1] < errs[0]
+    order = np.polyfit(np.log(hs), np.log(errs), 1)[0]
+    assert order > 1.5, (errs, order)
+
+
+def test_quasistatic_constant_curve_balances_cant_deficiency():
+    """Hand check: on a constant curve the lateral wheel-rail forces of the wheelset equal
+    m (V^2/R cos(phi) - g sin|phi|), m = 2 Q0 / g, and the yaw moment the steering moment."""
+    sc = _track(1.0, R=400.0, h=0.10)
+    V = 30.0
+    veh = Vehicle(wheel_load=70e3, cg_height=1.0, yaw_stiffness=2e6)
+    u = np.array([150.0, 160.0])
+    res = run(sc, stations=u, mode="quasistatic", speed=V, vehicle=veh, rails="exact",
+              grid=10, tol=1e-6)
+    T = res.table
+    phi = np.arcsin(0.10 / 1.5)
+    m = 2 * 70e3 / 9.80665
+    F_hand = m * (V**2 / 400.0 * np.cos(phi) - 9.80665 * np.sin(phi))
+    np.testing.assert_allclose(T["cant_deficiency_force"], F_hand, rtol=1e-5)
+    for g in ("exact", "shared"):
+        Y = T[f"left_Y_{g}"] + T[f"right_Y_{g}"]
+        np.testing.assert_allclose(Y, F_hand, rtol=1e-6, atol=1.0)
+        # exact = shared on the constant curve
+    for col in FORCES:
+        np.testing.assert_allclose(T[f"{col}_exact"], T[f"{col}_shared"],
+                                   atol=1e-6 * _scale(res, col))
+    # load transfer to the outer (right) wheel: F h / (2 e0)
+    dQ = F_hand * 1.0 / 1.5
+    np.testing.assert_allclose(T["right_Q_exact"] - T["left_Q_exact"], 2 * dQ, rtol=0.05)
+
+
+def test_bogie_rows_and_bad_input(track_l):
+    res = run(track_l, stations=[60.0, 70.0], vehicle=Vehicle(semi_wheelbase=1.25),
+              rails="exact", grid=8)
+    assert res.table["wheelset"].tolist() == [0, 1, 0, 1]
+    np.testing.assert_allclose(res.table["u"], [61.25, 58.75, 71.25, 68.75])
+    with pytest.raises(ContactError, match="increase"):
+        run(track_l, stations=[5.0, 4.0])
+    with pytest.raises(ContactError, match="mode"):
+        run(track_l, stations=[5.0], mode="dynamic")
+    with pytest.raises(ContactError, match="speed"):
+        run(track_l, stations=[5.0], speed=float("nan"))
+    with pytest.raises(ContactError, match="lateral_shift"):
+        run(track_l, stations=[5.0, 6.0], lateral_shift=[0.0, 0.0, 0.0])
+    with pytest.raises(ContactError, match="outside"):
+        run(track_l, stations=[1000.0])
