@@ -8,9 +8,15 @@ rail profile along both rails, and writes to the output folder:
 ``report.md``
     the scenario, the alignment's segments, the ANCF rail errors and the plots;
 ``results.csv``
-    one row per station: rail positions, curvature, cant, relative rail pitch;
+    one row per station: rail positions, curvature, cant, relative rail pitch, and the
+    wheelset run of :func:`contact.run.run` on the ANCF rail surfaces: creep forces and spin
+    moments of both wheels in the track frame with exact and with shared rail geometry
+    (``{left,right}_{Fx,Fy,Fz,Mz}_{exact,shared}`` and their ``_diff``), the angle between the
+    two wheels' longitudinal creep forces (``longitudinal_angle_{exact,shared}``), normal
+    forces, Y/Q, creepages and the wheelset's pose;
 ``*.png``
-    plan view, curvature and cant against station, relative rail pitch, ANCF rail errors;
+    plan view, curvature and cant against station, relative rail pitch, ANCF rail errors,
+    creep forces exact/shared and their difference;
 ``rails.igs``, ``rails.stp``, ``rails.dxf``
     both rails as B-spline curves and the rail head surfaces as B-spline surfaces;
 ``left_rail.stl``, ``right_rail.glb``, ...
@@ -170,21 +176,59 @@ def _station_results(al: track.Alignment, pair: track.RailPair, step: float) -> 
     }
 
 
-def _results_csv(res: dict) -> str:
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["u", "left_x", "left_y", "left_z", "right_x", "right_y", "right_z",
-                "curvature", "cant_left", "cant_right", "pitch_left", "pitch_right",
-                "relative_pitch"])
+_TRACK_COLUMNS = ["u", "left_x", "left_y", "left_z", "right_x", "right_y", "right_z",
+                  "curvature", "cant_left", "cant_right", "pitch_left", "pitch_right",
+                  "relative_pitch"]
+
+
+def _results_csv(res: dict, wheelset: dict | None = None) -> str:
     cols = np.column_stack([res["u"], res["left"], res["right"], res["curvature"],
                             res["cant_left"], res["cant_right"], res["pitch_left"],
                             res["pitch_right"], res["relative_pitch"]])
-    for row in cols:
-        w.writerow([f"{v:.12g}" for v in row])
-    return buf.getvalue()
+    table = {name: cols[:, i] for i, name in enumerate(_TRACK_COLUMNS)}
+    if wheelset is not None:
+        for k, v in wheelset.items():
+            if k not in table:
+                table[k] = v
+    from contact.run import table_to_csv
+
+    return table_to_csv(table)
 
 
-def _plots(res: dict, al: track.Alignment, mesh_err: dict, out: Path) -> list[Path]:
+def _wheelset_run(scen: Scenario, al: track.Alignment, rails: dict, profile, u: np.ndarray
+                  ) -> dict:
+    """The wheelset study (:func:`contact.run.run`) at the stations of ``results.csv``."""
+    from contact.run import Vehicle, run
+    from track.rails import AncfRailSweep
+    from track.scenarios import TrackScenario
+
+    pair = rails["pair"]
+    sc = TrackScenario(scen.title, al, pair, profile)
+    veh = Vehicle(wheel_load=scen.wheel_load, semi_wheelbase=scen.semi_wheelbase or None)
+    sweeps = None
+    if scen.surfaces == "ancf":
+        sweeps = {side: AncfRailSweep(rails["meshes"][side], pair.rail(side))
+                  for side in ("left", "right")}
+    lo, hi = float(veh.offsets.min()), float(veh.offsets.max())
+    uu = u[(u + lo >= 0.0) & (u + hi <= al.length)]
+    res = run(sc, speed=scen.speed, stations=uu, mode=scen.mode,
+              lateral_shift=scen.lateral_shift, yaw=scen.yaw, vehicle=veh,
+              rails=scen.surfaces, mu=scen.mu, grid=scen.creep_grid, sweeps=sweeps)
+    T = res.table
+    if veh.n_wheelsets == 1 and len(uu) == len(u):
+        return T
+    # one row per station: the leading wheelset's columns, by station of the bogie centre
+    lead = T["wheelset"] == 0
+    out = {}
+    for k, v in T.items():
+        col = np.full(len(u), np.nan)
+        col[np.isin(u, uu)] = np.asarray(v, dtype=float)[lead]
+        out[k if k != "u" else "u_wheelset"] = col
+    return out
+
+
+def _plots(res: dict, al: track.Alignment, mesh_err: dict, out: Path,
+           wheelset: dict | None = None) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -249,7 +293,38 @@ def _plots(res: dict, al: track.Alignment, mesh_err: dict, out: Path) -> list[Pa
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     save(fig, "ancf_rail_error.png")
+    if wheelset is not None:
+        save(creep_force_figure(wheelset), "creep_forces.png")
     return written
+
+
+def creep_force_figure(T: dict):
+    """Figure of the creep forces of both wheels, exact and shared geometry, and their
+    difference against station (from a :func:`contact.run.run` table)."""
+    import matplotlib.pyplot as plt
+
+    u = T["u"] if "u_wheelset" not in T else T["u_wheelset"]
+    fig, axes = plt.subplots(3, 1, figsize=(9, 9.5), sharex=True)
+    for comp, ax, title in (("Fx", axes[0], "longitudinal"), ("Fy", axes[1], "lateral")):
+        for side, c in (("left", "C0"), ("right", "C3")):
+            ax.plot(u, 1e-3 * T[f"{side}_{comp}_exact"], color=c, label=f"{side}, exact")
+            ax.plot(u, 1e-3 * T[f"{side}_{comp}_shared"], "--", color=c,
+                    label=f"{side}, shared")
+        ax.set_ylabel(f"{title} creep force {comp} [kN]")
+        ax.legend(ncol=2, fontsize=8)
+        ax.grid(True, alpha=0.3)
+    ax = axes[2]
+    for side, c in (("left", "C0"), ("right", "C3")):
+        ax.plot(u, T[f"{side}_Fx_diff"], color=c, label=f"{side} Fx exact - shared")
+        ax.plot(u, T[f"{side}_Fy_diff"], ":", color=c, label=f"{side} Fy exact - shared")
+    ax.set_ylabel("difference [N]")
+    ax.set_xlabel("station u [m]")
+    ax.legend(ncol=2, fontsize=8)
+    ax.grid(True, alpha=0.3)
+    axes[0].set_title("Creep forces on the wheels (track frame): exact against shared rail "
+                      "geometry")
+    fig.tight_layout()
+    return fig
 
 
 def _mesh_error_profile(pair: track.RailPair, meshes: dict, n_per: int = 8) -> dict:
@@ -335,10 +410,14 @@ def run_job(scen: Scenario | None = None, out_dir: str | Path = "ancf-rail-out",
     profile = _profile(scen)
     surfaces = {side: RailSurface(getattr(pair, side), profile) for side in ("left", "right")}
     res = stage("stations", _station_results, al, pair, scen.station_step)
-    files = [write_atomic(out / "results.csv", _results_csv(res))]
+    ws = None
+    if scen.run:
+        ws = stage("wheelset run (exact and shared geometry)", _wheelset_run, scen, al, rails,
+                   profile, res["u"])
+    files = [write_atomic(out / "results.csv", _results_csv(res, ws))]
     errs = stage("mesh error profile", _mesh_error_profile, pair, rails["meshes"])
     if plots:
-        files += stage("plots", _plots, res, al, errs, out)
+        files += stage("plots", _plots, res, al, errs, out, ws)
     files += stage("exports", _exports, scen, rails, surfaces, out)
     summary = {
         "length": float(al.length),
@@ -346,10 +425,25 @@ def run_job(scen: Scenario | None = None, out_dir: str | Path = "ancf-rail-out",
         "max_relative_pitch": float(np.abs(res["relative_pitch"]).max()),
         "times": stage.times,
     }
+    if ws is not None:
+        summary["wheelset"] = _wheelset_summary(ws)
     report = _report(scen, al, summary, [p.name for p in files])
     files.append(write_atomic(out / "report.md", report))
     summary["files"] = files
     return summary
+
+
+def _wheelset_summary(T: dict) -> dict:
+    forces = {}
+    for side in ("left", "right"):
+        for c in ("Fx", "Fy", "Fz", "Mz"):
+            ex = float(np.nanmax(np.abs(T[f"{side}_{c}_exact"])))
+            d = float(np.nanmax(np.abs(T[f"{side}_{c}_diff"])))
+            forces[f"{side}_{c}"] = {"max_exact": ex, "max_diff": d,
+                                     "rel": d / ex if ex > 0 else float("nan")}
+    return {"forces": forces,
+            "max_angle_exact": float(np.nanmax(np.abs(T["longitudinal_angle_exact"]))),
+            "max_angle_shared": float(np.nanmax(np.abs(T["longitudinal_angle_shared"])))}
 
 
 def _report(scen: Scenario, al: track.Alignment, summary: dict, names: list[str]) -> str:
@@ -378,9 +472,26 @@ def _report(scen: Scenario, al: track.Alignment, summary: dict, names: list[str]
         f"{1e3 * summary['max_relative_pitch']:.4f} mrad (non-zero only where curvature or "
         "cant change: the rail tangents are parallel only where both are constant).", "",
     ]
+    w = summary.get("wheelset")
+    if w is not None:
+        rows = [[k, f"{v['max_exact']:.1f}", f"{v['max_diff']:.2f}", f"{v['rel']:.2e}"]
+                for k, v in w["forces"].items()]
+        parts += [
+            "## Wheelset run: exact against shared rail geometry", "",
+            f"Mode {scen.mode}, V = {scen.speed:g} m/s, wheel load {scen.wheel_load:g} N, "
+            f"mu = {scen.mu:g}, FASTSIM {scen.creep_grid}x{scen.creep_grid}, rail surfaces "
+            f"{scen.surfaces}. Creep forces on the wheels in the track frame; `shared` puts "
+            "both rails in the centreline's track frame (parallel tangents).", "",
+            _md_table(["force", "max |exact| [N, N m]", "max |exact - shared|",
+                       "relative"], rows), "",
+            f"Largest angle between the left and right longitudinal creep forces: exact "
+            f"{1e3 * w['max_angle_exact']:.4f} mrad, shared "
+            f"{1e3 * w['max_angle_shared']:.1e} mrad.", "",
+        ]
     for png, title in (("plan.png", "Plan view"), ("curvature_cant.png", "Curvature and cant"),
                        ("relative_pitch.png", "Relative rail pitch"),
-                       ("ancf_rail_error.png", "ANCF rail error")):
+                       ("ancf_rail_error.png", "ANCF rail error"),
+                       ("creep_forces.png", "Creep forces, exact and shared geometry")):
         if png in names:
             parts += [f"![{title}]({png})", ""]
     parts += ["## Files", ""] + [f"- `{n}`" for n in names + ["report.md"]] + [""]

@@ -652,7 +652,7 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
         rails: str = "ancf", element_length: float = 5.0, order: int = 3, mu: float = 0.3,
         G: float = 8.2e10, nu: float = 0.28, grid: int = 20,
         geometries: tuple[str, ...] = GEOMETRIES, tol: float = 1e-6,
-        max_iterations: int = 40) -> RunResult:
+        max_iterations: int = 40, sweeps: dict | None = None) -> RunResult:
     r"""Run a wheelset (or a rigid bogie) along a track with exact and shared rail geometry.
 
     Parameters
@@ -686,6 +686,9 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
         Quasi-static mode: residual of the force balances relative to the wheel load.
     max_iterations : int
         Quasi-static mode: Newton iterations.
+    sweeps : dict, optional
+        ``{"left": RailSweep, "right": RailSweep}``: rails already swept (e.g. the
+        :class:`track.rails.AncfRailSweep` of meshes at hand); overrides ``rails``.
 
     Returns
     -------
@@ -722,7 +725,13 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
     offs = vehicle.offsets
     u = _stations(al, stations, step, offs)
     uw = u[:, None] + offs[None, :]  # (n, W)
-    geo = rail_geometry(pair, rails, element_length, order)
+    if sweeps is not None:
+        if not isinstance(sweeps, dict) or set(sweeps) != set(SIDES):
+            raise ContactError("sweeps must be a dict with keys 'left' and 'right'")
+        geo = {"exact": dict(sweeps)}
+        rails = "given"
+    else:
+        geo = rail_geometry(pair, rails, element_length, order)
     A, A_u, R, R_u, R_uu, omA = _track_kinematics(al, uw)
     F, r = {}, {}
     for s in SIDES:

@@ -20,6 +20,18 @@ built-in default track (:func:`track.scenarios.default_alignment`)::
     units = "m"               # units of the CAD files: "m" or "mm"
     surface_step = 2.0        # m, station spacing of the rail surface meshes
 
+    [wheelset]
+    run = true                # run a wheelset along the track (exact vs shared geometry)
+    mode = "kinematic"        # or "quasistatic" (shift and yaw from the force balances)
+    speed = 20.0              # m/s
+    lateral_shift = 0.0       # m, kinematic mode (left positive)
+    yaw = 0.0                 # rad, kinematic mode
+    wheel_load = 80000.0      # N, static vertical load per wheel
+    mu = 0.3                  # friction coefficient
+    creep_grid = 16           # FASTSIM elements per axis
+    semi_wheelbase = 0.0      # m, half the axle spacing of a rigid bogie (0: one wheelset)
+    surfaces = "ancf"         # rail surfaces swept along the ANCF meshes, or "exact"
+
 Relative paths are taken relative to the scenario file. A bad key or value raises
 :class:`ScenarioError` naming the key and the line of the file.
 """
@@ -59,6 +71,16 @@ class Scenario:
     exports: tuple[str, ...] = ("iges", "step", "dxf", "stl", "glb")
     units: str = "m"
     surface_step: float = 2.0
+    run: bool = True
+    mode: str = "kinematic"
+    speed: float = 20.0
+    lateral_shift: float = 0.0
+    yaw: float = 0.0
+    wheel_load: float = 80e3
+    mu: float = 0.3
+    creep_grid: int = 16
+    semi_wheelbase: float = 0.0
+    surfaces: str = "ancf"
     base: Path = field(default_factory=Path.cwd)
 
     @property
@@ -77,6 +99,10 @@ _SCHEMA: dict[str, dict[str, type | tuple[type, ...]]] = {
               "inclination": (str, int, float)},
     "output": {"station_step": (int, float), "exports": list, "units": str,
                "surface_step": (int, float)},
+    "wheelset": {"run": bool, "mode": str, "speed": (int, float),
+                 "lateral_shift": (int, float), "yaw": (int, float),
+                 "wheel_load": (int, float), "mu": (int, float), "creep_grid": int,
+                 "semi_wheelbase": (int, float), "surfaces": str},
 }
 
 
@@ -164,7 +190,8 @@ def load_scenario(path: str | Path | None = None) -> Scenario:
                 raise _fail(where, text, table, key, str(exc)) from None
     if "exports" in values:
         values["exports"] = tuple(str(v).lower() for v in values["exports"])  # type: ignore
-    for key in ("element_length", "station_step", "surface_step"):
+    for key in ("element_length", "station_step", "surface_step", "speed", "lateral_shift",
+                "yaw", "wheel_load", "mu", "semi_wheelbase"):
         if key in values:
             values[key] = float(values[key])  # type: ignore[arg-type]
     scen = Scenario(**values, base=p.resolve().parent)  # type: ignore[arg-type]
@@ -200,5 +227,20 @@ def _check(key: str, value: object) -> None:
         for v in value:  # type: ignore[union-attr]
             if not isinstance(v, str) or v.lower() not in EXPORT_FORMATS:
                 raise ValueError(f"format {v!r}: expected some of {list(EXPORT_FORMATS)}")
+    elif key in ("speed", "wheel_load"):
+        v = float(value)  # type: ignore[arg-type]
+        if not math.isfinite(v) or v <= 0.0:
+            raise ValueError(f"{v!r}: expected a finite value > 0")
+    elif key in ("lateral_shift", "yaw", "mu", "semi_wheelbase"):
+        v = float(value)  # type: ignore[arg-type]
+        if not math.isfinite(v) or (key != "lateral_shift" and key != "yaw" and v < 0.0):
+            raise ValueError(f"{v!r}: expected a finite value"
+                             f"{'' if key in ('lateral_shift', 'yaw') else ' >= 0'}")
+    elif key == "creep_grid" and not 1 <= int(value) <= 200:  # type: ignore[call-overload]
+        raise ValueError(f"{value!r}: expected 1 ... 200 elements per axis")
+    elif key == "mode" and value not in ("kinematic", "quasistatic"):
+        raise ValueError(f"{value!r}: expected 'kinematic' or 'quasistatic'")
+    elif key == "surfaces" and value not in ("ancf", "exact"):
+        raise ValueError(f"{value!r}: expected 'ancf' or 'exact'")
     elif key == "source" and not str(value).strip():
         raise ValueError("empty source; expected 'default' or a file")

@@ -159,3 +159,26 @@ def test_bogie_rows_and_bad_input(track_l):
         run(track_l, stations=[5.0, 6.0], lateral_shift=[0.0, 0.0, 0.0])
     with pytest.raises(ContactError, match="outside"):
         run(track_l, stations=[1000.0])
+
+
+def test_main_job_writes_the_wheelset_columns(tmp_path):
+    import csv
+
+    from contact.job import run_job
+    from contact.scenario import Scenario
+
+    summary = run_job(Scenario(exports=(), station_step=10.0, element_length=10.0, speed=25.0),
+                      tmp_path, progress=False, plots=False)
+    with open(tmp_path / "results.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    cols = rows[0].keys()
+    need = ["u", "relative_pitch", "longitudinal_angle_exact", "longitudinal_angle_shared"] + [
+        f"{s}_{c}_{g}" for s in ("left", "right") for c in ("Fx", "Fy", "Mz")
+        for g in ("exact", "shared")]
+    assert all(c in cols for c in need), [c for c in need if c not in cols]
+    rp = np.array([float(r["relative_pitch"]) for r in rows])
+    la = np.array([float(r["longitudinal_angle_exact"]) for r in rows])
+    # the ANCF rail frames pitch like the exact ones up to the mesh's tangent error
+    np.testing.assert_allclose(la, rp, atol=2e-6)
+    assert summary["wheelset"]["forces"]["left_Fy"]["max_diff"] > 10.0
+    assert "Wheelset run" in (tmp_path / "report.md").read_text()
