@@ -20,15 +20,16 @@ relation :math:`\tan\gamma_e = 4\pi^2 e_0 r_0 / \lambda^2` (independent of :math
 Annex B was chosen over the harmonic linearisation (Annex C regression) because it uses the
 nonlinear :math:`\Delta r` function itself, without a fitted linear law, and is the method
 of the standard's reference results (Annex E cases).  :math:`S` is the trapezoidal integral
-of :math:`\Delta r` from its interpolated zero :math:`y_0`; the period integral uses
-:math:`\int_a^b dy/\psi = (b-a)\,2/(\psi_a + \psi_b)`, exact for
-:math:`\psi \propto \sqrt{y - y_1}` at the turning points, on a fine grid between the exact
-turning points.
+of :math:`\Delta r` from its interpolated zero :math:`y_0` (as the standard's step b), its
+cubic spline replaces the standard's resampling to 0.01 mm, the turning points are roots of
+that spline, and the period integral is taken in the angle :math:`t` of
+:math:`y = \bar y - \hat y \cos t`, where its integrand is smooth (midpoint rule; exact for
+a linear :math:`\Delta r`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -36,7 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 from contact import _kernels as K
 from contact._config import TOL
 from contact.errors import ContactError, NoContactError
-from contact.search import SIDES, TrackSection, _search
+from contact.search import SIDES, TrackSection
 from contact.wheels import Wheelset, WheelsetPose
 
 __all__ = ["RollingRadiusTable", "rolling_radius_table", "equivalent_conicity"]
@@ -97,8 +98,30 @@ def rolling_radius_table(wheelset: Wheelset, section: TrackSection, y: ArrayLike
     if yy.size == 0 or not np.all(np.isfinite(yy)):
         raise ContactError("lateral shifts must be a non-empty array of finite numbers")
     base = wheelset.pose if pose is None else pose
-    poses = [replace(base, y=float(v), z=0.0) for v in yy]
-    raw = _search(wheelset, section, poses, tol)
+    # one rotation for all shifts; the axle centre moves along j only
+    B = base.rotation()
+    rbar = 0.5 * sum(wheelset.radii)
+    c = np.zeros((yy.size, 3))
+    c[:, 1] = yy
+    c[:, 2] = rbar
+    raw = {}
+    e = wheelset.taping_line_offset
+    stride = max(1, int(round(tol.scan_step / tol.wheel_step)))
+    for side, r0 in zip(SIDES, wheelset.radii):
+        Dw = np.diag([1.0, 1.0 if side == "left" else -1.0, 1.0])
+        Q = section._Q[side]
+        M = np.ascontiguousarray(np.broadcast_to(Q @ B @ Dw, (yy.size, 3, 3)))
+        o = np.ascontiguousarray(c @ Q.T + section._q0[side])
+        w = wheelset.profile(side).table(tol.wheel_step)
+        rail = section.rails[side]
+        rows = np.zeros((yy.size, tol.max_contacts, K.N_COLS))
+        counts = np.zeros(yy.size, dtype=np.int64)
+        # only the lowest minimum matters: refine the minima whose sampled gap is within
+        # ``tol.table_window`` of the lowest (the sampling error of a minimum's gap is smaller)
+        K._search_poses(w.y, w.z, w.dz, w.ddz, r0, e, M, o, rail.y, rail.z, rail.dz,
+                        rail.ddz, rail.k_long, tol.prominence, tol.table_window,
+                        tol.refine_abs, stride, rows, counts)
+        raw[side] = (rows, counts)
     cols = {}
     for side in SIDES:
         rows, counts = raw[side]
@@ -118,13 +141,13 @@ def rolling_radius_table(wheelset: Wheelset, section: TrackSection, y: ArrayLike
 
 
 def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
-                        resample: float = 1e-5, n_period: int = 4000) -> NDArray[np.float64]:
+                        resample: float = 1e-5, n_period: int = 256) -> NDArray[np.float64]:
     """Equivalent conicity :math:`\\tan\\gamma_e(\\hat y)` by EN 15302 Annex B.
 
     Parameters
     ----------
     y : (n,) float
-        Increasing lateral shifts (m), at most 1 mm apart.
+        Increasing lateral shifts (m).
     delta_r : (n,) float
         Rolling radius difference at ``y`` (m), increasing through one zero (``y`` and
         :math:`\\Delta r` in the same sign convention: positive ``y`` towards the side whose
@@ -132,9 +155,13 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     amplitudes : (m,) float
         Amplitudes :math:`\\hat y` (m, > 0).
     resample : float
-        Step (m) of the cubic resampling of :math:`S(y)` (0.01 mm, as the standard).
+        Step (m) at which the cubic spline of :math:`S(y)` is sampled to bracket the turning
+        points (0.01 mm, as the standard resamples); the turning points are then roots of
+        the spline itself.
     n_period : int
-        Intervals of the period integral between the turning points.
+        Midpoint-rule nodes of the period integral in the angle :math:`t` of
+        :math:`y = \\bar y - \\hat y\\cos t` (the integrand is smooth there; exact for a
+        linear :math:`\\Delta r`).
 
     Returns
     -------
@@ -145,7 +172,7 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     --------
     >>> y = np.linspace(-0.01, 0.01, 201)
     >>> lam = equivalent_conicity(y, 2 * 0.05 * y, [0.002, 0.006])
-    >>> np.round(lam, 6).tolist()
+    >>> np.round(lam, 9).tolist()
     [0.05, 0.05]
     """
     from scipy.interpolate import CubicSpline
@@ -173,43 +200,42 @@ def equivalent_conicity(y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike,
     t = -dr[i0] / (dr[i0 + 1] - dr[i0])
     y0 = yy[i0] + t * (yy[i0 + 1] - yy[i0])
     trap = np.r_[0.0, np.cumsum(0.5 * (dr[1:] + dr[:-1]) * np.diff(yy))]
-    S0 = trap[i0] + 0.5 * (dr[i0] + 0.0) * (y0 - yy[i0])
-    S = trap - S0
+    S = trap - (trap[i0] + 0.5 * dr[i0] * (y0 - yy[i0]))
+    spline = CubicSpline(yy, S)
     fine = np.arange(yy[0], yy[-1], resample)
-    Sf = CubicSpline(yy, S)(fine)
+    Sf = spline(fine)
     j0 = int(np.argmin(Sf))
-    left_y, left_S = fine[: j0 + 1][::-1], Sf[: j0 + 1][::-1]  # increasing S outwards
-    right_y, right_S = fine[j0:], Sf[j0:]
-    # S must increase outwards on both sides (monotone envelope)
-    left_S = np.maximum.accumulate(left_S)
-    right_S = np.maximum.accumulate(right_S)
-    Smin = Sf[j0]
-    Cmax = min(left_S[-1], right_S[-1])
-
-    def turning(C):
-        y1 = np.interp(C, left_S, left_y)
-        y2 = np.interp(C, right_S, right_y)
-        return y1, y2
-
+    # S rising outwards on each side (running maximum: the first crossing of a level counts)
+    left_y, left_S = fine[: j0 + 1][::-1], np.maximum.accumulate(Sf[: j0 + 1][::-1])
+    right_y, right_S = fine[j0:], np.maximum.accumulate(Sf[j0:])
+    Smin, Cmax = Sf[j0], min(left_S[-1], right_S[-1])
+    fits = 0.5 * (np.interp(Cmax, right_S, right_y) - np.interp(Cmax, left_S, left_y)) >= amp
     out = np.full(amp.size, np.nan)
-    for k, a in enumerate(amp):
-        lo, hi = Smin, Cmax
-        y1, y2 = turning(hi)
-        if 0.5 * (y2 - y1) < a:
-            continue
-        for _ in range(80):
-            C = 0.5 * (lo + hi)
-            y1, y2 = turning(C)
-            if 0.5 * (y2 - y1) < a:
-                lo = C
-            else:
-                hi = C
+    if not np.any(fits):
+        return out
+    a = amp[fits]
+    # level C of each amplitude: vectorised bisection on the sampled S
+    lo = np.full(a.size, Smin)
+    hi = np.full(a.size, Cmax)
+    for _ in range(60):
         C = 0.5 * (lo + hi)
-        y1, y2 = turning(C)
-        yg = np.linspace(y1, y2, n_period + 1)
-        psi = np.sqrt(np.maximum(C - np.interp(yg, fine, Sf), 0.0))  # times 1/sqrt(e0 r0)
-        psi[0] = psi[-1] = 0.0
-        half = np.sum(2.0 * np.diff(yg) / (psi[1:] + psi[:-1]))  # times sqrt(e0 r0)
-        # lambda = 2 half sqrt(e0 r0); tan g = 4 pi^2 e0 r0 / lambda^2 = pi^2 / half^2
-        out[k] = (np.pi / half) ** 2
+        half = 0.5 * (np.interp(C, right_S, right_y) - np.interp(C, left_S, left_y))
+        small = half < a
+        lo = np.where(small, C, lo)
+        hi = np.where(small, hi, C)
+    C = 0.5 * (lo + hi)
+    # turning points: roots of the spline S(y) = C, Newton from the sampled ones
+    dS = spline.derivative()
+    y1 = np.interp(C, left_S, left_y)
+    y2 = np.interp(C, right_S, right_y)
+    for _ in range(8):
+        y1 = y1 - (spline(y1) - C) / dS(y1)
+        y2 = y2 - (spline(y2) - C) / dS(y2)
+    half_amp, mid = 0.5 * (y2 - y1), 0.5 * (y1 + y2)
+    tt = (np.arange(n_period) + 0.5) * np.pi / n_period
+    yg = mid[:, None] - half_amp[:, None] * np.cos(tt)[None, :]
+    psi = np.sqrt(np.maximum(C[:, None] - spline(yg), 1e-300))  # times 1/sqrt(e0 r0)
+    half = np.sum(half_amp[:, None] * np.sin(tt)[None, :] / psi, axis=1) * np.pi / n_period
+    # lambda = 2 half sqrt(e0 r0); tan g = 4 pi^2 e0 r0 / lambda^2 = pi^2 / half^2
+    out[fits] = (np.pi / half) ** 2
     return out
