@@ -39,6 +39,25 @@ Errors (:mod:`contact.errors`)
 ------------------------------
 ContactError and its subclasses ProfileError, WheelsetError, NoContactError, MaterialError,
 LoadError, ConvergenceError
+
+Normal and tangential contact
+-----------------------------
+- :mod:`contact.hertz` - ``combined_curvatures``, ``ellipse`` (:class:`HertzEllipse`),
+  ``load_from_approach``, ``effective_modulus``.
+- :mod:`contact.kalker` - Kalker's creep coefficients ``coefficients`` and ``linear_forces``.
+- :mod:`contact.creep` - ``fastsim``, ``contact_creep`` (frames, creepages and FASTSIM in one
+  call), ``shen_hedrick_elkins``, ``polach``, ``flexibilities``,
+  ``to_track``, ``y_over_q``, ``nadal_limit``.
+- :mod:`contact.creepage` - ``contact_frames``, ``creepages``, ``wheelset_velocity``,
+  ``rolling_moment``, ``solve_pitch_rate``.
+
+Forces are on the wheel, in the contact frame ``[t, l, n]``, with the sign of Kalker's linear
+theory (``Fx = -G c^2 C11 xi``).
+
+Runs along a track (:mod:`contact.run`, :mod:`contact.sweeps`)
+--------------------------------------------------------------
+contact.run.run, Vehicle, RunResult -- a wheelset or bogie along an alignment, exact against shared rail
+geometry; sweep, Case -- scenario grids through any concurrent.futures executor
 """
 
 from contact.conicity import RollingRadiusTable, equivalent_conicity, rolling_radius_table
@@ -62,6 +81,21 @@ from contact.errors import (
 from contact.search import ContactSet, RailSection, TrackSection, search_3d, wheelset_contacts
 from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
 
+
+from contact.creep import (
+    CreepForces, contact_creep, fastsim, flexibilities, nadal_limit, polach, shen_hedrick_elkins,
+    to_track, y_over_q,
+)
+from contact.creepage import (
+    Creepages, contact_frames, creepages, rolling_moment, solve_pitch_rate, wheelset_velocity,
+)
+from contact.hertz import (
+    HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach,
+)
+from contact.kalker import CreepCoefficients, coefficients, linear_forces
+from contact.run import RunResult, Vehicle
+from contact.sweeps import Case, sweep
+
 __all__ = [
     "WheelProfile", "Wheelset", "WheelsetPose", "s1002_height",
     "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
@@ -69,4 +103,16 @@ __all__ = [
     "equilibrium", "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
     "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
     "LoadError", "ConvergenceError",
+    # normal contact (Hertz)
+    "HertzEllipse", "combined_curvatures", "effective_modulus", "ellipse", "load_from_approach",
+    # Kalker's linear theory
+    "CreepCoefficients", "coefficients", "linear_forces",
+    # creep force laws, frames, derailment
+    "CreepForces", "contact_creep", "fastsim", "flexibilities", "shen_hedrick_elkins", "polach",
+    "to_track", "y_over_q", "nadal_limit",
+    # creepages
+    "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",
+    "solve_pitch_rate",
+    # runs along a track (the function is contact.run.run)
+    "Vehicle", "RunResult", "sweep", "Case",
 ]

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from contact._creep_kernels import _c, _contact_frames, _creepages
 from contact.errors import ConvergenceError, CreepError
 
 __all__ = [
@@ -35,10 +36,6 @@ __all__ = [
     "rolling_moment",
     "solve_pitch_rate",
 ]
-
-#: a normal within this angle (sine) of the rolling direction has no contact frame
-_PARALLEL = 1e-9
-
 
 @dataclass(frozen=True)
 class Creepages:
@@ -98,21 +95,12 @@ def contact_frames(
                          f"{n.shape} and {R.shape}")
     if direction not in (1.0, -1.0):
         raise CreepError(f"direction must be +1 or -1, got {direction!r}")
-    nn = np.linalg.norm(n, axis=1)
-    if np.any(nn == 0.0):
-        raise CreepError("a contact normal is the zero vector")
-    n = n / nn[:, None]
-    T = R[:, :, 0]
-    t = T - np.sum(T * n, axis=1)[:, None] * n
-    tn = np.linalg.norm(t, axis=1)
-    bad = tn <= _PARALLEL * np.linalg.norm(T, axis=1)
-    if np.any(bad):
-        i = int(np.flatnonzero(bad)[0])
-        raise CreepError(f"contact {i}: the normal {n[i].tolist()} is parallel to the rolling "
-                         "direction (no contact plane)")
-    t = direction * t / tn[:, None]
-    l = np.cross(n, t)
-    return np.stack([t, l, n], axis=-1)
+    out = np.empty((n.shape[0], 3, 3))
+    i = _contact_frames(_c(n), _c(R), float(direction), out)
+    if i >= 0:
+        raise CreepError(f"contact {i}: the normal {n[i].tolist()} is zero or parallel to the "
+                         "rolling direction (no contact plane)")
+    return out
 
 
 def creepages(
@@ -167,11 +155,9 @@ def creepages(
     V = float(V)
     if not (V > 0.0) or not np.isfinite(V):
         raise CreepError(f"reference speed V must be finite and > 0, got {V}")
-    vp = v + np.cross(w, P - c)
-    xi = np.einsum("mi,mi->m", vp, F[:, :, 0]) / V
-    eta = np.einsum("mi,mi->m", vp, F[:, :, 1]) / V
-    phi = np.einsum("mi,mi->m", w, F[:, :, 2]) / V
-    return Creepages(xi=xi, eta=eta, phi=phi)
+    out = _creepages(_c(P), _c(F), _c(c),
+                     _c(v), _c(w), V, np.empty((m, 3)))
+    return Creepages(xi=out[:, 0], eta=out[:, 1], phi=out[:, 2])
 
 
 def wheelset_velocity(
@@ -243,6 +229,14 @@ def rolling_moment(
     -------
     float
         N m.
+
+    Examples
+    --------
+    A braking force of 1 kN at 0.46 m below the centre:
+
+    >>> F = contact_frames([[0.0, 0.0, 1.0]], np.eye(3))
+    >>> rolling_moment([[0.0, 0.75, 0.0]], F, [0.0, 0.75, 0.46], [0, 1.0, 0], [-1e3], [0.0])
+    460.0
     """
     P = _array("points", points, (3,))
     F = _array("frames", frames, (3, 3))
@@ -293,6 +287,18 @@ def solve_pitch_rate(
     ``V / r_mean`` (``r_mean`` the mean distance of the contacts from the axle), widened
     until the moment changes sign (as the Manchester benchmark prescribes the pitch rate:
     Shackleton & Iwnicki 2008).
+
+    Examples
+    --------
+    Two contacts at rolling radii 0.463 and 0.455 m with linear theory:
+
+    >>> from contact.kalker import linear_forces
+    >>> F = contact_frames([[0, 0, 1.0], [0, 0, 1.0]], np.eye(3))
+    >>> P = [[0, 0.75, -0.003], [0, -0.75, 0.005]]
+    >>> rate, cr = solve_pitch_rate(P, F, [0, 0, 0.46], [10.0, 0, 0], [0, 0, 0], [0, 1.0, 0],
+    ...                             lambda xi, eta, phi: linear_forces(xi, eta, phi, 6e-3, 5e-3))
+    >>> round(rate, 4), round(10.0 * (0.463 + 0.455) / (0.463**2 + 0.455**2), 4)
+    (21.7848, 21.7848)
     """
     P = _array("points", points, (3,))
     ax = _array("axle", axle, (3,))
