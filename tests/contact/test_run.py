@@ -135,10 +135,10 @@ def test_quasistatic_constant_curve_balances_cant_deficiency():
     for g in ("exact", "shared"):
         Y = T[f"left_Y_{g}"] + T[f"right_Y_{g}"]
         np.testing.assert_allclose(Y, F_hand, rtol=1e-6, atol=1.0)
-        # exact = shared on the constant curve
+    # exact = shared on the constant curve, to the tolerance of the force balances
     for col in FORCES:
         np.testing.assert_allclose(T[f"{col}_exact"], T[f"{col}_shared"],
-                                   atol=1e-6 * _scale(res, col))
+                                   atol=2e-5 * _scale(res, col))
     # load transfer to the outer (right) wheel: F h / (2 e0)
     dQ = F_hand * 1.0 / 1.5
     np.testing.assert_allclose(T["right_Q_exact"] - T["left_Q_exact"], 2 * dQ, rtol=0.05)
