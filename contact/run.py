@@ -370,16 +370,18 @@ def _axial(S: NDArray) -> NDArray:
 
 
 def _track_kinematics(al, u: NDArray):
+    """Track frame, centreline point and their station derivatives (central differences of
+    step ``FRAME_STEP``, centred at least one step inside the track at its ends)."""
     lo, hi = 0.0, float(al.length)
     h = FRAME_STEP
-    up, um = np.clip(u + h, lo, hi), np.clip(u - h, lo, hi)
-    dh = (up - um)[..., None]
+    uc = np.clip(u, lo + h, hi - h)
+    up, um = uc + h, uc - h
     A = al.frame(u)
-    A_u = (al.frame(up) - al.frame(um)) / dh[..., None]
+    A_u = (al.frame(up) - al.frame(um)) / (2.0 * h)
     R = al.position(u)
-    Rp, Rm = al.position(up), al.position(um)
-    R_u = (Rp - Rm) / dh
-    R_uu = (Rp - 2 * R + Rm) / (0.5 * dh) ** 2
+    Rc, Rp, Rm = al.position(uc), al.position(up), al.position(um)
+    R_u = (Rp - Rm) / (2.0 * h)
+    R_uu = (Rp - 2 * Rc + Rm) / h**2
     omega = _axial(A_u @ np.swapaxes(A, -1, -2))
     return A, A_u, R, R_u, R_uu, omega
 
@@ -835,9 +837,23 @@ def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: floa
         dx0 = (J[:, 1, 1] * r[:, 0] - J[:, 0, 1] * r[:, 1]) / det
         dx1 = (-J[:, 1, 0] * r[:, 0] + J[:, 0, 0] * r[:, 1]) / det
         dx = -np.stack([dx0, dx1], axis=1)
-        dx = np.clip(dx, -lim, lim)
+        dx = np.where(np.isfinite(dx), dx, 0.0)
+        # scale the step into the trust box (keeps its direction)
+        sc = np.max(np.abs(dx) / lim, axis=1)
+        dx = dx / np.maximum(sc, 1.0)[:, None]
         done = np.all(np.abs(r) <= tol, axis=1)
-        x = np.where(done[:, None], x, x + dx)
+        dx[done] = 0.0
+        # backtracking: halve the step where the residual norm grows
+        nr = np.linalg.norm(r, axis=1)
+        lam = np.ones(n)
+        for _ in range(5):
+            xt = x + lam[:, None] * dx
+            rt = resid(xt)[0]
+            worse = (np.linalg.norm(rt, axis=1) > nr) & ~done
+            if not worse.any():
+                break
+            lam = np.where(worse, 0.5 * lam, lam)
+        x = x + lam[:, None] * dx
     raise ConvergenceError(f"quasi-static curving ({g} geometry) did not converge in "
                            f"{max_iterations} iterations: largest relative residual "
                            f"{float(np.abs(r).max())}", residual=float(np.abs(r).max()))
