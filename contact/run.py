@@ -701,8 +701,9 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
     >>> from track.scenarios import default_track
     >>> res = run(default_track(), stations=[50.0, 150.0], rails="exact", grid=8)
     >>> res.table["relative_pitch"].round(6).tolist()
-    [0.0, 0.000854]
-    >>> bool(abs(res.table["longitudinal_angle_exact"][1] - 0.000854) < 1e-6)
+    [0.0, -0.001328]
+    >>> T = res.table  # exact: the longitudinal creep forces pitch with the rails
+    >>> bool(abs(T["longitudinal_angle_exact"][1] - T["relative_pitch"][1]) < 1e-12)
     True
     """
     al, pair, profile = _track_parts(track)

@@ -182,3 +182,22 @@ def test_main_job_writes_the_wheelset_columns(tmp_path):
     np.testing.assert_allclose(la, rp, atol=2e-6)
     assert summary["wheelset"]["forces"]["left_Fy"]["max_diff"] > 10.0
     assert "Wheelset run" in (tmp_path / "report.md").read_text()
+
+
+@pytest.mark.slow
+def test_spiral_creep_study_example(tmp_path):
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "examples" / "spiral_creep_study.py"
+    spec = importlib.util.spec_from_file_location("spiral_creep_study", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    key = mod.main(["--quick", "--out", str(tmp_path), "--no-plots", "--workers", "1"])
+    # 150 mm over 100 m: relative pitch ~ the cant gradient 1.5 mrad (1/cos(phi) above it)
+    assert 1.5 < key["max_relative_pitch_mrad"] < 1.52
+    assert abs(key["max_longitudinal_angle_mrad"] - key["max_relative_pitch_mrad"]) < 1e-3
+    # the lateral creep force differs at first order, the longitudinal one barely
+    assert key["left_Fy_diff_rel"] > 0.05 and key["left_Fx_diff_rel"] < 0.005
+    assert 0.9 < key["dFy_per_cant_gradient_slope"] < 1.15
+    assert key["ancf_error_order"] > 3.0
