@@ -413,9 +413,10 @@ def _search(st: _Setup, geom: str, y: NDArray, yaw: NDArray):
     if np.any(bad):
         i = int(np.flatnonzero(bad)[0])
         raise NoContactError(
-            f"{geom} geometry: a wheel does not reach its rail at station "
+            f"{geom} geometry: a wheel has no gap minimum over its rail's profile at station "
             f"{float(st.u.ravel()[i])} m (lateral shift {float(y.ravel()[i])} m, yaw "
-            f"{float(yaw.ravel()[i])} rad)")
+            f"{float(yaw.ravel()[i])} rad): it misses the rail, or its flange reaches past "
+            f"the profile's graph range on the gauge face")
     if np.any(iters > TOL.equilibrium_iterations):
         i = int(np.flatnonzero(iters > TOL.equilibrium_iterations)[0])
         raise ConvergenceError(f"rigid contact did not converge at station "
