@@ -3,7 +3,7 @@
 Each kernel takes arrays and scalars only, does no validation, and is paired with a public
 function that validates its input:
 
-* :func:`_rigid_stations` <-> :func:`contact.run.rigid_stations` (height and roll of the
+* :func:`_rigid_stations` <-> :func:`contact.run.run` (height and roll of the
   wheelset at which both wheels touch their rails, for every station at once, with the
   contact points of the locus search of :func:`contact.search.wheelset_contacts`).
 

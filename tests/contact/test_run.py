@@ -201,3 +201,27 @@ def test_spiral_creep_study_example(tmp_path):
     assert key["left_Fy_diff_rel"] > 0.05 and key["left_Fx_diff_rel"] < 0.005
     assert 0.9 < key["dFy_per_cant_gradient_slope"] < 1.15
     assert key["ancf_error_order"] > 3.0
+
+
+def test_batched_rigid_contact_equals_the_per_station_search(track_l):
+    """The batched kernel against contact.equilibrium.rigid_contact on the same surfaces."""
+    from contact.equilibrium import rigid_contact
+    from contact.run import default_wheelset
+    from contact.search import TrackSection
+    from contact.wheels import WheelsetPose
+
+    u = np.array([45.0, 100.0])
+    y, yaw = 0.003, -1.5e-3
+    T = run(track_l, stations=u, rails="exact", grid=8, lateral_shift=y, yaw=yaw,
+            geometries=("exact",)).table
+    ws = default_wheelset()
+    surf = track_l.surfaces()
+    for i, ui in enumerate(u):
+        pose, cs = rigid_contact(ws, TrackSection(surf, float(ui)),
+                                 WheelsetPose(station=float(ui), y=y, yaw=yaw))
+        assert abs(pose.z - T["z_exact"][i]) < 1e-8
+        assert abs(pose.roll - T["roll_exact"][i]) < 1e-8
+        for side in ("left", "right"):
+            k = int(np.argmin(cs[side].gap))
+            assert abs(cs[side].rail_y[k] - T[f"{side}_rail_y_exact"][i]) < 2e-6
+            assert abs(cs[side].contact_angle[k] - T[f"{side}_contact_angle_exact"][i]) < 1e-4
