@@ -578,7 +578,9 @@ def _totals(st: _Setup, ev: dict) -> dict:
     normal = fr[..., :, 2] * N[..., None]
     spin = fr[..., :, 2] * ev["Mz"][..., None]
     At = np.swapaxes(A, -1, -2)[:, :, None, None]  # (n, W, 1, 1, 3, 3)
-    loc = lambda v: np.einsum("nwskij,nwskj->nwski", np.broadcast_to(At, v.shape[:4] + (3, 3)), v)  # noqa: E731
+    def loc(v):
+        return np.einsum("nwskij,nwskj->nwski", np.broadcast_to(At, v.shape[:4] + (3, 3)), v)
+
     creep_t, normal_t, spin_t = loc(creep), loc(normal), loc(spin)
     total_t = creep_t + normal_t
     # moment of all wheel-rail forces about the wheelset centre, track frame
@@ -891,7 +893,9 @@ def _table(st: _Setup, u, offs, pair, evs, tots, poses, vehicle) -> dict:
             T[f"{s}_YQ_{g}"] = (t["force"][:, :, si, 1] / t["force"][:, :, si, 2]).ravel()
             Nw = ev["N"][:, :, si]
             k = np.argmax(Nw, axis=-1)[..., None]
-            pick = lambda a: np.take_along_axis(a[:, :, si], k, axis=-1)[..., 0].ravel()  # noqa: E731
+            def pick(a, k=k, si=si):
+                return np.take_along_axis(a[:, :, si], k, axis=-1)[..., 0].ravel()
+
             T[f"{s}_contacts_{g}"] = (Nw > 0).sum(axis=-1).ravel()
             T[f"{s}_xi_{g}"] = pick(ev["xi"])
             T[f"{s}_eta_{g}"] = pick(ev["eta"])

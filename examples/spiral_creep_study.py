@@ -140,8 +140,9 @@ def main(argv: list[str] | None = None) -> dict:
         print(f"scaling with {name}:")
         for i in range(len(tab["case"])):
             x = tab[name][i]
-            print(f"  {name} = {x:<8.4g} max relative pitch {1e3 * tab['max_relative_pitch'][i]:.4f}"
-                  f" mrad, max |dFy| left {tab['max_abs_left_Fy_diff'][i]:8.2f} N, right "
+            rp = 1e3 * tab["max_relative_pitch"][i]
+            print(f"  {name} = {x:<8.4g} max relative pitch {rp:.4f} mrad, max |dFy| left "
+                  f"{tab['max_abs_left_Fy_diff'][i]:8.2f} N, right "
                   f"{tab['max_abs_right_Fy_diff'][i]:8.2f} N, max |dFx| left "
                   f"{tab['max_abs_left_Fx_diff'][i]:8.3f} N")
     key["dFy_per_cant_gradient_slope"] = float(np.polyfit(
