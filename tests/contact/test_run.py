@@ -225,3 +225,19 @@ def test_batched_rigid_contact_equals_the_per_station_search(track_l):
             k = int(np.argmin(cs[side].gap))
             assert abs(cs[side].rail_y[k] - T[f"{side}_rail_y_exact"][i]) < 2e-6
             assert abs(cs[side].contact_angle[k] - T[f"{side}_contact_angle_exact"][i]) < 1e-4
+
+
+def test_scenario_wheelset_table(tmp_path):
+    from contact.scenario import ScenarioError, load_scenario
+
+    p = tmp_path / "s.toml"
+    p.write_text('[wheelset]\nmode = "quasistatic"\nspeed = 30\ncreep_grid = 12\n'
+                 'semi_wheelbase = 1.25\nsurfaces = "exact"\n')
+    sc = load_scenario(p)
+    assert (sc.mode, sc.speed, sc.creep_grid, sc.semi_wheelbase, sc.surfaces) == (
+        "quasistatic", 30.0, 12, 1.25, "exact")
+    for body, key in (('mode = "dynamic"', "mode"), ("speed = -1.0", "speed"),
+                      ('surfaces = "bspline"', "surfaces"), ("creep_grid = 0", "creep_grid")):
+        p.write_text(f"[wheelset]\n{body}\n")
+        with pytest.raises(ScenarioError, match=rf"\[wheelset\] {key}"):
+            load_scenario(p)
