@@ -70,6 +70,8 @@ def _placement(A, R, F, r, sign, yaw, roll, y, zc, M, o):
 _GOLD = 0.5 * (3.0 - math.sqrt(5.0))
 #: bracket width (m) at which the golden-section refinement hands over to parabolic steps
 PARABOLA_START = 2e-5
+#: lift (m) of a wheelset whose start pose gives a wheel no gap minimum (flange inside)
+RAISE = 0.04
 
 
 @numba.jit(**JIT)
@@ -293,6 +295,7 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
         vl = zi + e * math.sin(ri)
         vr = zi - e * math.sin(ri)
         it = 0
+        raised = False
         while True:
             _placement(A[i], R[i], FL[i], rL[i], 1.0, yaw[i], ri, y[i], rbar + zi, M, o)
             if it == 0:
@@ -310,6 +313,13 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
                                    refine_abs, rows[i, 1])
             counts[i, 0] = cl
             counts[i, 1] = cr
+            if (cl == 0 or cr == 0) and it == 0 and not raised:
+                # started too low (a flange inside the rail): lift the wheelset clear, rescan
+                raised = True
+                zi += RAISE
+                vl += RAISE
+                vr += RAISE
+                continue
             if cl == 0 or cr == 0:
                 it = -1
                 break
