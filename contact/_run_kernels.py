@@ -206,7 +206,10 @@ def _wheel_minima(w, r0, e, M, o, r, ns, prominence, window, refine_abs, out, g,
     for i in range(1, ns - 1):
         if g[i] > hump:
             hump = g[i]
-        if g[i] < g[i - 1] and g[i] <= g[i + 1] and g[i - 1] < np.inf and g[i + 1] < np.inf:
+        # a minimum next to the end of the rail section counts (a flange on a steep gauge
+        # face); one outside the section on both sides does not
+        if (g[i] < np.inf and g[i] < g[i - 1] and g[i] <= g[i + 1]
+                and (g[i - 1] < np.inf or g[i + 1] < np.inf)):
             if nc > 0 and hump - max(g[cand[nc - 1]], g[i]) < prominence:
                 if g[i] < g[cand[nc - 1]]:
                     cand[nc - 1] = i
@@ -296,6 +299,10 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
         vr = zi - e * math.sin(ri)
         it = 0
         raised = False
+        pvl = vl
+        pvr = vr
+        pgl = 0.0
+        pgr = 0.0
         while True:
             _placement(A[i], R[i], FL[i], rL[i], 1.0, yaw[i], ri, y[i], rbar + zi, M, o)
             if it == 0:
@@ -330,8 +337,21 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
             it += 1
             if it > max_iter:
                 break
-            vl -= gl
-            vr -= gr
+            # each wheel's height by a secant step on its gap (a plain step, slope 1, first):
+            # at a flange contact the roll couples the wheels and the slope falls below 1
+            sl = 1.0
+            sr = 1.0
+            if it > 1:
+                if vl != pvl:
+                    sl = min(max((gl - pgl) / (vl - pvl), 0.2), 5.0)
+                if vr != pvr:
+                    sr = min(max((gr - pgr) / (vr - pvr), 0.2), 5.0)
+            pvl = vl
+            pvr = vr
+            pgl = gl
+            pgr = gr
+            vl -= gl / sl
+            vr -= gr / sr
             zi = 0.5 * (vl + vr)
             s = (vl - vr) / (2.0 * e)
             if s > 1.0:
