@@ -213,7 +213,8 @@ def _wheelset_run(scen: Scenario, al: track.Alignment, rails: dict, profile, u: 
     uu = u[(u + lo >= 0.0) & (u + hi <= al.length)]
     res = run(sc, speed=scen.speed, stations=uu, mode=scen.mode,
               lateral_shift=scen.lateral_shift, yaw=scen.yaw, vehicle=veh,
-              rails=scen.surfaces, mu=scen.mu, grid=scen.creep_grid, sweeps=sweeps)
+              rails=scen.surfaces, mu=scen.mu, grid=scen.creep_grid, sweeps=sweeps,
+              strict=False)
     T = res.table
     if veh.n_wheelsets == 1 and len(uu) == len(u):
         return T

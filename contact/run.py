@@ -656,8 +656,9 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
         yaw: float | ArrayLike | Callable = 0.0, vehicle: Vehicle | None = None,
         rails: str = "ancf", element_length: float = 5.0, order: int = 3, mu: float = 0.3,
         G: float = 8.2e10, nu: float = 0.28, grid: int = 20,
-        geometries: tuple[str, ...] = GEOMETRIES, tol: float = 1e-6,
-        max_iterations: int = 40, sweeps: dict | None = None) -> RunResult:
+        geometries: tuple[str, ...] = GEOMETRIES, tol: float = 1e-5,
+        max_iterations: int = 40, sweeps: dict | None = None,
+        strict: bool = True) -> RunResult:
     r"""Run a wheelset (or a rigid bogie) along a track with exact and shared rail geometry.
 
     Parameters
@@ -688,12 +689,17 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
         FASTSIM elements per axis.
     geometries : tuple of {"exact", "shared"}
     tol : float
-        Quasi-static mode: residual of the force balances relative to the wheel load.
+        Quasi-static mode: residual of the force balances relative to the wheel load (the
+        FASTSIM grid and the pitch-rate iteration leave a noise of about 1e-6).
     max_iterations : int
         Quasi-static mode: Newton iterations.
     sweeps : dict, optional
         ``{"left": RailSweep, "right": RailSweep}``: rails already swept (e.g. the
         :class:`track.rails.AncfRailSweep` of meshes at hand); overrides ``rails``.
+    strict : bool
+        Quasi-static mode: raise :class:`~contact.errors.ConvergenceError` when a station does
+        not converge (default); ``False`` keeps the last iterate and reports the residual in
+        the column ``residual_{geometry}`` (relative to the wheel load).
 
     Returns
     -------
@@ -775,7 +781,9 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
             ya_u = np.gradient(ya, u, axis=0) if u.size > 1 else np.zeros_like(ya)
             ev = _evaluate(st, g, y, ya, y_u, ya_u)
         else:
-            y, ya, ev = _quasistatic(st, g, vehicle, al, u, tol, max_iterations)
+            y, ya, ev, res_g = _quasistatic(st, g, vehicle, al, u, tol, max_iterations,
+                                            strict)
+            ev["residual"] = np.repeat(res_g[:, None], len(offs), 1)
         evs[g], tots[g], poses[g] = ev, _totals(st, ev), (y, ya)
     table = _table(st, u, offs, pair, evs, tots, poses, vehicle)
     settings = dict(mode=mode, speed=V, rails=rails, element_length=float(element_length),
@@ -794,7 +802,7 @@ def default_wheelset() -> Wheelset:
 
 
 def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: float,
-                 max_iterations: int):
+                 max_iterations: int, strict: bool = True):
     """Newton on the shift and yaw (of the wheelset, or of the bogie) at all stations."""
     n, W = st.u.shape
     kappa = al.curvature(st.u)  # (n, W)
@@ -824,13 +832,13 @@ def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: floa
 
     del kappa
     x = np.zeros((n, 2))
-    h = np.array([1e-6, 1e-6])
+    h = np.array([1e-5, 1e-5])
     lim = np.array([1e-3, 1e-3])
     for it in range(max_iterations):
         r, ev = resid(x)
         if np.all(np.abs(r) <= tol):
             y, ya = poses(x)
-            return y, ya, ev
+            return y, ya, ev, np.abs(r).max(axis=1)
         J = np.empty((n, 2, 2))
         for j in range(2):
             xp = x.copy()
@@ -858,9 +866,16 @@ def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: floa
                 break
             lam = np.where(worse, 0.5 * lam, lam)
         x = x + lam[:, None] * dx
+    r, ev = resid(x)
+    if not strict:
+        y, ya = poses(x)
+        return y, ya, ev, np.abs(r).max(axis=1)
+    bad = int(np.argmax(np.abs(r).max(axis=1)))
     raise ConvergenceError(f"quasi-static curving ({g} geometry) did not converge in "
-                           f"{max_iterations} iterations: largest relative residual "
-                           f"{float(np.abs(r).max())}", residual=float(np.abs(r).max()))
+                           f"{max_iterations} iterations at station {float(u[bad])} m "
+                           f"(strict=False keeps the iterate and reports the residual): "
+                           f"largest relative residual {float(np.abs(r).max())}",
+                           residual=float(np.abs(r).max()))
 
 
 def _table(st: _Setup, u, offs, pair, evs, tots, poses, vehicle) -> dict:
@@ -878,6 +893,8 @@ def _table(st: _Setup, u, offs, pair, evs, tots, poses, vehicle) -> dict:
         T[f"z_{g}"] = evs[g]["z"].ravel()
         T[f"roll_{g}"] = evs[g]["roll"].ravel()
         T[f"pitch_rate_{g}"] = evs[g]["pitch_rate"].ravel()
+        if "residual" in evs[g]:
+            T[f"residual_{g}"] = evs[g]["residual"].ravel()
     for si, s in enumerate(SIDES):
         for comp, key, k in (("Fx", "creep", 0), ("Fy", "creep", 1), ("Fz", "creep", 2),
                              ("Mz", "spin", 2)):
