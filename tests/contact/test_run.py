@@ -241,3 +241,12 @@ def test_scenario_wheelset_table(tmp_path):
         p.write_text(f"[wheelset]\n{body}\n")
         with pytest.raises(ScenarioError, match=rf"\[wheelset\] {key}"):
             load_scenario(p)
+
+
+def test_quasistatic_non_strict_reports_the_residual(track_l):
+    u = np.array([60.0, 150.0])
+    T = run(track_l, stations=u, mode="quasistatic", rails="exact", grid=8, max_iterations=1,
+            strict=False).table
+    assert T["residual_exact"].shape == (2,) and np.all(T["residual_exact"] > 1e-5)
+    with pytest.raises(ContactError, match="station"):
+        run(track_l, stations=u, mode="quasistatic", rails="exact", grid=8, max_iterations=1)
