@@ -50,6 +50,12 @@ CreepForces, contact_creep, fastsim, flexibilities, shen_hedrick_elkins, polach,
 Creepages, contact_frames, creepages, wheelset_velocity, rolling_moment, solve_pitch_rate --
     creepages from the wheelset's velocities
 
+Runs along a track (:mod:`contact.run`, :mod:`contact.sweeps`)
+--------------------------------------------------------------
+Vehicle, RunResult -- a wheelset or bogie along an alignment (:func:`contact.run.run`), exact
+    against shared rail geometry
+sweep, Case -- scenario grids through any ``concurrent.futures`` executor
+
 Errors (:mod:`contact.errors`)
 ------------------------------
 ContactError and its subclasses ProfileError, WheelsetError, NoContactError, MaterialError,
@@ -76,7 +82,9 @@ from contact.hertz import (
     HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach,
 )
 from contact.kalker import CreepCoefficients, coefficients, linear_forces
+from contact.run import RunResult, Vehicle
 from contact.search import ContactSet, RailSection, TrackSection, search_3d, wheelset_contacts
+from contact.sweeps import Case, sweep
 from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
 
 __all__: list[str] = [
@@ -98,6 +106,8 @@ __all__: list[str] = [
     # creepages
     "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",
     "solve_pitch_rate",
+    # runs along a track (the function is contact.run.run)
+    "Vehicle", "RunResult", "sweep", "Case",
     # errors
     "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
     "LoadError", "CreepError", "ConvergenceError", "ConformalContactError",
