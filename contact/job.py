@@ -28,7 +28,6 @@ half-written file.
 
 from __future__ import annotations
 
-import csv
 import io
 import os
 import sys
@@ -42,7 +41,6 @@ import numpy as np
 import ancf
 import track
 from contact.scenario import Scenario, ScenarioError
-from track.surface import RailSurface
 
 __all__ = ["build_track", "run_job", "write_atomic"]
 
@@ -342,41 +340,11 @@ def _mesh_error_profile(pair: track.RailPair, meshes: dict, n_per: int = 8) -> d
     return out
 
 
-def _exports(scen: Scenario, rails: dict, surfaces: dict, out: Path) -> list[Path]:
-    written: list[Path] = []
+def _exports(scen: Scenario, rails: dict, profile, out: Path) -> list[Path]:
     curves = {f"{side}_rail": spl for side, spl in rails["splines"].items()}
-    cad = [f for f in scen.exports if f in ("iges", "step", "dxf")]
-    if cad:
-        from ancf import cad as cadmod
-
-        surf_splines = {f"{side}_rail_surface": s.to_bspline(max(scen.element_length, 1.0))
-                        for side, s in surfaces.items()}
-        if "iges" in cad:
-            written.append(_written(cadmod.write_iges(out / "rails.igs", curves=curves,
-                                                      surfaces=surf_splines,
-                                                      units=scen.units), out / "rails.igs"))
-        if "step" in cad:
-            written.append(_written(cadmod.write_step(out / "rails.stp", curves=curves,
-                                                      surfaces=surf_splines,
-                                                      units=scen.units), out / "rails.stp"))
-        if "dxf" in cad:
-            written.append(_written(cadmod.write_dxf(out / "rails.dxf", curves,
-                                                     units=scen.units), out / "rails.dxf"))
-    meshes = [f for f in scen.exports if f in ("stl", "ply", "obj", "glb")]
-    if meshes:
-        al = rails["pair"].alignment
-        n = max(2, int(np.ceil(al.length / scen.surface_step)) + 1)
-        us = np.linspace(0.0, al.length, n)
-        for side, surf in surfaces.items():
-            tm = surf.to_trimesh(us)
-            for fmt in meshes:
-                path = out / f"{side}_rail.{fmt}"
-                written.append(write_atomic(path, tm.export(file_type=fmt)))
-    return written
-
-
-def _written(ret, default: Path) -> Path:
-    return Path(ret) if isinstance(ret, (str, os.PathLike)) else default
+    return track.export_rails(rails["pair"], out, scen.exports, profile=profile,
+                              element_length=max(scen.element_length, 1.0), units=scen.units,
+                              surface_step=scen.surface_step, curves=curves)
 
 
 def run_job(scen: Scenario | None = None, out_dir: str | Path = "ancf-rail-out",
@@ -409,7 +377,6 @@ def run_job(scen: Scenario | None = None, out_dir: str | Path = "ancf-rail-out",
     rails = stage("rails as ANCF meshes and B-splines", _rails_and_meshes, scen, al)
     pair = rails["pair"]
     profile = _profile(scen)
-    surfaces = {side: RailSurface(getattr(pair, side), profile) for side in ("left", "right")}
     res = stage("stations", _station_results, al, pair, scen.station_step)
     ws = None
     if scen.run:
@@ -419,7 +386,7 @@ def run_job(scen: Scenario | None = None, out_dir: str | Path = "ancf-rail-out",
     errs = stage("mesh error profile", _mesh_error_profile, pair, rails["meshes"])
     if plots:
         files += stage("plots", _plots, res, al, errs, out, ws)
-    files += stage("exports", _exports, scen, rails, surfaces, out)
+    files += stage("exports", _exports, scen, rails, profile, out)
     summary = {
         "length": float(al.length),
         "checks": rails["checks"],

@@ -103,7 +103,8 @@ def rail_surface_splines(rails: RailPair, profile: RailProfile,
 def export_rails(rails: RailPair, out_dir: str | os.PathLike, formats: Iterable[str] = (
                  "iges", "step", "dxf", "stl"), profile: RailProfile | None = None,
                  element_length: float = 5.0, units: str = "m", surface_step: float = 2.0,
-                 order: int = 3, c2: bool = True, stem: str = "rails") -> list[Path]:
+                 order: int = 3, c2: bool = True, stem: str = "rails",
+                 curves: dict[str, BSpline] | None = None) -> list[Path]:
     """Write both rails of a track in the given formats.
 
     Parameters
@@ -126,6 +127,9 @@ def export_rails(rails: RailPair, out_dir: str | os.PathLike, formats: Iterable[
         The ANCF element of the curves (:func:`rail_curves`).
     stem : str
         File name stem of the CAD files.
+    curves : dict, optional
+        The rail curves when already built (:func:`rail_curves`), ``{"left_rail": BSpline,
+        "right_rail": BSpline}``; built from ``element_length``, ``order``, ``c2`` otherwise.
 
     Returns
     -------
@@ -147,7 +151,8 @@ def export_rails(rails: RailPair, out_dir: str | os.PathLike, formats: Iterable[
     written: list[Path] = []
     cad_fmts = [f for f in fmts if f in CAD_FORMATS]
     if cad_fmts:
-        curves = rail_curves(pair, element_length, order, c2)
+        if curves is None:
+            curves = rail_curves(pair, element_length, order, c2)
         surfaces = (rail_surface_splines(pair, prof, element_length)
                     if {"iges", "step"} & set(cad_fmts) else {})
         for f in cad_fmts:
