@@ -52,11 +52,14 @@ def _write_api_pages() -> None:
         lines = [pkg, "=" * len(pkg), "", summary, "", f".. currentmodule:: {pkg}", ""]
         for name in sorted(getattr(mod, "__all__", [])):
             obj = getattr(mod, name)
+            # a name re-exported from another package is documented there
+            home = getattr(obj, "__module__", pkg) or pkg
+            extra = [] if home.split(".")[0] == pkg else ["   :no-index:"]
             if inspect.isclass(obj):
                 kind = "exception" if issubclass(obj, BaseException) else "class"
-                lines += [f".. auto{kind}:: {name}", ""]
+                lines += [f".. auto{kind}:: {name}", *extra, ""]
             elif callable(obj):
-                lines += [f".. autofunction:: {name}", ""]
+                lines += [f".. autofunction:: {name}", *extra, ""]
             elif inspect.ismodule(obj):
                 continue
             else:

@@ -1,4 +1,5 @@
 """Curvature-continuous cubic ANCF without raising the order.
+==========================================================
 
 A clothoid transition (curvature growing linearly with arc length, as in a railway spiral)
 is interpolated on the same nodes three ways: cubic ANCF with nodal slopes from the curve

@@ -1,4 +1,5 @@
 """Rails to CAD: both rails and their 60E1 head surfaces as IGES, STEP, DXF and STL, read back.
+============================================================================================
 
 A short curve (tangent, clothoid with a linear cant ramp, arc R 600 m, clothoid, tangent) is
 built with :mod:`track`; both rails become exact B-splines of their C2 cubic ANCF meshes

@@ -1,4 +1,5 @@
 """The built-in default track: alignment, both rails as ANCF meshes, surfaces, exports.
+====================================================================================
 
 The track is the one the main job will run (:func:`track.scenarios.default_alignment`):
 tangent, clothoid spiral with a linear cant ramp, circular curve (R 600 m, 120 mm cant on the

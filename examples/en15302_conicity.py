@@ -1,4 +1,5 @@
 """EN 15302 reference cases E1-E9: equivalent conicity of the Annex D profiles.
+============================================================================
 
 Wheel profiles A, B, H, I (EN 15302 Annex D) on rail profile A, combined as in Annex E:
 E1-E4 the same profile left and right (A, B, H, I) with 920 mm wheels, E5-E8 the same with a

@@ -1,4 +1,5 @@
 """FASTSIM on two classical cases: lateral creep with spin, and a pure longitudinal creep curve.
+=============================================================================================
 
 Case 1 (Kalker's FASTSIM example as shipped with Vollebregt's CONTACT, "fastsim"): Hertz
 ellipse a = 8 mm (rolling direction), b = 4 mm, N = 82 kN, G = 82 GPa, nu = 0.28, mu = 0.3,

@@ -1,4 +1,5 @@
 """The flexible pendulum of Berzeri & Shabana (2000, J. Sound Vib. 235:539-565).
+=============================================================================
 
 A very soft cable (L = 1.2 m, A = 0.0018 m^2, I = 1.215e-8 m^4, rho = 5540 kg/m^3,
 E = 0.7 MPa) pinned at one end and released from the horizontal at rest swings under gravity

@@ -1,4 +1,5 @@
 """Manchester contact benchmark, case A-2.2: S1002 wheels on UIC60 rails inclined 1:40.
+====================================================================================
 
 Shackleton & Iwnicki, "Comparison of wheel-rail contact codes for railway vehicle simulation:
 an introduction to the Manchester Contact Benchmark and initial results", Vehicle System

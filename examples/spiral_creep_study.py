@@ -1,4 +1,5 @@
 """Creep forces in a spiral with exact against shared rail geometry: a freight wagon wheelset.
+===========================================================================================
 
 The study of Marquis, Zaazaa, Sinokrot & Shabana (ASME J. Comput. Nonlinear Dyn. 5(1), 2010):
 how much the creep forces change when the left and right rails of a spiral are given one

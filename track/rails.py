@@ -996,7 +996,7 @@ class RailCurve:
         Returns
         -------
         dict
-            ``"position"`` (m), ``"tangent"`` (|unit tangent difference|, rad),
+            ``"position"`` (m), ``"tangent"`` (norm of the unit tangent difference, rad),
             ``"curvature"`` (1/m): maxima over the samples; ``"h"`` the longest element.
         """
         n = int(samples_per_element)
