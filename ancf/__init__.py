@@ -68,7 +68,8 @@ from ancf.bspline import (
     to_bspline,
 )
 from ancf.bspline_surface import BSplineSurface
-from ancf.elements import Cable3, Cable5
+from ancf.elements import Beam3243, Cable3, Cable5
+from ancf.beam import BeamMesh, BeamOptions, BeamSystem
 from ancf.errors import AncfError, BSplineError, ConvergenceError, MeshError, ParameterError
 from ancf.forces import elastic_forces, mass_matrix, strain_energy
 from ancf.geometry import arc_length, closest_point, curvature, fit, frenet, torsion
@@ -85,6 +86,10 @@ __all__ = [
     # elements
     "Cable3",
     "Cable5",
+    "Beam3243",
+    "BeamMesh",
+    "BeamOptions",
+    "BeamSystem",
     # meshes and geometry
     "CableMesh",
     "interpolate",

@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ancf._generated import cable3 as _g3
+from ancf._generated import beam3243 as _gb
 from ancf._generated import cable5 as _g5
 from ancf.errors import ParameterError
 
@@ -57,6 +58,10 @@ class Element:
     #: whether C2 can be imposed by elimination, ``q = B d`` (``ancf.c2_basis``,
     #: ``Model(c2=True)``): a cubic whose own continuity is C1
     c2_reducible: ClassVar[bool] = False
+    #: cross-section gradient vectors of a fully parameterised beam (``ancf.beam``), e.g.
+    #: ``("r_y", "r_z")``; empty for a cable. Their shape functions are the axial factor times
+    #: ``y`` or ``z``, so :meth:`shape_functions` (the centreline, ``y = z = 0``) is zero for them.
+    section_vectors: ClassVar[tuple[str, ...]] = ()
     _shape = staticmethod(lambda xi, L, der, out: None)
     _mass = staticmethod(lambda L, out: None)
     _load = staticmethod(lambda L, out: None)
@@ -187,8 +192,36 @@ class Cable5(Element):
     _load = staticmethod(_g5.cable5_load)
 
 
-#: every element type, the registry that generic code and tests loop over
+class Beam3243(Element):
+    """Fully parameterised two-node beam: ``r``, ``r_x``, ``r_y``, ``r_z`` per node, 24 dofs.
+
+    Cubic Hermite in ``x`` for ``r`` and ``r_x``, linear in ``x`` times ``y`` or ``z`` for the
+    cross-section gradients (Gerstmayr & Shabana, ECCOMAS Multibody Dynamics 2005; Chrono's
+    ``ChElementBeamANCF_3243``). Mechanics in :mod:`ancf.beam`.
+    """
+
+    name = "Beam3243"
+    vectors_per_node = 4
+    vector_names = ("r", "r_x", "r_y", "r_z")
+    length_orders = (0, 1, 0, 0)
+    section_vectors = ("r_y", "r_z")
+    degree = 3
+    continuity = 1
+    kernel = 2
+    #: default axial Gauss rules of the volume terms and of the transverse shear (ancf.beam)
+    axial_quadrature = ("gauss", 3)
+    bending_quadrature = ("gauss", 2)
+    axial_full_quadrature = ("gauss", 3)
+    _shape = staticmethod(_gb.beam3243_shape)
+    _mass = staticmethod(_gb.beam3243_mass)
+    _load = staticmethod(_gb.beam3243_load)
+
+
+#: every cable element type, the registry that generic cable code and tests loop over
 ELEMENTS: tuple[type[Element], ...] = (Cable3, Cable5)
+
+#: fully parameterised beam elements (``Element.section_vectors`` non-empty; ``ancf.beam``)
+BEAM_ELEMENTS: tuple[type[Element], ...] = (Beam3243,)
 
 
 def cable_for_order(order: int) -> type[Element]:

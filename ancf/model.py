@@ -350,6 +350,7 @@ class Model:
         axial_blend: float | None | str = "auto",
         joints: str = "rigid",
         joint_stiffness: float = MECH.joint_stiffness,
+        beam=None,
     ):
         if not isinstance(mesh, CableMesh):
             raise ParameterError(f"mesh must be a CableMesh, got {type(mesh).__name__}")
@@ -369,7 +370,17 @@ class Model:
         if c2:
             mesh = self._c2_projection(mesh)
         self.mesh = mesh
-        if not np.isclose(section.I_y, section.I_z, rtol=1e-12, atol=0.0):
+        #: formulation options of a fully parameterised beam mesh (``ancf.beam.BeamOptions``)
+        self.beam_options = None
+        if mesh.element.section_vectors:
+            from ancf.beam import BeamOptions
+
+            if beam is not None and not isinstance(beam, BeamOptions):
+                raise ParameterError(f"beam must be an ancf.BeamOptions, got {type(beam).__name__}")
+            self.beam_options = beam if beam is not None else BeamOptions()
+        elif beam is not None:
+            raise ParameterError("beam options apply to a BeamMesh only")
+        if not mesh.element.section_vectors and not np.isclose(section.I_y, section.I_z, rtol=1e-12, atol=0.0):
             warnings.warn(
                 AnisotropicSectionWarning(
                     f"section I_y = {section.I_y:.6g} m^4 != I_z = {section.I_z:.6g} m^4: the cable "
@@ -539,6 +550,15 @@ class Model:
         """
         i = self.node(node)
         self._pin_rows(i)
+        if self.mesh.element.section_vectors:  # a beam: every gradient fixed (ancf.beam)
+            for name in self.mesh.element.vector_names[1:]:
+                v = self.mesh.element.vector_index(name)
+                for c in range(3):
+                    d = self._dof(i, v, c)
+                    self._rows.append((np.array([d]), np.array([1.0]), float(self.mesh.q[d])))
+            self._bc.append(("clamp", i))
+            self._changed()
+            return self
         t0 = self.mesh.r_x[i]
         slope = self.mesh.element.vector_index("r_x")
         nt = np.linalg.norm(t0)
@@ -714,6 +734,8 @@ class Model:
         if self._system is None:
             from ancf.system import System
 
+            if self.mesh.element.section_vectors:  # a fully parameterised beam
+                from ancf.beam import BeamSystem as System
             self._system = System(self)
         return self._system
 

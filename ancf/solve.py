@@ -141,6 +141,8 @@ def _newton(system: System, d, lam, tol, step_tol, max_iter, scale):
     """Newton iterations at load factor ``lam`` (:func:`ancf._kernels._static_newton`);
     returns (ok, d, residual history, how) with ``how`` the acceptance ("residual",
     "update", "round-off floor"; None on failure)."""
+    if not getattr(system, "fused", True):  # a beam system iterates itself (ancf.beam)
+        return system.newton(d, lam, tol, step_tol, max_iter, scale)
     hist = np.empty(max_iter + 2)
     dn = np.array(d, dtype=float)
     try:

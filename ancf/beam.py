@@ -1,0 +1,599 @@
+"""Fully parameterised ANCF beams: ``Beam3243`` meshes and their continuum-mechanics forces.
+
+A :class:`BeamMesh` is a chain of two-node :class:`~ancf.elements.Beam3243` elements with the
+nodal vectors ``r``, ``r_x``, ``r_y``, ``r_z`` (24 coordinates per element). The position of a
+material point ``(x, y, z)`` of the reference volume is
+
+.. math:: r(x, y, z) = \\sum_k a_k(\\xi)\\, m_k(y, z)\\, e_k ,
+
+cubic Hermite ``a_k`` for ``r``, ``r_x``, linear for ``r_y``, ``r_z``, with ``m_k = 1, 1, y,
+z`` (Gerstmayr & Shabana, ECCOMAS Multibody Dynamics 2005; Chrono's
+``ChElementBeamANCF_3243``). The same :class:`ancf.Model` interface as for cables applies
+(clamp = all gradients, pin, point forces, moments about any axis, gravity); the model's
+:meth:`~ancf.Model.system` is then a :class:`BeamSystem`, and ``solve_static``,
+``solve_dynamic`` and ``eigen`` take it unchanged.
+
+Elastic force (general continuum mechanics, St. Venant-Kirchhoff; Shabana, *Computational
+Continuum Mechanics*, 2008, ch. 7): ``F = (dr/dX)(dr0/dX)^-1``, ``E = (F^T F - I) / 2``,
+``U = int_V E : D : E / 2 dV`` with the isotropic ``D``; force ``dU/dq`` and exact tangent
+``d2U/dq2`` (material plus geometric part) from :func:`ancf._beam_kernels._beam_elastic`.
+A curved reference is stress-free (``F = I`` there). Locking remedies (see
+``docs/beam.md`` for numbers):
+
+- **Poisson locking** (``poisson="split"``, default): the linear cross-section field cannot
+  show the thickness change of bending, so the full ``D`` makes bending too stiff by
+  ``1 / (1 - nu^2)``-type factors. The normal block of ``D`` is split into ``diag(E)``,
+  integrated over the volume, and the Poisson part ``D_v = D_nn - diag(E)``, integrated on
+  the centreline only (the split of Chrono's 3243 and 3333, after Nachbagauer, Gruber &
+  Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004). ``poisson="none"``: full ``D``.
+- **Shear and cross-section locking / torsion** (``shear="timoshenko"``, default): the
+  transverse shear strains ``gamma_xy``, ``gamma_xz`` are split into their centreline value,
+  integrated with the reduced 2-point Gauss rule along the axis with the shear factors
+  ``k_y G A``, ``k_z G A`` (Timoshenko, Cowper 1966), and their deviation over the section
+  (torsion), scaled by ``k_t = J / (I_y + I_z)`` so that the torsional stiffness is the
+  Saint-Venant ``G J`` instead of the warping-free ``G I_p``. ``shear="continuum"``: plain
+  continuum shear (``k = k_t = 1``, full axial rule).
+
+Sections: the volume integral uses ``n x n`` Gauss points over the equivalent rectangle of the
+section (``b_y = sqrt(12 I_z / A)``, ``b_z = sqrt(12 I_y / A)``, so ``A``, ``I_y``, ``I_z``
+are exact; exact for a rectangle). ``I_y = int z^2 dA``, ``I_z = int y^2 dA``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sps
+from numpy.typing import ArrayLike, NDArray
+
+from ancf import _beam_kernels, _kernels
+from ancf._generated import beam3243 as _gb
+from ancf.elements import Beam3243
+from ancf.errors import ConvergenceError, MeshError, ParameterError
+from ancf.mesh import CableMesh, _as_points, _real_array
+from ancf.system import DeadLoads, EndMoments, System, _build_reduction
+
+__all__ = ["BeamMesh", "BeamOptions", "BeamSystem", "beam_element_forces"]
+
+
+def _unit(name: str, v) -> NDArray[np.float64]:
+    a = _real_array(name, v)
+    n = float(np.linalg.norm(a)) if a.shape == (3,) else 0.0
+    if a.shape != (3,) or not np.isfinite(n) or n == 0.0:
+        raise MeshError(f"{name} must be a finite non-zero 3-vector, got {v!r}")
+    return a / n
+
+
+def section_frame(tangents: ArrayLike, up: ArrayLike = (0.0, 0.0, 1.0)) -> tuple[NDArray, NDArray]:
+    """Cross-section directions ``(e_y, e_z)`` of unit tangents ``t`` (n, 3) and an up vector.
+
+    ``e_z = (up - (up . t) t) / |...|`` (the up direction made normal to ``t``),
+    ``e_y = e_z x t``, so ``(t, e_y, e_z)`` is right-handed and orthonormal.
+
+    Raises
+    ------
+    MeshError
+        Where ``t`` is parallel to ``up`` (the frame is undefined).
+    """
+    t = np.asarray(tangents, dtype=float)
+    t = t / np.linalg.norm(t, axis=1, keepdims=True)
+    u = _unit("up", up)
+    ez = u[None, :] - (t @ u)[:, None] * t
+    n = np.linalg.norm(ez, axis=1)
+    if (n < 1e-9).any():
+        i = int(np.argmax(n < 1e-9))
+        raise MeshError(f"the tangent {t[i].tolist()} of node {i} is parallel to up = {u.tolist()}")
+    ez /= n[:, None]
+    return np.cross(ez, t), ez
+
+
+class BeamMesh(CableMesh):
+    """A mesh of fully parameterised :class:`~ancf.elements.Beam3243` elements.
+
+    Parameters
+    ----------
+    x : (n,) float
+        Reference parameters of the nodes, strictly increasing (no joints).
+    r, r_x, r_y, r_z : (n, 3) float
+        Nodal position, axial slope and cross-section gradients. The reference volume is
+        ``r(x) + y r_y(x) + z r_z(x)``; for a stress-free straight or curved beam give unit,
+        orthonormal ``r_y``, ``r_z`` normal to ``r_x``.
+
+    Notes
+    -----
+    ``q`` is node-major ``[r, r_x, r_y, r_z]`` (12 per node). Curve geometry (curvature,
+    length, closest points) is that of the centreline, :meth:`centreline`.
+
+    Examples
+    --------
+    >>> m = BeamMesh.straight(2.0, 4)
+    >>> m.evaluate_gradient([0.3], "y").round(12).tolist()
+    [[0.0, 1.0, 0.0]]
+    """
+
+    def __init__(self, x: ArrayLike, r: ArrayLike, r_x: ArrayLike, r_y: ArrayLike, r_z: ArrayLike):
+        x = _real_array("x", x)
+        if x.ndim != 1 or x.size < 2 or not np.isfinite(x).all():
+            raise MeshError(f"x must be a finite 1-D array of at least 2 node parameters, got {x!r}")
+        dx = np.diff(x)
+        if (dx <= 0).any():
+            i = int(np.argmax(dx <= 0))
+            raise MeshError(
+                f"beam node parameters must be strictly increasing: x[{i + 1}] = {float(x[i + 1])} "
+                f"<= x[{i}] = {float(x[i])}"
+            )
+        n = x.size
+        self._element = Beam3243
+        self._r = _as_points("r", r, n)
+        self._r_x = _as_points("r_x", r_x, n)
+        self._r_y = _as_points("r_y", r_y, n)
+        self._r_z = _as_points("r_z", r_z, n)
+        self._r_xx = None
+        self._x = x.copy()
+        for a in (self._x, self._r, self._r_x, self._r_y, self._r_z):
+            a.setflags(write=False)
+        self._elem_nodes = np.stack([np.arange(n - 1), np.arange(1, n)], axis=1)
+        self._x0 = np.ascontiguousarray(x[:-1])
+        self._lens = np.ascontiguousarray(dx)
+        self._coords = self._element_coords()
+        self._continuity = None
+        self._c1_nodes = np.zeros(0, dtype=np.int64)
+
+    @classmethod
+    def straight(
+        cls,
+        length: float,
+        n_elements: int,
+        up: ArrayLike = (0.0, 0.0, 1.0),
+        direction: ArrayLike = (1.0, 0.0, 0.0),
+        origin: ArrayLike = (0.0, 0.0, 0.0),
+    ) -> BeamMesh:
+        """A straight, stress-free beam of ``n_elements`` equal elements along ``direction``.
+
+        ``r_x`` is the unit direction ``t``, ``r_z`` the unit ``up`` made normal to ``t`` and
+        ``r_y = r_z x t`` (:func:`section_frame`); the parameter is the arc length from 0.
+        """
+        if isinstance(length, bool) or not np.isfinite(length) or length <= 0:
+            raise MeshError(f"length must be positive and finite, got {length!r}")
+        if isinstance(n_elements, bool) or int(n_elements) != n_elements or n_elements < 1:
+            raise MeshError(f"n_elements must be a positive integer, got {n_elements!r}")
+        t = _unit("direction", direction)
+        o = _real_array("origin", origin)
+        if o.shape != (3,) or not np.isfinite(o).all():
+            raise MeshError(f"origin must be a finite 3-vector, got {origin!r}")
+        x = np.linspace(0.0, float(length), int(n_elements) + 1)
+        T = np.tile(t, (x.size, 1))
+        ey, ez = section_frame(T, up)
+        return cls(x, o + x[:, None] * t, T, ey, ez)
+
+    @classmethod
+    def from_curve(cls, curve, up: ArrayLike = (0.0, 0.0, 1.0), x: ArrayLike | None = None) -> BeamMesh:
+        """A beam along a curve, its cross-section frame from the tangent and ``up``.
+
+        Parameters
+        ----------
+        curve : CableMesh or scipy.interpolate.BSpline
+            An ANCF cable mesh (its nodes and slopes are used, joints are refused) or a
+            3D B-spline ``c(x)`` (then ``x`` gives the nodes).
+        up : (3,) float
+            Up direction; ``r_z`` is ``up`` made normal to the tangent, ``r_y = r_z x t``.
+        x : (n,) float, optional
+            Node parameters for a B-spline (default: its distinct interior knots and ends).
+
+        Notes
+        -----
+        ``r_y``, ``r_z`` are unit vectors and ``r_x`` is the curve's own derivative, so the
+        reference is stress-free whatever the parametrisation.
+        """
+        if isinstance(curve, CableMesh):
+            if isinstance(curve, BeamMesh):
+                return curve
+            if curve.joints.size:
+                raise MeshError("a beam along a cable mesh with C0 joints is not supported")
+            xs, r, rx = curve.x, curve.r, curve.r_x
+        elif hasattr(curve, "derivative") and callable(curve):
+            if x is None:
+                t = np.asarray(curve.t, dtype=float)
+                k = int(curve.k)
+                x = np.unique(t[k : t.size - k])
+            xs = _real_array("x", x)
+            r = np.asarray(curve(xs), dtype=float)
+            rx = np.asarray(curve.derivative()(xs), dtype=float)
+            if r.shape != (xs.size, 3):
+                raise MeshError(f"the curve must be 3D, got values of shape {r.shape}")
+        else:
+            raise MeshError(f"curve must be a CableMesh or a scipy BSpline, got {type(curve).__name__}")
+        ey, ez = section_frame(rx, up)
+        return cls(xs, r, rx, ey, ez)
+
+    # ------------------------------------------------------------------ data
+    def _vectors(self) -> list[NDArray[np.float64]]:
+        return [self._r, self._r_x, self._r_y, self._r_z]
+
+    @property
+    def r_y(self) -> NDArray[np.float64]:
+        """(n, 3) nodal cross-section gradients ``dr/dy`` (read-only)."""
+        return self._r_y
+
+    @property
+    def r_z(self) -> NDArray[np.float64]:
+        """(n, 3) nodal cross-section gradients ``dr/dz`` (read-only)."""
+        return self._r_z
+
+    def with_q(self, q: ArrayLike) -> BeamMesh:
+        """A beam mesh with the same parameters and new coordinates ``q`` (12 n,)."""
+        q = _real_array("q", q)
+        if q.shape != (self.n_dofs,):
+            raise MeshError(f"q must have shape ({self.n_dofs},), got {q.shape}")
+        v = q.reshape(self.n_nodes, 4, 3)
+        return BeamMesh(self._x, v[:, 0], v[:, 1], v[:, 2], v[:, 3])
+
+    def centreline(self) -> CableMesh:
+        """The centreline as a cubic cable mesh (same nodes, ``r`` and ``r_x``)."""
+        return CableMesh(self._x, self._r, self._r_x)
+
+    def __repr__(self) -> str:
+        return f"BeamMesh(Beam3243, {self.n_elements} elements, x in [{self._x[0]:g}, {self._x[-1]:g}])"
+
+    # ------------------------------------------------------------------ evaluation
+    def _eval(self, x, der: int, field: int) -> NDArray[np.float64]:
+        if isinstance(der, bool) or der not in range(4):
+            raise MeshError(f"der must be an integer 0..3, got {der!r}")
+        flat, shape = self._params(x)
+        out = np.empty((flat.size, 3))
+        _beam_kernels._beam_eval(self._x0, self._lens, self._coords, flat, int(der), field, out)
+        return out.reshape(shape + (3,))
+
+    def evaluate(self, x: ArrayLike, der: int = 0) -> NDArray[np.float64]:
+        """Centreline position (or its ``der``-th x-derivative, 0..3) at ``x`` (...,) -> (..., 3)."""
+        return self._eval(x, der, 0)
+
+    def evaluate_gradient(self, x: ArrayLike, which: str, der: int = 0) -> NDArray[np.float64]:
+        """Cross-section gradient field ``r_y(x)`` (``which="y"``) or ``r_z(x)`` (``"z"``).
+
+        Linear interpolation of the nodal vectors within each element (or its x-derivative,
+        ``der`` 0 or 1); shape ``(..., 3)``.
+        """
+        if which not in ("y", "z"):
+            raise MeshError(f"which must be 'y' or 'z', got {which!r}")
+        return self._eval(x, der, 1 if which == "y" else 2)
+
+    def evaluate_point(self, x: ArrayLike, y: ArrayLike, z: ArrayLike) -> NDArray[np.float64]:
+        """Position ``r(x) + y r_y(x) + z r_z(x)`` of material points (broadcast) -> (..., 3)."""
+        x, y, z = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (x, y, z)))
+        return self.evaluate(x) + y[..., None] * self.evaluate_gradient(x, "y") + z[..., None] * \
+            self.evaluate_gradient(x, "z")
+
+    def evaluate_element(self, elem, xi, der: int = 0):
+        """Centreline inside elements ``elem`` at local ``xi`` in ``[0, 1]``."""
+        e = np.asarray(elem)
+        if e.dtype.kind not in "iu" or ((e < 0) | (e >= self.n_elements)).any():
+            raise MeshError(f"element indices must be integers in 0..{self.n_elements - 1}")
+        xi = _real_array("xi", xi)
+        if not np.isfinite(xi).all() or (xi < 0).any() or (xi > 1).any():
+            raise MeshError("local coordinates xi must lie in [0, 1]")
+        e, xi = np.broadcast_arrays(e, xi)
+        return self.evaluate(self._x0[e] + xi * self._lens[e], der)
+
+    def curvature(self, x):
+        """Centreline curvature (:meth:`CableMesh.curvature` of :meth:`centreline`)."""
+        return self.centreline().curvature(x)
+
+    def torsion(self, x):
+        """Centreline torsion (of :meth:`centreline`)."""
+        return self.centreline().torsion(x)
+
+    def frenet(self, x):
+        """Centreline Frenet frames (of :meth:`centreline`)."""
+        return self.centreline().frenet(x)
+
+    def length(self) -> float:
+        """Centreline length [m]."""
+        return self.centreline().length()
+
+    def arc_length(self, x):
+        """Centreline arc length from ``x[0]`` [m]."""
+        return self.centreline().arc_length(x)
+
+    def closest_point(self, points):
+        """Closest centreline points (of :meth:`centreline`)."""
+        return self.centreline().closest_point(points)
+
+
+# ---------------------------------------------------------------------- options and system
+@dataclass(frozen=True)
+class BeamOptions:
+    """Formulation options of a beam :class:`ancf.Model` (``Model(..., beam=BeamOptions())``).
+
+    Parameters
+    ----------
+    poisson : {"split", "none"}
+        Poisson-locking remedy (see :mod:`ancf.beam`): the elasticity split, or none.
+    shear : {"timoshenko", "continuum"}
+        Transverse shear on the centreline with ``k_y``, ``k_z`` and the torsion factor
+        ``k_t = J / (I_y + I_z)``, or plain continuum shear.
+    axial_points : int
+        Gauss points along the axis for the volume terms (default 3).
+    shear_points : int
+        Gauss points along the axis for the transverse shear (default 2, reduced).
+    section_points : int
+        Gauss points per direction over the equivalent rectangle (default 3: exact).
+    """
+
+    poisson: str = "split"
+    shear: str = "timoshenko"
+    axial_points: int = 3
+    shear_points: int = 2
+    section_points: int = 3
+
+    def __post_init__(self):
+        if self.poisson not in ("split", "none"):
+            raise ParameterError(f"poisson must be 'split' or 'none', got {self.poisson!r}")
+        if self.shear not in ("timoshenko", "continuum"):
+            raise ParameterError(f"shear must be 'timoshenko' or 'continuum', got {self.shear!r}")
+        for k in ("axial_points", "shear_points", "section_points"):
+            v = getattr(self, k)
+            if isinstance(v, bool) or int(v) != v or not 1 <= v <= 10:
+                raise ParameterError(f"{k} must be an integer 1..10, got {v!r}")
+
+
+@dataclass(frozen=True)
+class ElasticBeam:
+    """Element data of the beam's elastic force (:func:`ancf._beam_kernels._beam_elastic`)."""
+
+    Hv: NDArray[np.float64]
+    Wv: NDArray[np.float64]
+    Hc: NDArray[np.float64]
+    Wc: NDArray[np.float64]
+    Hs: NDArray[np.float64]
+    Ws: NDArray[np.float64]
+    E: float
+    G: float
+    Dv: NDArray[np.float64]
+    k_y: float
+    k_z: float
+    k_t: float
+    split: bool
+    damping_axial: float = 0.0
+    damping_bending: float = 0.0
+
+
+def _gauss01(n: int):
+    x, w = np.polynomial.legendre.leggauss(int(n))
+    return (x + 1.0) / 2.0, w / 2.0
+
+
+def _elastic_data(model, opts: BeamOptions) -> ElasticBeam:
+    mesh = model.mesh
+    sec = model.section
+    if sec.nu is None and sec.G is None:
+        raise ParameterError("a beam section needs Poisson's ratio nu (or G)")
+    E = sec.E
+    G = sec.G
+    nu = sec.nu if sec.nu is not None else E / (2.0 * G) - 1.0
+    if not -1.0 < nu < 0.5:
+        raise ParameterError(f"the beam's St. Venant-Kirchhoff material needs nu in (-1, 0.5), got {nu}")
+    lam = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
+    mu = E / (2.0 * (1.0 + nu))
+    Dn = lam * np.ones((3, 3)) + 2.0 * mu * np.eye(3)
+    Dv = Dn - E * np.eye(3)
+    A, Iy, Iz = sec.A, sec.I_y, sec.I_z
+    by, bz = np.sqrt(12.0 * Iz / A), np.sqrt(12.0 * Iy / A)
+    gs, gw = np.polynomial.legendre.leggauss(opts.section_points)
+    ys = np.repeat(gs * by / 2.0, gs.size)
+    zs = np.tile(gs * bz / 2.0, gs.size)
+    ws = np.outer(gw, gw).ravel() * A / 4.0
+    ref = mesh._coords
+    L = mesh.element_lengths
+    ne = L.size
+    xa, wa = _gauss01(opts.axial_points)
+    Hv = np.empty((ne, xa.size, ys.size, 8, 3))
+    dv = np.empty((ne, xa.size, ys.size))
+    Hc = np.empty((ne, xa.size, 1, 8, 3))
+    dc = np.empty((ne, xa.size, 1))
+    zero = np.zeros(1)
+    try:
+        _beam_kernels._point_gradients(L, ref, xa, ys, zs, Hv, dv)
+        _beam_kernels._point_gradients(L, ref, xa, zero, zero, Hc, dc)
+        if opts.shear == "timoshenko":
+            xs, wsx = _gauss01(opts.shear_points)
+        else:
+            xs, wsx = xa, wa
+        Hs = np.empty((ne, xs.size, 1, 8, 3))
+        dsh = np.empty((ne, xs.size, 1))
+        _beam_kernels._point_gradients(L, ref, xs, zero, zero, Hs, dsh)
+    except ZeroDivisionError:
+        raise MeshError("the beam's reference configuration is degenerate (det dr0/dX <= 0 at a "
+                        "quadrature point): give independent r_x, r_y, r_z") from None
+    Wv = wa[None, :, None] * L[:, None, None] * ws[None, None, :] * dv
+    Wc = wa[None, :] * L[:, None] * A * dc[:, :, 0]
+    Ws = wsx[None, :] * L[:, None] * A * dsh[:, :, 0]
+    if opts.shear == "timoshenko":
+        ky, kz = sec.k_y, sec.k_z
+        kt = sec.J / (Iy + Iz) if sec.J is not None else 1.0
+    else:
+        ky = kz = kt = 1.0
+    return ElasticBeam(np.ascontiguousarray(Hv), np.ascontiguousarray(Wv),
+                       np.ascontiguousarray(Hc[:, :, 0]), np.ascontiguousarray(Wc),
+                       np.ascontiguousarray(Hs[:, :, 0]), np.ascontiguousarray(Ws),
+                       float(E), float(G), Dv, float(ky), float(kz), float(kt), opts.poisson == "split")
+
+
+def _element_forces(el: ElasticBeam, coords, jac: bool):
+    ne = coords.shape[0]
+    f = np.empty((ne, 24))
+    k = np.empty((ne, 24, 24)) if jac else np.empty((1, 24, 24))
+    u = np.empty(ne)
+    _beam_kernels._beam_elastic(np.ascontiguousarray(coords), el.Hv, el.Wv, el.Hc, el.Wc, el.Hs,
+                                el.Ws, el.E, el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split, bool(jac),
+                                f, k, u)
+    return f, (k if jac else None), u
+
+
+class BeamSystem(System):
+    """The :class:`ancf.System` of a beam model: the same reduction ``q = q_p + T d``,
+    residual, band tangent and consistent mass, with the beam's elastic force.
+
+    Contributions: :class:`ElasticBeam`, the dead loads (point forces, gravity ``rho A g``,
+    distributed) and the moments. A moment ``M`` at a node works on the mean rotation of its
+    triad ``(r_x, r_y, r_z)``: ``delta theta = 1/2 sum_k e_k x delta e_k / |e_k|^2``, exact
+    for an orthonormal triad, so ``Q_k = (M / 2) x e_k / |e_k|^2`` on each vector (with its
+    exact derivative in the tangent).
+
+    Examples
+    --------
+    >>> import ancf
+    >>> from ancf.beam import BeamMesh
+    >>> sec = ancf.Section.rectangle(0.1, 0.1, E=2e11, nu=0.3, rho=7800)
+    >>> model = ancf.Model(BeamMesh.straight(1.0, 4), sec).clamp(0)
+    >>> s = model.system()
+    >>> s.n, float(abs(s.residual(s.project(model.mesh.q))).max())
+    (48, 0.0)
+    """
+
+    fused = False
+
+    def __init__(self, model):
+        from ancf import forces
+        from ancf.model import Model
+
+        if not isinstance(model, Model) or not isinstance(model.mesh, BeamMesh):
+            raise ParameterError("BeamSystem needs an ancf.Model of a BeamMesh")
+        self.model = model
+        mesh = model.mesh
+        self.mesh = mesh
+        self.options = model.beam_options
+        self.reduction = _build_reduction(model)
+        red = self.reduction
+        T = red.T
+        self.indptr = T.indptr.astype(np.int64)
+        self.indices = T.indices.astype(np.int64)
+        self.data = T.data.astype(float)
+        self.q_p = np.ascontiguousarray(red.q_p)
+        self.n = T.shape[1]
+        self.kl = red.kl
+        self.ku = red.ku
+        self.edofs = np.ascontiguousarray(mesh.element_dofs.astype(np.int64))
+        self.lens = np.ascontiguousarray(mesh.element_lengths, dtype=float)
+        self.length = float(max(mesh.x[-1] - mesh.x[0], np.ptp(mesh.r, axis=0).max()))
+        self.elastic = _elastic_data(model, self.options)
+        self.joints = model.kink_joints
+        self.dead = DeadLoads(forces._dead_loads(model))
+        k = mesh.dofs_per_node
+        md, mM = [], []
+        for i, M in model.end_moments:
+            for v in (1, 2, 3):
+                md.append([i * k + 3 * v + c for c in range(3)])
+                mM.append(0.5 * np.asarray(M, dtype=float))
+        self.moments = EndMoments(np.array(md, dtype=np.int64).reshape(-1, 3),
+                                  np.array(mM, dtype=float).reshape(-1, 3))
+        self.contributions = [self.elastic, self.dead, self.moments]
+        self.F_dead_r = self.reduce(self.dead.F)
+        self._mass_e = None
+        self._mass_band = None
+        TtT = (T.T @ T).tocsr()
+        diag = TtT.diagonal()
+        self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
+        self._no_vel = np.zeros(0)
+
+    def _args(self):
+        raise ParameterError("the fused cable kernels do not apply to beams (BeamSystem.evaluate)")
+
+    def evaluate(self, d: ArrayLike, lam: float = 1.0, jac: bool = True, v: ArrayLike | None = None,
+                 cfac: float = 0.0):
+        """Residual ``T^T (f_int - lam (F + Q))``, band tangent, strain energy and ``q``
+        (as :meth:`ancf.System.evaluate`; beams have no strain-rate damping, ``v`` is unused)."""
+        d = np.asarray(d, dtype=float)
+        if d.size == self.q_p.size and d.size != self.n:
+            d = self.project(d)
+        q = self.expand(d)
+        coords = q[self.edofs].reshape(self.edofs.shape[0], 8, 3)
+        f_e, k_e, u = _element_forces(self.elastic, coords, jac)
+        f = np.bincount(self.edofs.ravel(), weights=f_e.ravel(), minlength=q.size)
+        f -= lam * self.dead.F
+        m = self.moments
+        fm = np.empty((len(m), 3))
+        km = np.empty((len(m), 3, 3))
+        if len(m):
+            _kernels._end_moments(q, m.dofs, m.moments, float(lam), bool(jac), fm, km)
+            np.add.at(f, m.dofs.ravel(), fm.ravel())
+        r = self.reduce(f)
+        ab = None
+        if jac:
+            ab = self.band()
+            _kernels._reduce_banded(k_e, self.edofs, self.indptr, self.indices, self.data,
+                                    self.kl, self.ku, ab)
+            if len(m):
+                _kernels._reduce_banded(km, m.dofs, self.indptr, self.indices, self.data,
+                                        self.kl, self.ku, ab)
+        return r, ab, float(u.sum()), q
+
+    def newton(self, d, lam, tol, step_tol, max_iter, scale):
+        """Newton iterations at load factor ``lam`` (the beam counterpart of the fused cable
+        kernel): returns ``(ok, d, residual history, how)``."""
+        d = np.array(d, dtype=float)
+        hist: list[float] = []
+        for _ in range(int(max_iter) + 1):
+            r, ab, _, _ = self.evaluate(d, lam, True)
+            rn = float(np.linalg.norm(r))
+            hist.append(rn)
+            if not np.isfinite(rn):
+                return False, d, hist, None
+            if rn <= tol * scale:
+                return True, d, hist, "residual"
+            try:
+                dx = self.factor_solve(ab, -r)
+            except np.linalg.LinAlgError:
+                return False, d, hist, None
+            d = d + dx
+            if float(np.linalg.norm(dx)) <= step_tol * self.length:
+                return True, d, hist, "update"
+        return False, d, hist, None
+
+    def element_mass(self) -> NDArray[np.float64]:
+        """Consistent element mass ``rho int_V S^T S dV`` (ne, 24, 24), exact for the
+        straight section: axial factors ``L int a_k a_l dxi`` times ``A``, ``I_z`` or ``I_y``
+        for the ``1``, ``y``, ``z`` monomials (rotary inertia of the section included)."""
+        if self._mass_e is None:
+            sec = self.model.section
+            L = self.mesh.element_lengths
+            mono = np.array(_gb.MONOMIAL)
+            fac = np.array([sec.A, sec.I_z, sec.I_y])[mono]
+            same = mono[:, None] == mono[None, :]
+            sf = np.where(same, fac[:, None], 0.0)
+            buf = np.empty((8, 8))
+            Me = np.empty((L.size, 8, 8))
+            for e, Le in enumerate(L):  # set-up only, once per model
+                _gb.beam3243_axial_mass(float(Le), buf)
+                Me[e] = buf * sf
+            Me *= sec.rho
+            self._mass_e = np.ascontiguousarray(
+                np.einsum("eij,ab->eiajb", Me, np.eye(3)).reshape(L.size, 24, 24))
+        return self._mass_e
+
+    def __repr__(self) -> str:
+        return f"BeamSystem({self.n} free coordinates, band {self.kl}/{self.ku}, {len(self.moments) // 3} moments)"
+
+
+def beam_element_forces(model, q: ArrayLike, jacobian: bool = True):
+    """Elastic forces ``dU_e/dq_e`` (ne, 24), stiffness ``d2U_e/dq_e^2`` (ne, 24, 24) or None,
+    and strain energies (ne,) of all elements of a beam model at full coordinates ``q``.
+
+    Examples
+    --------
+    >>> import ancf
+    >>> sec = ancf.Section.rectangle(0.1, 0.2, E=1e9, nu=0.3, rho=1.0)
+    >>> model = ancf.Model(BeamMesh.straight(1.0, 2), sec)
+    >>> f, k, u = beam_element_forces(model, model.mesh.q)
+    >>> float(abs(f).max()), k.shape
+    (0.0, (2, 24, 24))
+    """
+    sys_ = model.system() if not isinstance(model, BeamSystem) else model
+    if not isinstance(sys_, BeamSystem):
+        raise ParameterError("beam_element_forces needs a beam model")
+    q = _real_array("q", q)
+    if q.shape != (sys_.mesh.n_dofs,) or not np.isfinite(q).all():
+        raise ParameterError(f"q must be a finite array of shape ({sys_.mesh.n_dofs},), got {q.shape}")
+    coords = q[sys_.edofs].reshape(-1, 8, 3)
+    return _element_forces(sys_.elastic, coords, jacobian)
