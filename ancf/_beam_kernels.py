@@ -274,3 +274,49 @@ def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Emod, Gmod, Dv, ks_y, ks_z, k_
                 for j in range(24):
                     k_out[e, i, j] = K[i, j]
         u_out[e] = U
+
+
+@nb.njit(**JIT)
+def _section_moments(q, mdofs, moments, alpha, beta, lam, jac, f_out, k_out):
+    """Moments on the cross-section vectors ``e2 = q[mdofs[m, :3]]``, ``e3 = q[mdofs[m, 3:]]``
+    as residual forces ``f = -lam (Q2, Q3)`` with ``Q2 = M x e2 - beta (M . e1) e3``,
+    ``Q3 = M x e3 + alpha (M . e1) e2``, ``e1 = e2 x e3``, and, when ``jac``, ``k = df/de``
+    (6, 6) (``ancf.beam.BeamSystem``; ``alpha = I_z / I_p``, ``beta = I_y / I_p``)."""
+    e2 = np.empty(3)
+    e3 = np.empty(3)
+    M = np.empty(3)
+    for m in range(mdofs.shape[0]):
+        for c in range(3):
+            e2[c] = q[mdofs[m, c]]
+            e3[c] = q[mdofs[m, 3 + c]]
+            M[c] = moments[m, c]
+        e1 = np.cross(e2, e3)
+        me1 = M[0] * e1[0] + M[1] * e1[1] + M[2] * e1[2]
+        Q2 = np.cross(M, e2) - beta * me1 * e3
+        Q3 = np.cross(M, e3) + alpha * me1 * e2
+        for c in range(3):
+            f_out[m, c] = -lam * Q2[c]
+            f_out[m, 3 + c] = -lam * Q3[c]
+        if jac:
+            a = np.cross(e3, M)  # d(M . e1)/de2
+            b = np.cross(M, e2)  # d(M . e1)/de3
+            for i in range(3):
+                for j in range(3):
+                    mx = 0.0  # [M]x[i, j]
+                    if i == 0 and j == 1:
+                        mx = -M[2]
+                    elif i == 0 and j == 2:
+                        mx = M[1]
+                    elif i == 1 and j == 0:
+                        mx = M[2]
+                    elif i == 1 and j == 2:
+                        mx = -M[0]
+                    elif i == 2 and j == 0:
+                        mx = -M[1]
+                    elif i == 2 and j == 1:
+                        mx = M[0]
+                    eye = 1.0 if i == j else 0.0
+                    k_out[m, i, j] = -lam * (mx - beta * e3[i] * a[j])
+                    k_out[m, i, 3 + j] = -lam * (-beta * e3[i] * b[j] - beta * me1 * eye)
+                    k_out[m, 3 + i, j] = -lam * (alpha * e2[i] * a[j] + alpha * me1 * eye)
+                    k_out[m, 3 + i, 3 + j] = -lam * (mx + alpha * e2[i] * b[j])

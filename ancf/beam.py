@@ -28,7 +28,7 @@ A curved reference is stress-free (``F = I`` there). Locking remedies (see
   Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004). ``poisson="none"``: full ``D``.
 - **Shear and cross-section locking / torsion** (``shear="timoshenko"``, default): the
   transverse shear strains ``gamma_xy``, ``gamma_xz`` are split into their centreline value,
-  integrated with the reduced 2-point Gauss rule along the axis with the shear factors
+  integrated on the centreline (3 Gauss points along the axis) with the shear factors
   ``k_y G A``, ``k_z G A`` (Timoshenko, Cowper 1966), and their deviation over the section
   (torsion), scaled by ``k_t = J / (I_y + I_z)`` so that the torsional stiffness is the
   Saint-Venant ``G J`` instead of the warping-free ``G I_p``. ``shear="continuum"``: plain
@@ -316,7 +316,8 @@ class BeamOptions:
     axial_points : int
         Gauss points along the axis for the volume terms (default 3).
     shear_points : int
-        Gauss points along the axis for the transverse shear (default 2, reduced).
+        Gauss points along the axis for the transverse shear (default 3; 2 leaves a
+        zero-energy slope mode per element, see ``docs/beam.md``).
     section_points : int
         Gauss points per direction over the equivalent rectangle (default 3: exact).
     """
@@ -324,7 +325,7 @@ class BeamOptions:
     poisson: str = "split"
     shear: str = "timoshenko"
     axial_points: int = 3
-    shear_points: int = 2
+    shear_points: int = 3
     section_points: int = 3
 
     def __post_init__(self):
@@ -436,10 +437,21 @@ class BeamSystem(System):
     residual, band tangent and consistent mass, with the beam's elastic force.
 
     Contributions: :class:`ElasticBeam`, the dead loads (point forces, gravity ``rho A g``,
-    distributed) and the moments. A moment ``M`` at a node works on the mean rotation of its
-    triad ``(r_x, r_y, r_z)``: ``delta theta = 1/2 sum_k e_k x delta e_k / |e_k|^2``, exact
-    for an orthonormal triad, so ``Q_k = (M / 2) x e_k / |e_k|^2`` on each vector (with its
-    exact derivative in the tangent).
+    distributed) and the moments. A moment ``M`` (global, dead) at a node works on the
+    cross-section ``e2 = r_y``, ``e3 = r_z`` (the end face on which the tractions act, not
+    the centreline slope, which differs by the shear angle), as the linear end-face traction
+    of beam theory: bending ``sigma_xx`` linear in ``y``, ``z`` and the warping-free torsion
+    shear ``tau = c (-z, y)``. Its virtual work ``int t . (y delta e2 + z delta e3) dA``
+    gives, with ``e1 = e2 x e3``,
+
+    ``Q2 = M x e2 - beta (M . e1) e3``, ``Q3 = M x e3 + alpha (M . e1) e2``,
+    ``alpha = I_z / (I_y + I_z)``, ``beta = I_y / (I_y + I_z)``,
+
+    whose work for a rigid rotation ``delta theta`` of an orthonormal section is exactly
+    ``M . delta theta``. The torque is shared between ``e2`` and ``e3`` in the proportion of
+    the section's own torsional stresses, so it does not distort the section (an equal split
+    does, and a 0.2 x 0.4 section then twists 1 % too much at 32 elements). Exact derivative
+    in the tangent (:func:`ancf._beam_kernels._section_moments`).
 
     Examples
     --------
@@ -481,12 +493,9 @@ class BeamSystem(System):
         self.joints = model.kink_joints
         self.dead = DeadLoads(forces._dead_loads(model))
         k = mesh.dofs_per_node
-        md, mM = [], []
-        for i, M in model.end_moments:
-            for v in (1, 2, 3):
-                md.append([i * k + 3 * v + c for c in range(3)])
-                mM.append(0.5 * np.asarray(M, dtype=float))
-        self.moments = EndMoments(np.array(md, dtype=np.int64).reshape(-1, 3),
+        md = [[i * k + 6 + c for c in range(6)] for i, _ in model.end_moments]
+        mM = [np.asarray(M, dtype=float) for _, M in model.end_moments]
+        self.moments = EndMoments(np.array(md, dtype=np.int64).reshape(-1, 6),
                                   np.array(mM, dtype=float).reshape(-1, 3))
         self.contributions = [self.elastic, self.dead, self.moments]
         self.F_dead_r = self.reduce(self.dead.F)
@@ -513,10 +522,13 @@ class BeamSystem(System):
         f = np.bincount(self.edofs.ravel(), weights=f_e.ravel(), minlength=q.size)
         f -= lam * self.dead.F
         m = self.moments
-        fm = np.empty((len(m), 3))
-        km = np.empty((len(m), 3, 3))
+        fm = np.empty((len(m), 6))
+        km = np.empty((len(m), 6, 6))
         if len(m):
-            _kernels._end_moments(q, m.dofs, m.moments, float(lam), bool(jac), fm, km)
+            sec = self.model.section
+            ip = sec.I_y + sec.I_z
+            _beam_kernels._section_moments(q, m.dofs, m.moments, sec.I_z / ip, sec.I_y / ip,
+                                           float(lam), bool(jac), fm, km)
             np.add.at(f, m.dofs.ravel(), fm.ravel())
         r = self.reduce(f)
         ab = None
@@ -573,7 +585,7 @@ class BeamSystem(System):
         return self._mass_e
 
     def __repr__(self) -> str:
-        return f"BeamSystem({self.n} free coordinates, band {self.kl}/{self.ku}, {len(self.moments) // 3} moments)"
+        return f"BeamSystem({self.n} free coordinates, band {self.kl}/{self.ku}, {len(self.moments)} moments)"
 
 
 def beam_element_forces(model, q: ArrayLike, jacobian: bool = True):

@@ -1,0 +1,242 @@
+"""Beam3243: generated code, exact tangent, rigid motion, published benchmarks (Nachbagauer et
+al. 2011/2013 via Exudyn's ANCFBeamTest.py / ANCFBeamEigTest.py, Chrono's 3243 textbook checks)."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+from scipy.spatial.transform import Rotation
+
+import ancf
+from ancf._symbolic import beam3243 as sym
+from ancf.beam import BeamMesh, BeamOptions, beam_element_forces
+from ancf.errors import MeshError, ParameterError
+
+INCH = 0.0254
+
+
+def _cantilever(ne, F, opts=None, L=2.0):
+    sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
+    m = ancf.Model(BeamMesh.straight(L, ne), sec, beam=opts).clamp(0).point_force(-1, F)
+    return m
+
+
+def _tip(model, steps=1):
+    res = ancf.solve_static(model, steps=steps)
+    return res.mesh.r[-1] - model.mesh.r[-1], res
+
+
+def test_generated_module_matches_derivation():
+    from pathlib import Path
+
+    text = (Path(ancf.__file__).parent / "_generated" / "beam3243.py").read_text()
+    assert text == sym.render()
+
+
+def _random_state(model, scale, seed=0):
+    rng = np.random.default_rng(seed)
+    return model.mesh.q + scale * rng.standard_normal(model.mesh.n_dofs)
+
+
+@pytest.mark.parametrize("opts", [BeamOptions(), BeamOptions(poisson="none"), BeamOptions(shear="continuum")])
+def test_tangent_equals_finite_differences(opts):
+    sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
+    curve = ancf.CableMesh(np.array([0.0, 0.7, 1.5]), np.array([[0, 0, 0], [0.7, 0.1, 0.0], [1.4, 0.3, 0.2]]),
+                           np.array([[1.0, 0.1, 0], [1, 0.2, 0.1], [1.0, 0.3, 0.3]]))
+    model = ancf.Model(BeamMesh.from_curve(curve), sec, beam=opts)
+    q = _random_state(model, 0.05)
+    f, k, u = beam_element_forces(model, q)
+    ed = model.system().edofs
+    h = 1e-6
+    for e in range(2):
+        kfd = np.empty((24, 24))
+        g = np.empty(24)
+        for j in range(24):
+            qp, qm = q.copy(), q.copy()
+            qp[ed[e, j]] += h
+            qm[ed[e, j]] -= h
+            fp, _, up = beam_element_forces(model, qp, False)
+            fm, _, um = beam_element_forces(model, qm, False)
+            kfd[:, j] = (fp[e] - fm[e]) / (2 * h)
+            g[j] = (up[e] - um[e]) / (2 * h)
+        assert_allclose(k[e], kfd, rtol=0, atol=1e-7 * abs(k[e]).max())
+        assert_allclose(f[e], g, rtol=0, atol=1e-7 * abs(f[e]).max())
+        assert_allclose(k[e], k[e].T, rtol=0, atol=1e-12 * abs(k[e]).max())
+
+
+def test_moment_tangent_equals_finite_differences():
+    sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
+    model = ancf.Model(BeamMesh.straight(1.0, 2), sec).clamp(0).end_moment(-1, (3e3, -2e3, 5e3))
+    S = model.system()
+    d = S.project(_random_state(model, 0.03, seed=3))
+    K = S.tangent(d).toarray()
+    h = 1e-6
+    Kfd = np.empty_like(K)
+    for j in range(S.n):
+        e = np.zeros(S.n)
+        e[j] = h
+        Kfd[:, j] = (S.residual(d + e) - S.residual(d - e)) / (2 * h)
+    assert_allclose(K, Kfd, rtol=0, atol=1e-6 * abs(K).max())
+
+
+def test_rigid_motion_gives_zero_force():
+    """A rigid rotation and translation of a straight and of a curved reference: no force."""
+    sec = ancf.Section.rectangle(0.3, 0.2, E=2e11, nu=0.3, rho=7800)
+    R = Rotation.from_rotvec([0.3, -1.2, 0.7]).as_matrix()
+    arc = np.linspace(0, 1.2, 5)
+    curve = ancf.CableMesh(arc, np.stack([3 * np.sin(arc / 3), 3 - 3 * np.cos(arc / 3), 0 * arc], 1),
+                           np.stack([np.cos(arc / 3), np.sin(arc / 3), 0 * arc], 1))
+    for mesh in (BeamMesh.straight(2.0, 3), BeamMesh.from_curve(curve, up=(0, 0.3, 1))):
+        model = ancf.Model(mesh, sec)
+        v = mesh.q.reshape(-1, 4, 3)
+        w = v.copy()
+        w[:, 0] = v[:, 0] @ R.T + [1.0, -2.0, 0.5]
+        w[:, 1:] = v[:, 1:] @ R.T
+        f, _, u = beam_element_forces(model, w.ravel(), False)
+        scale = sec.E * sec.A
+        assert abs(f).max() < 1e-12 * scale
+        assert abs(u).max() < 1e-12 * scale
+
+
+def test_linear_cantilever_nachbagauer():
+    """Nachbagauer et al. (2011) 1, 2, 4 elements; convergence to Timoshenko's 8.099034e-4."""
+    paper = {1: 6.16666566e-4, 2: 7.61594059e-4, 4: 7.97825954e-4}
+    for ne, uy in paper.items():
+        u, _ = _tip(_cantilever(ne, (0, 62500.0, 0)))
+        assert_allclose(u[1], uy, rtol=1e-2)  # 3-point shear rule; 2 points: 3e-7
+    sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
+    timo = 62500 * 8 / (3 * sec.E * sec.I_z) + 62500 * 2 / (sec.k_y * sec.G * sec.A)
+    ns = np.array([4, 8, 16, 32])
+    err = np.array([abs(_tip(_cantilever(n, (0, 62500.0, 0)))[0][1] - timo) for n in ns])
+    order = np.polyfit(np.log(1.0 / ns), np.log(err), 1)[0]
+    assert 1.6 < order < 2.2  # measured 1.78 (the clamp also fixes the section: a small offset)
+    assert err[-1] / timo < 2e-4
+
+
+def test_large_deflection_cantilever():
+    """Nachbagauer et al. (2011), F = 62.5e6 N: 1024-element (0.15097103, 0.71056837). The
+    St. Venant-Kirchhoff continuum converges to uy within 0.6 % of it (a different material
+    law at 15 % bending strain); mesh convergence is second order."""
+    us = []
+    ns = [4, 8, 16, 32]
+    for n in ns:
+        us.append(_tip(_cantilever(n, (0, 62.5e6, 0)), steps=10)[0])
+    us = np.array(us)
+    assert_allclose(us[-1, 1], 0.71056837, rtol=6e-3)
+    assert_allclose(-us[-1, 0], 0.15097103, rtol=5e-2)
+    err = np.abs(us[:-1, 1] - us[-1, 1])  # against the finest mesh
+    ratio = err[:-1] / err[1:]
+    assert np.all(ratio > 3.0)
+
+
+def test_bending_and_torsion_3d():
+    """Nachbagauer-Gruber-Gerstmayr (2013) Table 4: tip moments Mx, My, 32 elements."""
+    s = ancf.Section.rectangle(0.2, 0.4, E=2.07e11, nu=0.3, rho=1.0)
+    s = s.replace(J=0.5768 * (s.I_y + s.I_z), k_y=0.8331, k_z=0.7961)
+    m = ancf.Model(BeamMesh.straight(2.0, 32), s).clamp(0).end_moment(-1, (0.5e6, 2e6, 0.0))
+    u, res = _tip(m, steps=2)
+    assert_allclose(abs(u[2]), 1.8117e-2, rtol=2e-4)
+    assert_allclose(abs(u[1]), 1.8625e-4, rtol=4e-2)
+    assert_allclose(abs(u[0]), 1.0943e-4, rtol=4e-2)
+    # the twist is Saint-Venant's M L / (G J) (small torque: linear)
+    m = ancf.Model(BeamMesh.straight(2.0, 8), s).clamp(0).end_moment(-1, (500.0, 0, 0))
+    ry = ancf.solve_static(m, steps=1).mesh.r_y[-1]
+    assert_allclose(np.arctan2(ry[2], ry[1]), 500 * 2 / (s.G * s.J), rtol=1e-6)
+
+
+def test_poisson_locking_remedy():
+    """Without the split the tip rotation of a pure bending moment is locked (too small)."""
+    s = ancf.Section.rectangle(0.2, 0.4, E=2.07e11, nu=0.3, rho=1.0)
+    exact = 2e6 * 4 / (2 * s.E * s.I_y)
+    out = {}
+    for p in ("split", "none"):
+        m = ancf.Model(BeamMesh.straight(2.0, 8), s, beam=BeamOptions(poisson=p)).clamp(0)
+        out[p] = abs(_tip(m.end_moment(-1, (0, 2e6, 0)))[0][2])
+    assert_allclose(out["split"], exact, rtol=1e-3)
+    assert out["none"] < 0.8 * exact
+
+
+def test_thick_beam_eigenfrequencies():
+    """Exudyn ANCFBeamEigTest (Nachbagauer et al. 2013): 256-element reference."""
+    s = ancf.Section.rectangle(0.4, 0.4, E=1e9, nu=0.3, rho=7850)
+    s = s.replace(J=0.8436 * (s.I_y + s.I_z))
+    mesh = BeamMesh.straight(2.0, 32)
+    k, n = mesh.dofs_per_node, mesh.n_nodes
+    m = ancf.Model(mesh, s).pin(0).fix([(n - 1) * k + 1, (n - 1) * k + 2])
+    om = ancf.eigen(m, n=10)[0]
+    om = om[om > 1.0]
+    assert_allclose(om[:6], [95.635645, 95.635645, 280.322475, 319.346597, 332.254249, 332.254249],
+                    rtol=2e-3)
+
+
+@pytest.mark.parametrize("case", ["axial", "tip", "gravity", "torsion"])
+def test_chrono_textbook_checks(case):
+    """Chrono utest_FEA_ANCFbeam_3243_Formulation: 20 elements, L = 20 in, Al 7075, < 2 %."""
+    L = 20 * INCH
+    E, nu, rho = 71.7e9, 0.33, 2810.0
+    if case == "torsion":
+        s = ancf.Section.rectangle(0.5 * INCH, 0.5 * INCH, E=E, nu=nu, rho=rho)
+    elif case == "gravity":  # bending across the 0.125 in side
+        s = ancf.Section.rectangle(0.125 * INCH, 0.5 * INCH, E=E, nu=nu, rho=rho)
+    else:
+        s = ancf.Section.rectangle(0.5 * INCH, 0.125 * INCH, E=E, nu=nu, rho=rho)
+    m = ancf.Model(BeamMesh.straight(L, 20), s).clamp(0)
+    if case == "axial":
+        u, _ = _tip(m.point_force(-1, (10.0, 0, 0)))
+        assert_allclose(u[0], 10 * L / (E * s.A), rtol=0.02)
+    elif case == "tip":
+        u, _ = _tip(m.point_force(-1, (0, 10.0, 0)))
+        assert_allclose(u[1], 10 * L**3 / (3 * E * s.I_z), rtol=0.02)
+        assert_allclose(u[1], 1.124546e-2, rtol=0.02)
+    elif case == "gravity":
+        u, _ = _tip(m.gravity((0, -9.80665, 0)))
+        assert_allclose(-u[1], rho * s.A * 9.80665 * L**4 / (8 * E * s.I_z), rtol=0.02)
+        assert_allclose(-u[1], 3.808610e-3, rtol=0.02)
+    else:
+        a = 0.5 * INCH
+        _, res = _tip(m.end_moment(-1, (10.0, 0, 0)))
+        ry = res.mesh.r_y[-1]
+        G = E / (2 * (1 + nu))
+        assert_allclose(np.arctan2(ry[2], ry[1]), 10 * L / (G * 2.25 * (a / 2) ** 4), rtol=0.02)
+
+
+def test_mass_and_gravity_exact():
+    """Total mass, rotary inertia and gravity resultant of the consistent matrices."""
+    s = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
+    mesh = BeamMesh.straight(2.0, 5)
+    m = ancf.Model(mesh, s).gravity(9.81)
+    S = m.system()
+    M = ancf.mass_matrix(m).toarray() if False else None
+    Me = S.element_mass()
+    # translation u = (1, 0, 0): kinetic 1/2 m |u|^2; rotation about x (omega = 1): 1/2 rho Ip L
+    q = mesh.q.reshape(-1, 4, 3)
+    ut = np.zeros_like(q)
+    ut[:, 0, 0] = 1.0
+    ur = np.zeros_like(q)
+    ur[:, 0] = np.cross([1.0, 0, 0], q[:, 0])
+    ur[:, 2] = np.cross([1.0, 0, 0], q[:, 2])
+    ur[:, 3] = np.cross([1.0, 0, 0], q[:, 3])
+    ed = S.edofs
+    for u, expect in ((ut, s.rho * s.A * 2.0), (ur, s.rho * (s.I_y + s.I_z) * 2.0)):
+        uf = u.ravel()
+        T = sum(uf[ed[e]] @ Me[e] @ uf[ed[e]] for e in range(ed.shape[0]))
+        assert_allclose(T, expect, rtol=1e-12)
+    assert_allclose(S.dead.F.reshape(-1, 4, 3)[:, 0, 2].sum(), -s.rho * s.A * 2.0 * 9.81, rtol=1e-12)
+
+
+def test_mesh_helpers_and_bad_input():
+    m = BeamMesh.straight(2.0, 4, up=(0, 1, 1), direction=(1, 1, 0))
+    t = np.array([1, 1, 0]) / np.sqrt(2)
+    ey, ez = m.evaluate_gradient([0.3], "y")[0], m.evaluate_gradient([0.3], "z")[0]
+    assert_allclose([ey @ t, ez @ t, ey @ ez, np.cross(t, ey) @ ez], [0, 0, 0, 1], atol=1e-14)
+    assert_allclose(m.evaluate([1.0])[0], t, atol=1e-14)
+    with pytest.raises(MeshError, match="which"):
+        m.evaluate_gradient([0.3], "x")
+    with pytest.raises(MeshError, match="parallel"):
+        BeamMesh.straight(1.0, 2, up=(1, 0, 0))
+    with pytest.raises(MeshError, match="strictly increasing"):
+        BeamMesh(np.array([0.0, 1.0, 1.0]), *(np.zeros((3, 3)),) * 4)
+    with pytest.raises(ParameterError, match="poisson"):
+        BeamOptions(poisson="maybe")
+    sec = ancf.Section(E=1e9, A=0.01, I=1e-5)
+    with pytest.raises(ParameterError, match="Poisson"):
+        ancf.Model(BeamMesh.straight(1.0, 2), sec).system()
