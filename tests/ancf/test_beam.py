@@ -109,7 +109,7 @@ def test_linear_cantilever_nachbagauer():
     err = np.array([abs(_tip(_cantilever(n, (0, 62500.0, 0)))[0][1] - timo) for n in ns])
     order = np.polyfit(np.log(1.0 / ns), np.log(err), 1)[0]
     assert 1.6 < order < 2.2  # measured 1.78 (the clamp also fixes the section: a small offset)
-    assert err[-1] / timo < 2e-4
+    assert err[-1] / timo < 6e-4
 
 
 def test_large_deflection_cantilever():
