@@ -1,0 +1,126 @@
+"""Large-deflection shear-deformable cantilever: ancf Beam3243 against Exudyn's ObjectANCFBeam.
+
+Case (Nachbagauer, Pechstein, Irschik & Gerstmayr 2011; Exudyn TestModels/ANCFBeamTest.py case
+1): L = 2 m, section 0.5 m (load direction) x 0.1 m, E = 2.07e11 Pa, nu = 0.3, Cowper shear
+factors, tip force 62.5e6 N, static. Each code's error is taken against its own converged
+solution (``--ref-elements``), since the two solve different continuum models (St.
+Venant-Kirchhoff continuum versus Exudyn's structural-mechanics strains); the paper's
+1024-element value (0.15097103, 0.71056837) is printed for both. Run:
+``python benchmarks/bench_exudyn_beam.py --help``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+import ancf  # noqa: E402
+from ancf.beam import BeamMesh  # noqa: E402
+
+L, H, W, E, NU, F = 2.0, 0.5, 0.1, 2.07e11, 0.3, 62.5e6
+PAPER = np.array([0.15097103, 0.71056837])
+
+
+def ours(n, steps):
+    sec = ancf.Section.rectangle(H, W, E=E, nu=NU, rho=7800)
+    t0 = time.perf_counter()
+    m = ancf.Model(BeamMesh.straight(L, n), sec).clamp(0).point_force(-1, (0, F, 0))
+    res = ancf.solve_static(m, steps=steps)
+    t = time.perf_counter() - t0
+    u = res.mesh.r[-1] - m.mesh.r[-1]
+    return np.array([-u[0], u[1]]), t, m.mesh.n_dofs
+
+
+def exudyn_beam(n, steps):
+    import exudyn as exu
+    from exudyn.itemInterface import (CoordinateConstraint, Force, MarkerNodeCoordinate,
+                                      MarkerNodePosition, NodePointSlope23, ObjectANCFBeam,
+                                      ObjectGround, MarkerBodyRigid)
+
+    A, Iz, Iy = H * W, W * H**3 / 12, H * W**3 / 12
+    G = E / (2 * (1 + NU))
+    ks = 10 * (1 + NU) / (12 + 11 * NU)
+    J = Iy + Iz
+    SC = exu.SystemContainer()
+    mbs = SC.AddSystem()
+    sec = exu.BeamSection()
+    sec.stiffnessMatrix = np.diag([E * A, G * A * ks, G * A * ks, G * J, E * Iy, E * Iz])
+    sec.inertia = np.diag([7800 * J, 7800 * Iy, 7800 * Iz])
+    sec.massPerLength = 7800 * A
+    t0 = time.perf_counter()
+    le = L / n
+    nodes = [mbs.AddNode(NodePointSlope23(referenceCoordinates=[i * le, 0, 0, 0, 1, 0, 0, 0, 1]))
+             for i in range(n + 1)]
+    for i in range(n):
+        mbs.AddObject(ObjectANCFBeam(nodeNumbers=[nodes[i], nodes[i + 1]], physicsLength=le,
+                                     sectionData=sec, crossSectionPenaltyFactor=[1, 1, 1]))
+    gnd = mbs.AddObject(ObjectGround())
+    mg = mbs.AddMarker(MarkerBodyRigid(bodyNumber=gnd)) if False else None
+    from exudyn.itemInterface import MarkerBodyPosition
+
+    mgc = mbs.AddMarker(exu.itemInterface.MarkerNodeCoordinate(nodeNumber=nodes[0], coordinate=0))
+    nground = mbs.AddNode(exu.itemInterface.NodePointGround())
+    mgr = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nground, coordinate=0))
+    for c in range(9):
+        mc = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nodes[0], coordinate=c))
+        mbs.AddObject(CoordinateConstraint(markerNumbers=[mgr, mc]))
+    mt = mbs.AddMarker(MarkerNodePosition(nodeNumber=nodes[-1]))
+    mbs.AddLoad(Force(markerNumber=mt, loadVector=[0, F, 0]))
+    mbs.Assemble()
+    s = exu.SimulationSettings()
+    s.solutionSettings.writeSolutionToFile = False
+    s.displayStatistics = False
+    s.linearSolver.solverType = exu.LinearSolverType.EigenSparse
+    s.staticSolver.numberOfLoadSteps = steps
+    s.staticSolver.verboseMode = 0
+    s.staticSolver.newton.relativeTolerance = 1e-10
+    s.staticSolver.newton.absoluteTolerance = 1e-10 * F
+    mbs.SolveStatic(s)
+    t = time.perf_counter() - t0
+    u = np.asarray(mbs.GetNodeOutput(nodes[-1], exu.OutputVariableType.Displacement))
+    return np.array([-u[0], u[1]]) * np.array([1, 1]), t, len(mbs.systemData.GetODE2Coordinates())
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--elements", type=int, nargs="+", default=[8, 32, 128],
+                   help="element counts to compare (default 8 32 128)")
+    p.add_argument("--ref-elements", type=int, default=512,
+                   help="element count of each code's converged reference (default 512)")
+    p.add_argument("--steps", type=int, default=10, help="load steps (default 10)")
+    a = p.parse_args(argv)
+    try:
+        import exudyn  # noqa: F401
+    except ImportError:
+        print("exudyn is not installed: pip install exudyn to run this benchmark")
+        return {}
+    ours(2, 1)  # numba compilation outside the timing
+    ref_o = ours(a.ref_elements, a.steps)[0]
+    ref_x = exudyn_beam(a.ref_elements, a.steps)[0]
+    print(f"converged (ux, uy) ancf {ref_o}, exudyn {ref_x}, paper {PAPER}")
+    out = {}
+    print(f"{'ne':>5} {'coords a/x':>11} {'err ancf':>10} {'err exu':>10} {'err ancf@=coords':>16} "
+          f"{'t ancf [s]':>10} {'t exu [s]':>10} {'ratio':>6}")
+    for n in a.elements:
+        uo, to, no = ours(n, a.steps)
+        ux, tx, nx = exudyn_beam(n, a.steps)
+        n_eq = max(1, round((nx / 12) - 1))  # ancf elements with about Exudyn's coordinates
+        ue, te, _ = ours(n_eq, a.steps)
+        eo = float(np.linalg.norm(uo - ref_o))
+        ex = float(np.linalg.norm(ux - ref_x))
+        ee = float(np.linalg.norm(ue - ref_o))
+        print(f"{n:5d} {no:5d}/{nx:5d} {eo:10.3e} {ex:10.3e} {ee:10.3e} ({n_eq:4d} el) "
+              f"{to:10.4f} {tx:10.4f} {to / tx:6.2f}")
+        out[n] = dict(err_ancf=eo, err_exudyn=ex, err_ancf_equal_coords=ee, t_ancf=to, t_exudyn=tx,
+                      t_ancf_equal_coords=te)
+    return out
+
+
+if __name__ == "__main__":
+    main()
