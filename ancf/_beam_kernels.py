@@ -167,14 +167,14 @@ def _add_diag(comp, mod, w, eps, B, G, jac, f, K):
 
 
 @nb.njit(**JIT)
-def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Emod, Gmod, Dv, ks_y, ks_z, k_t, poisson_split,
+def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Wsz, Emod, Gmod, Dv, ks_y, ks_z, k_t, poisson_split,
                   jac, f_out, k_out, u_out):
     """St. Venant-Kirchhoff elastic forces of Beam3243 elements (see :mod:`ancf.beam`).
 
     ``coords`` (ne, 8, 3) nodal vectors; volume points ``Hv`` (ne, na, ns, 8, 3) with
     weights ``Wv`` (ne, na, ns); their centreline points ``Hc`` (ne, na, 8, 3), weights ``Wc``
-    (ne, na) (``w L det J0 A``); transverse-shear points ``Hs`` (ne, nq, 8, 3), ``Ws``
-    (ne, nq). ``Dv`` (3, 3) the Poisson part of the normal block. With ``poisson_split`` the
+    (ne, na) (``w L det J0 A``); transverse-shear points ``Hs`` (ne, nq, 8, 3), weights
+    ``Ws`` (ne, nq) of ``gamma_xy`` and ``Wsz`` of ``gamma_xz``. ``Dv`` (3, 3) the Poisson part of the normal block. With ``poisson_split`` the
     normal strains carry ``E`` at the volume points and ``Dv`` on the centreline; otherwise
     the full isotropic normal block ``diag(E) + Dv`` at the volume points. Transverse shear
     ``k G`` at the centreline shear points, its deviation over the section ``k_t G`` at the
@@ -266,7 +266,7 @@ def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Emod, Gmod, Dv, ks_y, ks_z, k_
                     U += _add_diag(comp, k_t * Gmod, w, E[comp] - E0[comp], Bd, Gd, jac, f, K)
         for i in range(nq):
             _kinematics(c, Hs[e, i], F0, E0, B0, G0)
-            U += _add_diag(4, ks_z * Gmod, Ws[e, i], E0[4], B0, G0, jac, f, K)
+            U += _add_diag(4, ks_z * Gmod, Wsz[e, i], E0[4], B0, G0, jac, f, K)
             U += _add_diag(5, ks_y * Gmod, Ws[e, i], E0[5], B0, G0, jac, f, K)
         for i in range(24):
             f_out[e, i] = f[i]

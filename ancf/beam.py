@@ -28,7 +28,8 @@ A curved reference is stress-free (``F = I`` there). Locking remedies (see
   Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004). ``poisson="none"``: full ``D``.
 - **Shear and cross-section locking / torsion** (``shear="timoshenko"``, default): the
   transverse shear strains ``gamma_xy``, ``gamma_xz`` are split into their centreline value,
-  integrated on the centreline (3 Gauss points along the axis) with the shear factors
+  integrated on the centreline (reduced 2-point Gauss rule along the axis, stabilised by a
+  slenderness blend with the 3-point rule, see :class:`BeamOptions`) with the shear factors
   ``k_y G A``, ``k_z G A`` (Timoshenko, Cowper 1966), and their deviation over the section
   (torsion), scaled by ``k_t = J / (I_y + I_z)`` so that the torsional stiffness is the
   Saint-Venant ``G J`` instead of the warping-free ``G I_p``. ``shear="continuum"``: plain
@@ -316,8 +317,15 @@ class BeamOptions:
     axial_points : int
         Gauss points along the axis for the volume terms (default 3).
     shear_points : int
-        Gauss points along the axis for the transverse shear (default 3; 2 leaves a
-        zero-energy slope mode per element, see ``docs/beam.md``).
+        Gauss points along the axis for the transverse shear (default 2, reduced: the
+        constraints of a thin beam match the linear section rotation, no shear locking).
+    shear_blend : float or None
+        Stabilisation of the reduced shear rule (default 0.3): the share
+        ``theta = 1 / (1 + c k G A L_e^2 / (E I))`` (``c = shear_blend``) of the full
+        ``shear_points + 1`` rule, per element and bending direction. The plain 2-point rule
+        leaves a zero-energy mode (a transverse slope bubble ``xi^2 - xi + 1/6`` with the
+        nodal positions fixed); ``theta`` gives it a bending-scale stiffness (no locking for
+        slender elements) and turns to the full rule for stocky ones. ``None``: the plain rule.
     section_points : int
         Gauss points per direction over the equivalent rectangle (default 3: exact).
     """
@@ -325,7 +333,8 @@ class BeamOptions:
     poisson: str = "split"
     shear: str = "timoshenko"
     axial_points: int = 3
-    shear_points: int = 3
+    shear_points: int = 2
+    shear_blend: float | None = 0.3
     section_points: int = 3
 
     def __post_init__(self):
@@ -333,6 +342,9 @@ class BeamOptions:
             raise ParameterError(f"poisson must be 'split' or 'none', got {self.poisson!r}")
         if self.shear not in ("timoshenko", "continuum"):
             raise ParameterError(f"shear must be 'timoshenko' or 'continuum', got {self.shear!r}")
+        if self.shear_blend is not None and (isinstance(self.shear_blend, bool) or not np.isfinite(
+                self.shear_blend) or self.shear_blend <= 0):
+            raise ParameterError(f"shear_blend must be positive or None, got {self.shear_blend!r}")
         for k in ("axial_points", "shear_points", "section_points"):
             v = getattr(self, k)
             if isinstance(v, bool) or int(v) != v or not 1 <= v <= 10:
@@ -349,6 +361,7 @@ class ElasticBeam:
     Wc: NDArray[np.float64]
     Hs: NDArray[np.float64]
     Ws: NDArray[np.float64]
+    Wsz: NDArray[np.float64]
     E: float
     G: float
     Dv: NDArray[np.float64]
@@ -397,8 +410,12 @@ def _elastic_data(model, opts: BeamOptions) -> ElasticBeam:
     try:
         _beam_kernels._point_gradients(L, ref, xa, ys, zs, Hv, dv)
         _beam_kernels._point_gradients(L, ref, xa, zero, zero, Hc, dc)
+        blend = opts.shear == "timoshenko" and opts.shear_blend is not None
         if opts.shear == "timoshenko":
             xs, wsx = _gauss01(opts.shear_points)
+            if blend:
+                xf, wf = _gauss01(opts.shear_points + 1)
+                xs = np.concatenate([xs, xf])
         else:
             xs, wsx = xa, wa
         Hs = np.empty((ne, xs.size, 1, 8, 3))
@@ -409,16 +426,25 @@ def _elastic_data(model, opts: BeamOptions) -> ElasticBeam:
                         "quadrature point): give independent r_x, r_y, r_z") from None
     Wv = wa[None, :, None] * L[:, None, None] * ws[None, None, :] * dv
     Wc = wa[None, :] * L[:, None] * A * dc[:, :, 0]
-    Ws = wsx[None, :] * L[:, None] * A * dsh[:, :, 0]
     if opts.shear == "timoshenko":
         ky, kz = sec.k_y, sec.k_z
         kt = sec.J / (Iy + Iz) if sec.J is not None else 1.0
     else:
         ky = kz = kt = 1.0
+    if blend:  # theta of the full rule per element and direction (docs/beam.md)
+        ws_dir = []
+        for k_s, I_b in ((ky, Iz), (kz, Iy)):
+            theta = 1.0 / (1.0 + opts.shear_blend * k_s * G * A * L**2 / (E * I_b))
+            w = np.concatenate([(1.0 - theta)[:, None] * wsx[None, :], theta[:, None] * wf[None, :]], 1)
+            ws_dir.append(w * L[:, None] * A * dsh[:, :, 0])
+        Ws, Wsz = ws_dir
+    else:
+        Ws = wsx[None, :] * L[:, None] * A * dsh[:, :, 0]
+        Wsz = Ws
     return ElasticBeam(np.ascontiguousarray(Hv), np.ascontiguousarray(Wv),
                        np.ascontiguousarray(Hc[:, :, 0]), np.ascontiguousarray(Wc),
                        np.ascontiguousarray(Hs[:, :, 0]), np.ascontiguousarray(Ws),
-                       float(E), float(G), Dv, float(ky), float(kz), float(kt), opts.poisson == "split")
+                       np.ascontiguousarray(Wsz), float(E), float(G), Dv, float(ky), float(kz), float(kt), opts.poisson == "split")
 
 
 def _element_forces(el: ElasticBeam, coords, jac: bool):
@@ -427,7 +453,7 @@ def _element_forces(el: ElasticBeam, coords, jac: bool):
     k = np.empty((ne, 24, 24)) if jac else np.empty((1, 24, 24))
     u = np.empty(ne)
     _beam_kernels._beam_elastic(np.ascontiguousarray(coords), el.Hv, el.Wv, el.Hc, el.Wc, el.Hs,
-                                el.Ws, el.E, el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split, bool(jac),
+                                el.Ws, el.Wsz, el.E, el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split, bool(jac),
                                 f, k, u)
     return f, (k if jac else None), u
 
