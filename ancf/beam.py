@@ -589,6 +589,70 @@ class BeamSystem(System):
                 return True, d, hist, "update"
         return False, d, hist, None
 
+    def ga_run(self, d, v, a, Mb, n_steps, dt, am, af, beta, gamma, tol_abs, max_iter, stride,
+               D_out, V_out, U_out, it_out, modified, jac_out, hist_out) -> int:
+        """Generalised-alpha time loop (Chung & Hulbert 1993), the beam counterpart of
+        :func:`ancf._kernels._ga_run` with the same arguments and return codes (0, ``-(step
+        + 1)`` no convergence, ``step + 1`` singular matrix); full Newton per step (the
+        ``modified`` request reuses the factorisation within a step until it contracts
+        slowly). The loop over time steps is Python; each iteration is one vectorised
+        :meth:`evaluate` plus a banded LU."""
+        n = d.size
+        bdt2 = beta * dt * dt
+        c_m = (1.0 - am) / bdt2
+        row = 1
+        njac = 0
+        for step in range(n_steps):
+            d_pred = d + dt * v + dt * dt * (0.5 - beta) * a
+            dn = d_pred + bdt2 * a
+            hist_out[:] = np.nan
+            ok = False
+            lu = None
+            prev = 0.0
+            for it in range(max_iter):
+                a_new = (dn - d_pred) / bdt2
+                d_mid = (1.0 - af) * dn + af * d
+                acc = (1.0 - am) * a_new + am * a
+                refresh = (not modified) or lu is None
+                r, K, _, _ = self.evaluate(d_mid, 1.0, jac=refresh)
+                res = r.copy()
+                _kernels._banded_matvec(Mb, self.kl, self.ku, acc, res)
+                res += r
+                if refresh:
+                    S = np.asfortranarray((1.0 - af) * K + c_m * Mb)
+                    ipiv = np.empty(n, dtype=np.int64)
+                    if _kernels._band_lu(S, self.kl, self.ku, ipiv) != 0:
+                        return step + 1
+                    lu = (S, ipiv)
+                    njac += 1
+                hist_out[it] = float(np.linalg.norm(res))
+                dx = -res
+                _kernels._band_lu_solve(lu[0], self.kl, self.ku, lu[1], dx)
+                dn = dn + dx
+                dmax = float(np.abs(dx).max()) if n else 0.0
+                if not np.isfinite(dmax):
+                    break
+                if dmax <= tol_abs:
+                    ok = True
+                    it_out[step] = it + 1
+                    break
+                if modified and it > 0 and (dmax > 0.25 * prev or it >= 6):
+                    lu = None
+                prev = dmax
+            if not ok:
+                return -(step + 1)
+            an = (dn - d_pred) / bdt2
+            v += dt * ((1.0 - gamma) * a + gamma * an)
+            a[:] = an
+            d[:] = dn
+            if (step + 1) % stride == 0 or step == n_steps - 1:
+                D_out[row] = d
+                V_out[row] = v
+                U_out[row] = self.evaluate(d, 0.0, jac=False)[2]
+                row += 1
+        jac_out[0] = njac
+        return 0
+
     def element_mass(self) -> NDArray[np.float64]:
         """Consistent element mass ``rho int_V S^T S dV`` (ne, 24, 24), exact for the
         straight section: axial factors ``L int a_k a_l dxi`` times ``A``, ``I_z`` or ``I_y``

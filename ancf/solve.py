@@ -525,7 +525,12 @@ def solve_dynamic(
     e = system.elastic
     dd, vv, aa = d.copy(), vd.copy(), ad.copy()
     try:
-        status = _kernels._ga_run(
+        if not getattr(system, "fused", True):  # a beam system steps itself (ancf.beam)
+            status = system.ga_run(dd, vv, aa, Mb, n_steps, float(dt), am, af, beta, gamma,
+                                   tol * system.length, int(max_iter), int(stride), D, Vd, U,
+                                   iters, newton == "modified", njac, hist)
+        else:
+            status = _kernels._ga_run(
             dd, vv, aa, Mb, system.kl, system.ku, *system._args(), n_steps, float(dt), am, af,
             beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
             e.damping_axial, e.damping_bending, newton == "modified", njac, hist,

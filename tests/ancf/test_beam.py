@@ -240,3 +240,21 @@ def test_mesh_helpers_and_bad_input():
     sec = ancf.Section(E=1e9, A=0.01, I=1e-5)
     with pytest.raises(ParameterError, match="Poisson"):
         ancf.Model(BeamMesh.straight(1.0, 2), sec).system()
+
+
+def test_dynamics_suddenly_applied_gravity():
+    """A suddenly applied load: the tip swings to twice the static deflection and back in one
+    period of the first mode (eigen), and the energy is conserved with rho_inf = 1."""
+    s = ancf.Section.rectangle(0.05, 0.05, E=2e11, nu=0.3, rho=7800)
+    m = ancf.Model(BeamMesh.straight(1.0, 8), s).clamp(0).gravity((0, -9.81, 0))
+    om = ancf.eigen(ancf.Model(BeamMesh.straight(1.0, 8), s).clamp(0), n=1)[0][0]
+    # Euler-Bernoulli clamped-free beta L = 1.875104 (slender: shear below 0.2 %)
+    assert_allclose(om, 1.875104**2 * np.sqrt(s.E * s.I_z / (s.rho * s.A)), rtol=3e-3)
+    T = 2 * np.pi / om
+    res = ancf.solve_dynamic(m, t_end=T, dt=T / 100, rho_inf=1.0)
+    static = ancf.solve_static(m).mesh.r[-1, 1]
+    tip = res.q[:, 12 * 8 + 1]
+    assert_allclose(tip.min(), 2 * static, rtol=2e-2)
+    assert abs(tip[-1]) < 2e-2 * abs(static)
+    E = res.kinetic + res.strain + res.potential
+    assert np.ptp(E) < 1e-6 * res.strain.max()
