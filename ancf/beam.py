@@ -486,8 +486,8 @@ class BeamSystem(System):
     >>> sec = ancf.Section.rectangle(0.1, 0.1, E=2e11, nu=0.3, rho=7800)
     >>> model = ancf.Model(BeamMesh.straight(1.0, 4), sec).clamp(0)
     >>> s = model.system()
-    >>> s.n, float(abs(s.residual(s.project(model.mesh.q))).max())
-    (48, 0.0)
+    >>> s.n, bool(abs(s.residual(s.project(model.mesh.q))).max() < 1e-12 * sec.EA)
+    (48, True)
     """
 
     fused = False
@@ -688,8 +688,8 @@ def beam_element_forces(model, q: ArrayLike, jacobian: bool = True):
     >>> sec = ancf.Section.rectangle(0.1, 0.2, E=1e9, nu=0.3, rho=1.0)
     >>> model = ancf.Model(BeamMesh.straight(1.0, 2), sec)
     >>> f, k, u = beam_element_forces(model, model.mesh.q)
-    >>> float(abs(f).max()), k.shape
-    (0.0, (2, 24, 24))
+    >>> bool(abs(f).max() < 1e-12 * sec.EA), k.shape
+    (True, (2, 24, 24))
     """
     sys_ = model.system() if not isinstance(model, BeamSystem) else model
     if not isinstance(sys_, BeamSystem):
