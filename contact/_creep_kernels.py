@@ -390,7 +390,7 @@ def _contact_frames(n, R, direction, out):
 
 @nb.njit(**JIT)
 def _creepages(P, F, c, v, w, V, out):
-    """``out[k] = (xi, eta, phi)`` with ``v_P = v + w x (P - c)`` (all ``(m, 3)``, ``F`` ``(m, 3, 3)``)."""
+    """``out[k] = (xi, eta, phi)``, ``v_P = v + w x (P - c)``; ``F`` ``(m, 3, 3)``."""
     for k in range(P.shape[0]):
         r0, r1, r2 = P[k, 0] - c[k, 0], P[k, 1] - c[k, 1], P[k, 2] - c[k, 2]
         w0, w1, w2 = w[k, 0], w[k, 1], w[k, 2]
@@ -423,3 +423,35 @@ def _combined(kw, kr, psi, out):
 def _c(a) -> np.ndarray:
     """A writeable C-contiguous float64 copy of ``a`` (broadcast views are read-only)."""
     return np.array(a, dtype=np.float64, order="C")
+
+
+@nb.njit(**JIT)
+def _tangential(table, n, R, direction, P, c, v, w, V, a, b, N, mu, G, nu, kind, nx, ny,
+                elliptic, frames, out):
+    """Contact frames, creepages and FASTSIM of ``m`` contacts in one pass.
+
+    ``frames`` ``(m, 3, 3)`` and ``out`` ``(m, 6)`` = ``(xi, eta, phi, Fx, Fy, Mz)`` are filled;
+    returns the index of a contact without a contact plane, else ``-1``.
+    """
+    bad = _contact_frames(n, R, direction, frames)
+    if bad >= 0:
+        return bad
+    _creepages(P, frames, c, v, w, V, out[:, 0:3])
+    for k in range(P.shape[0]):
+        xi, eta, phi = out[k, 0], out[k, 1], out[k, 2]
+        L1, L2, L3 = _flex_one(table, xi, eta, phi, a[k], b[k], N[k], mu[k], G[k], nu[k], kind)
+        fx, fy, mz = _fastsim_one(a[k], b[k], N[k], mu[k], xi, eta, phi, L1, L2, L3, nx, ny,
+                                  elliptic)
+        out[k, 3] = fx
+        out[k, 4] = fy
+        out[k, 5] = mz
+    return -1
+
+
+def _bcast(*arrays: np.ndarray) -> list[np.ndarray]:
+    """``np.broadcast_arrays`` with a fast path when the non-scalar arrays share one shape."""
+    shapes = {a.shape for a in arrays if a.ndim}
+    if len(shapes) <= 1:
+        shape = shapes.pop() if shapes else ()
+        return [a if a.shape == shape else np.full(shape, a) for a in arrays]
+    return list(np.broadcast_arrays(*arrays))
