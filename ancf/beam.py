@@ -67,7 +67,7 @@ def _unit(name: str, v) -> NDArray[np.float64]:
 
 
 def section_frame(tangents: ArrayLike, up: ArrayLike = (0.0, 0.0, 1.0)) -> tuple[NDArray, NDArray]:
-    """Cross-section directions ``(e_y, e_z)`` of unit tangents ``t`` (n, 3) and an up vector.
+    """Cross-section directions ``(e_y, e_z)`` of tangents ``t`` (n, 3) and up (3,) or (n, 3).
 
     ``e_z = (up - (up . t) t) / |...|`` (the up direction made normal to ``t``),
     ``e_y = e_z x t``, so ``(t, e_y, e_z)`` is right-handed and orthonormal.
@@ -79,12 +79,18 @@ def section_frame(tangents: ArrayLike, up: ArrayLike = (0.0, 0.0, 1.0)) -> tuple
     """
     t = np.asarray(tangents, dtype=float)
     t = t / np.linalg.norm(t, axis=1, keepdims=True)
-    u = _unit("up", up)
-    ez = u[None, :] - (t @ u)[:, None] * t
+    ua = _real_array("up", up)
+    if ua.shape == t.shape:
+        if not np.isfinite(ua).all():
+            raise MeshError("up vectors must be finite")
+        u = ua
+    else:
+        u = np.broadcast_to(_unit("up", up), t.shape)
+    ez = u - np.einsum("ij,ij->i", t, u)[:, None] * t
     n = np.linalg.norm(ez, axis=1)
     if (n < 1e-9).any():
         i = int(np.argmax(n < 1e-9))
-        raise MeshError(f"the tangent {t[i].tolist()} of node {i} is parallel to up = {u.tolist()}")
+        raise MeshError(f"the tangent {t[i].tolist()} of node {i} is parallel to up = {u[i].tolist()}")
     ez /= n[:, None]
     return np.cross(ez, t), ez
 
@@ -177,8 +183,9 @@ class BeamMesh(CableMesh):
         curve : CableMesh or scipy.interpolate.BSpline
             An ANCF cable mesh (its nodes and slopes are used, joints are refused) or a
             3D B-spline ``c(x)`` (then ``x`` gives the nodes).
-        up : (3,) float
-            Up direction; ``r_z`` is ``up`` made normal to the tangent, ``r_y = r_z x t``.
+        up : (3,) or (n, 3) float
+            Up direction (one, or one per node, e.g. a track frame's up axis under cant);
+            ``r_z`` is ``up`` made normal to the tangent, ``r_y = r_z x t``.
         x : (n,) float, optional
             Node parameters for a B-spline (default: its distinct interior knots and ends).
 
@@ -276,6 +283,25 @@ class BeamMesh(CableMesh):
             raise MeshError("local coordinates xi must lie in [0, 1]")
         e, xi = np.broadcast_arrays(e, xi)
         return self.evaluate(self._x0[e] + xi * self._lens[e], der)
+
+    def to_bspline(self) -> dict:
+        """Exact B-splines of the beam's fields: ``{"r": cubic centreline (ancf.to_bspline of
+        :meth:`centreline`), "r_y": ..., "r_z": ...}``, the section fields as degree-1
+        B-splines with the nodes as knots (``scipy.interpolate.BSpline``, same parameter).
+
+        Examples
+        --------
+        >>> b = BeamMesh.straight(1.0, 2).to_bspline()
+        >>> b["r_z"](0.3).round(12).tolist(), b["r"].k
+        ([0.0, 0.0, 1.0], 3)
+        """
+        from scipy.interpolate import BSpline
+
+        from ancf.bspline import to_bspline
+
+        t = np.concatenate([[self._x[0]], self._x, [self._x[-1]]])
+        return {"r": to_bspline(self.centreline()), "r_y": BSpline(t, self._r_y.copy(), 1),
+                "r_z": BSpline(t, self._r_z.copy(), 1)}
 
     def curvature(self, x):
         """Centreline curvature (:meth:`CableMesh.curvature` of :meth:`centreline`)."""

@@ -258,3 +258,16 @@ def test_dynamics_suddenly_applied_gravity():
     assert abs(tip[-1]) < 2e-2 * abs(static)
     E = res.kinetic + res.strain + res.potential
     assert np.ptp(E) < 1e-6 * res.strain.max()
+
+
+def test_to_bspline_reproduces_the_fields():
+    """The B-splines equal the mesh's centreline and section fields (a bent, twisted state)."""
+    sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
+    m = ancf.Model(BeamMesh.straight(2.0, 4), sec)
+    mesh = m.mesh.with_q(_random_state(m, 0.05, seed=5))
+    b = mesh.to_bspline()
+    x = np.linspace(0, 2, 37)
+    assert_allclose(b["r"](x), mesh.evaluate(x), atol=1e-13)
+    assert_allclose(b["r"].derivative()(x), mesh.evaluate(x, 1), atol=1e-12)
+    assert_allclose(b["r_y"](x), mesh.evaluate_gradient(x, "y"), atol=1e-14)
+    assert_allclose(b["r_z"](x), mesh.evaluate_gradient(x, "z"), atol=1e-14)
