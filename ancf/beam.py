@@ -328,6 +328,38 @@ class BeamMesh(CableMesh):
         return self.centreline().closest_point(points)
 
 
+def _clamp_rows(model, i: int) -> list:
+    """Constraint rows ``(dofs, coefficients, value)`` of the beam-theory clamp of node ``i``
+    (``Model.clamp(i, section="free")``): ``r`` fixed; ``n_k . r_x = 0`` for the two
+    normals ``n_k`` of the reference slope ``t0``; the section rotation fixed by
+    ``t0 . r_y = t0 . r_y0``, ``t0 . r_z = t0 . r_z0`` (bending) and
+    ``e_z0 . r_y - e_y0 . r_z = e_z0 . r_y0 - e_y0 . r_z0`` (twist), ``e_y0``, ``e_z0`` the
+    unit reference section vectors. Free: ``|r_x|`` and the section's stretches and in-plane
+    shear, so the clamp does not restrain the Poisson contraction (with every gradient fixed
+    the axial pull of Chrono's check converges only as ``1/n``: 0.957, 0.978, 0.989 of
+    ``F L / (E A)`` at 4, 8, 16 elements)."""
+    mesh = model.mesh
+    k = mesh.dofs_per_node
+    q = mesh.q
+    rows = []
+    for c in range(3):
+        rows.append((np.array([i * k + c]), np.array([1.0]), float(q[i * k + c])))
+    t0 = mesh.r_x[i] / np.linalg.norm(mesh.r_x[i])
+    ey = mesh.r_y[i] / np.linalg.norm(mesh.r_y[i])
+    ez = mesh.r_z[i] / np.linalg.norm(mesh.r_z[i])
+    n1 = np.cross(t0, ez)
+    n1 /= np.linalg.norm(n1)
+    n2 = np.cross(t0, n1)
+    dx, dy, dz = (np.arange(3) + i * k + 3 * v for v in (1, 2, 3))
+    for nv in (n1, n2):
+        rows.append((dx, nv, 0.0))
+    rows.append((dy, t0, float(t0 @ mesh.r_y[i])))
+    rows.append((dz, t0, float(t0 @ mesh.r_z[i])))
+    rows.append((np.concatenate([dy, dz]), np.concatenate([ez, -ey]),
+                 float(ez @ mesh.r_y[i] - ey @ mesh.r_z[i])))
+    return rows
+
+
 # ---------------------------------------------------------------------- options and system
 @dataclass(frozen=True)
 class BeamOptions:

@@ -540,15 +540,31 @@ class Model:
         self._system = None
 
     # ------------------------------------------------------------------ boundary conditions
-    def clamp(self, node: int) -> Model:
+    def clamp(self, node: int, section: str = "fixed") -> Model:
         """Clamp a node: position and slope **direction** fixed at their reference values.
 
         The length of the slope ``|r_x|`` stays free (the axial strain at the clamp is not
         prescribed), as Exudyn's cable clamp ``[1, 1, 0, 1]`` (ancf.md 4.1, 7). For a reference
         slope ``t0`` the constraints are ``r = r_ref`` and ``n_k . r_x = 0`` for two unit
-        vectors ``n_1, n_2`` normal to ``t0``. For ``Cable5``, ``r_xx`` stays free.
+        vectors ``n_1, n_2`` normal to ``t0``. For ``Cable5``, ``r_xx`` stays free
+        (``section`` does not apply to cables).
+
+        For a beam (:class:`ancf.BeamMesh`) ``section="fixed"`` (default) fixes all
+        gradients ``r_x``, ``r_y``, ``r_z``; ``section="free"`` fixes ``r``, the direction
+        of ``r_x`` and the rotation of the cross-section only, leaving the axial stretch and
+        the section's stretches and in-plane shear free (the clamp of beam theory, no
+        Poisson restraint; see :func:`ancf.beam._clamp_rows`).
         """
         i = self.node(node)
+        if self.mesh.element.section_vectors and section == "free":  # a beam (ancf.beam)
+            from ancf.beam import _clamp_rows
+
+            self._rows.extend(_clamp_rows(self, i))
+            self._bc.append(("clamp", i))
+            self._changed()
+            return self
+        if section not in ("fixed", "free"):
+            raise ParameterError(f"section must be 'fixed' or 'free', got {section!r}")
         self._pin_rows(i)
         if self.mesh.element.section_vectors:  # a beam: every gradient fixed (ancf.beam)
             for name in self.mesh.element.vector_names[1:]:

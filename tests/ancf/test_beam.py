@@ -271,3 +271,26 @@ def test_to_bspline_reproduces_the_fields():
     assert_allclose(b["r"].derivative()(x), mesh.evaluate(x, 1), atol=1e-12)
     assert_allclose(b["r_y"](x), mesh.evaluate_gradient(x, "y"), atol=1e-14)
     assert_allclose(b["r_z"](x), mesh.evaluate_gradient(x, "z"), atol=1e-14)
+
+
+def test_beam_theory_clamp_leaves_the_section_free():
+    """clamp(section="free"): the axial pull is exact at any element count (the full clamp
+    restrains the Poisson contraction: 1/n convergence), and the section rotation is held."""
+    inch = 0.0254
+    L, E = 20 * inch, 71.7e9
+    s = ancf.Section.rectangle(0.5 * inch, 0.125 * inch, E=E, nu=0.33, rho=2810)
+    ratios = {}
+    for sec_ in ("fixed", "free"):
+        r = []
+        for ne in (4, 8, 16):
+            m = ancf.Model(BeamMesh.straight(L, ne), s).clamp(0, section=sec_).point_force(-1, (10.0, 0, 0))
+            r.append((ancf.solve_static(m, steps=1).mesh.r[-1, 0] - L) / (10 * L / (E * s.A)))
+        ratios[sec_] = np.array(r)
+    assert_allclose(ratios["free"], 1.0, rtol=1e-4)
+    err = 1.0 - ratios["fixed"]
+    assert_allclose(np.polyfit(np.log([4, 8, 16]), np.log(err), 1)[0], -1.0, atol=0.1)
+    m = ancf.Model(BeamMesh.straight(L, 4), s).clamp(0, section="free").end_moment(-1, (0.5, 0.2, 0.3))
+    res = ancf.solve_static(m, steps=1).mesh
+    assert abs(res.r_y[0] @ res.r_x[0]) < 1e-12 and abs(res.r_z[0] @ res.r_x[0]) < 1e-12
+    with pytest.raises(ParameterError, match="section"):
+        ancf.Model(BeamMesh.straight(L, 4), s).clamp(0, section="loose")
