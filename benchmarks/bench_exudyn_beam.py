@@ -91,8 +91,8 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--elements", type=int, nargs="+", default=[8, 32, 128],
                    help="element counts to compare (default 8 32 128)")
-    p.add_argument("--ref-elements", type=int, default=512,
-                   help="element count of each code's converged reference (default 512)")
+    p.add_argument("--ref-elements", type=int, default=256,
+                   help="element count of each code's converged reference (default 256; Exudyn 1.13.6 fails to converge at 512)")
     p.add_argument("--steps", type=int, default=10, help="load steps (default 10)")
     a = p.parse_args(argv)
     try:
