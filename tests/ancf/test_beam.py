@@ -205,7 +205,6 @@ def test_mass_and_gravity_exact():
     mesh = BeamMesh.straight(2.0, 5)
     m = ancf.Model(mesh, s).gravity(9.81)
     S = m.system()
-    M = ancf.mass_matrix(m).toarray() if False else None
     Me = S.element_mass()
     # translation u = (1, 0, 0): kinetic 1/2 m |u|^2; rotation about x (omega = 1): 1/2 rho Ip L
     q = mesh.q.reshape(-1, 4, 3)
@@ -221,6 +220,14 @@ def test_mass_and_gravity_exact():
         T = sum(uf[ed[e]] @ Me[e] @ uf[ed[e]] for e in range(ed.shape[0]))
         assert_allclose(T, expect, rtol=1e-12)
     assert_allclose(S.dead.F.reshape(-1, 4, 3)[:, 0, 2].sum(), -s.rho * s.A * 2.0 * 9.81, rtol=1e-12)
+    # the public full-space functions agree with the System
+    q = _random_state(m, 0.02, seed=7)
+    f, K = ancf.elastic_forces(m, q)
+    r = S.residual(S.project(q), 0.0)
+    assert_allclose(S.reduce(f), r, rtol=0, atol=1e-9 * abs(r).max())
+    assert_allclose(ancf.strain_energy(m, q), S.strain_energy(S.project(q)), rtol=1e-12)
+    Mfull = ancf.mass_matrix(m)
+    assert_allclose(Mfull.sum(), sum(Me[e].sum() for e in range(ed.shape[0])), rtol=1e-12)
 
 
 def test_mesh_helpers_and_bad_input():
