@@ -13,11 +13,14 @@ Conventions (SI units, float64 throughout):
 Elements
 --------
 Cable3, Cable5 -- two-node Hermite cable elements (``ancf.elements``)
+Beam3243       -- fully parameterised two-node beam ``[r, r_x, r_y, r_z]`` (``ancf.beam``)
 
 Meshes and geometry
 -------------------
 CableMesh      -- mesh of cable elements; evaluation, curvature, torsion, frames, length;
                   its continuity record (``continuity``, ``c1_nodes``)
+BeamMesh       -- mesh of Beam3243 elements (``straight``, ``from_curve``,
+                  ``evaluate_gradient``); BeamOptions (locking remedies), BeamSystem
 interpolate    -- a mesh through nodal values (C1, C2-constrained cubic, or quintic),
                   recording its continuity
 fit            -- sample a parametric curve and interpolate it

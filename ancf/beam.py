@@ -21,8 +21,9 @@ A curved reference is stress-free (``F = I`` there). Locking remedies (see
 ``docs/beam.md`` for numbers):
 
 - **Poisson locking** (``poisson="split"``, default): the linear cross-section field cannot
-  show the thickness change of bending, so the full ``D`` makes bending too stiff by
-  ``1 / (1 - nu^2)``-type factors. The normal block of ``D`` is split into ``diag(E)``,
+  show the thickness change of bending, so the full ``D`` makes bending too stiff by up to
+  ``(1 - nu) / ((1 + nu)(1 - 2 nu))`` (1.35 at ``nu = 0.3``; measured: tip deflection
+  0.75 of beam theory at any element count). The normal block of ``D`` is split into ``diag(E)``,
   integrated over the volume, and the Poisson part ``D_v = D_nn - diag(E)``, integrated on
   the centreline only (the split of Chrono's 3243 and 3333, after Nachbagauer, Gruber &
   Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004). ``poisson="none"``: full ``D``.
@@ -386,6 +387,18 @@ class BeamOptions:
         slender elements) and turns to the full rule for stocky ones. ``None``: the plain rule.
     section_points : int
         Gauss points per direction over the equivalent rectangle (default 3: exact).
+
+    Examples
+    --------
+    >>> import ancf
+    >>> sec = ancf.Section.rectangle(0.2, 0.4, E=2.07e11, nu=0.3, rho=1.0)
+    >>> tips = []
+    >>> for opts in (BeamOptions(), BeamOptions(poisson="none")):
+    ...     m = ancf.Model(BeamMesh.straight(2.0, 8), sec, beam=opts).clamp(0)
+    ...     res = ancf.solve_static(m.end_moment(-1, (0.0, 2e6, 0.0)), steps=1)
+    ...     tips.append(round(float(-res.mesh.r[-1, 2] / (2e6 * 4 / (2 * sec.E * sec.I_y))), 3))
+    >>> tips  # tip deflection / beam theory: Poisson locking without the split
+    [1.0, 0.743]
     """
 
     poisson: str = "split"
