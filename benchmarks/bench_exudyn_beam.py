@@ -28,6 +28,8 @@ PAPER = np.array([0.15097103, 0.71056837])
 
 
 def ours(n, steps):
+    """Beam3243, all gradients of node 0 clamped; ((ux, uy) shortening positive, seconds of
+    set-up plus solve, coordinates)."""
     sec = ancf.Section.rectangle(H, W, E=E, nu=NU, rho=7800)
     t0 = time.perf_counter()
     m = ancf.Model(BeamMesh.straight(L, n), sec).clamp(0).point_force(-1, (0, F, 0))
@@ -38,10 +40,13 @@ def ours(n, steps):
 
 
 def exudyn_beam(n, steps):
+    """Exudyn ObjectANCFBeam (NodePointSlope23: r, r_y, r_z), all 9 coordinates of node 0
+    fixed, tip force on the last node; section stiffness diag(EA, GA ks, GA ks, GJ, EI_y,
+    EI_z) with J = I_y + I_z (Exudyn TestModels/ANCFBeamTest.py)."""
     import exudyn as exu
     from exudyn.itemInterface import (CoordinateConstraint, Force, MarkerNodeCoordinate,
-                                      MarkerNodePosition, NodePointSlope23, ObjectANCFBeam,
-                                      ObjectGround, MarkerBodyRigid)
+                                      MarkerNodePosition, NodePointGround, NodePointSlope23,
+                                      ObjectANCFBeam)
 
     A, Iz, Iy = H * W, W * H**3 / 12, H * W**3 / 12
     G = E / (2 * (1 + NU))
@@ -60,16 +65,11 @@ def exudyn_beam(n, steps):
     for i in range(n):
         mbs.AddObject(ObjectANCFBeam(nodeNumbers=[nodes[i], nodes[i + 1]], physicsLength=le,
                                      sectionData=sec, crossSectionPenaltyFactor=[1, 1, 1]))
-    gnd = mbs.AddObject(ObjectGround())
-    mg = mbs.AddMarker(MarkerBodyRigid(bodyNumber=gnd)) if False else None
-    from exudyn.itemInterface import MarkerBodyPosition
-
-    mgc = mbs.AddMarker(exu.itemInterface.MarkerNodeCoordinate(nodeNumber=nodes[0], coordinate=0))
-    nground = mbs.AddNode(exu.itemInterface.NodePointGround())
-    mgr = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nground, coordinate=0))
+    ground = mbs.AddNode(NodePointGround())
+    m_ground = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
     for c in range(9):
         mc = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nodes[0], coordinate=c))
-        mbs.AddObject(CoordinateConstraint(markerNumbers=[mgr, mc]))
+        mbs.AddObject(CoordinateConstraint(markerNumbers=[m_ground, mc]))
     mt = mbs.AddMarker(MarkerNodePosition(nodeNumber=nodes[-1]))
     mbs.AddLoad(Force(markerNumber=mt, loadVector=[0, F, 0]))
     mbs.Assemble()
@@ -84,7 +84,7 @@ def exudyn_beam(n, steps):
     mbs.SolveStatic(s)
     t = time.perf_counter() - t0
     u = np.asarray(mbs.GetNodeOutput(nodes[-1], exu.OutputVariableType.Displacement))
-    return np.array([-u[0], u[1]]) * np.array([1, 1]), t, len(mbs.systemData.GetODE2Coordinates())
+    return np.array([-u[0], u[1]]), t, len(mbs.systemData.GetODE2Coordinates())
 
 
 def main(argv=None):
@@ -93,7 +93,7 @@ def main(argv=None):
                    help="element counts to compare (default 8 32 128)")
     p.add_argument("--ref-elements", type=int, default=256,
                    help="element count of each code's converged reference (default 256; Exudyn 1.13.6 fails to converge at 512)")
-    p.add_argument("--steps", type=int, default=10, help="load steps (default 10)")
+    p.add_argument("--steps", type=int, default=10, help="load steps, both codes (default 10)")
     a = p.parse_args(argv)
     try:
         import exudyn  # noqa: F401
