@@ -301,3 +301,18 @@ def test_beam_theory_clamp_leaves_the_section_free():
     assert abs(res.r_y[0] @ res.r_x[0]) < 1e-12 and abs(res.r_z[0] @ res.r_x[0]) < 1e-12
     with pytest.raises(ParameterError, match="section"):
         ancf.Model(BeamMesh.straight(L, 4), s).clamp(0, section="loose")
+
+
+def test_princeton_beam_against_ansys():
+    """Princeton beam (Dowell & Traybar), F = 8.896 N at beta = 0, 45, 90 deg against the
+    ANSYS beam values of Obrezkov et al. (2022, Nonlinear Dyn 109), 32 elements."""
+    s = ancf.Section.rectangle(12.3777e-3, 3.2024e-3, E=71.7e9, nu=0.31, rho=2700)
+    s = s.replace(J=0.198 * (s.I_y + s.I_z), k_y=1.0, k_z=1.0)
+    ref = {0: (1.071418e-2, 0.0), 45: (8.837226e-3, 0.1089879), 90: (0.0, 0.1462460)}
+    for deg, (uy, uz) in ref.items():
+        b = np.radians(deg)
+        m = ancf.Model(BeamMesh.straight(0.508, 32), s).clamp(0)
+        m.point_force(-1, 8.896 * np.array([0.0, -np.cos(b), np.sin(b)]))
+        u = _tip(m, steps=10)[0]
+        assert_allclose(abs(u[1]), uy, rtol=2e-2, atol=1e-9)
+        assert_allclose(u[2], uz, rtol=5e-3, atol=1e-9)
