@@ -13,11 +13,14 @@ Conventions (SI units, float64 throughout):
 Elements
 --------
 Cable3, Cable5 -- two-node Hermite cable elements (``ancf.elements``)
+Beam3243       -- fully parameterised two-node beam ``[r, r_x, r_y, r_z]`` (``ancf.beam``)
 
 Meshes and geometry
 -------------------
 CableMesh      -- mesh of cable elements; evaluation, curvature, torsion, frames, length;
                   its continuity record (``continuity``, ``c1_nodes``)
+BeamMesh       -- mesh of Beam3243 elements (``straight``, ``from_curve``,
+                  ``evaluate_gradient``); BeamOptions (locking remedies), BeamSystem
 interpolate    -- a mesh through nodal values (C1, C2-constrained cubic, or quintic),
                   recording its continuity
 fit            -- sample a parametric curve and interpolate it
@@ -73,7 +76,8 @@ from ancf.bspline import (
     to_bspline,
 )
 from ancf.bspline_surface import BSplineSurface
-from ancf.elements import Cable3, Cable5
+from ancf.elements import Beam3243, Cable3, Cable5
+from ancf.beam import BeamMesh, BeamOptions, BeamSystem
 from ancf.errors import AncfError, BSplineError, ConvergenceError, MeshError, ParameterError
 from ancf.forces import elastic_forces, mass_matrix, strain_energy
 from ancf.geometry import arc_length, closest_point, curvature, fit, frenet, torsion
@@ -90,6 +94,10 @@ __all__ = [
     # elements
     "Cable3",
     "Cable5",
+    "Beam3243",
+    "BeamMesh",
+    "BeamOptions",
+    "BeamSystem",
     # meshes and geometry
     "CableMesh",
     "interpolate",
