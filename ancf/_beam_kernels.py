@@ -320,3 +320,18 @@ def _section_moments(q, mdofs, moments, alpha, beta, lam, jac, f_out, k_out):
                     k_out[m, i, 3 + j] = -lam * (-beta * e3[i] * b[j] - beta * me1 * eye)
                     k_out[m, 3 + i, j] = -lam * (alpha * e2[i] * a[j] + alpha * me1 * eye)
                     k_out[m, 3 + i, 3 + j] = -lam * (mx + alpha * e2[i] * b[j])
+
+
+@nb.njit(**JIT)
+def _banded_matvec(ab, kl, ku, x, out):
+    """``out = A x`` for ``A`` in LAPACK ``gbtrf`` storage (see ``ancf._kernels._reduce_banded``)."""
+    n = x.size
+    off = kl + ku
+    for i in range(n):
+        out[i] = 0.0
+    for j in range(n):
+        xj = x[j]
+        lo = max(0, j - ku)
+        hi = min(n, j + kl + 1)
+        for i in range(lo, hi):
+            out[i] += ab[off + i - j, j] * xj

@@ -687,7 +687,7 @@ class BeamSystem(System):
                 refresh = (not modified) or lu is None
                 r, K, _, _ = self.evaluate(d_mid, 1.0, jac=refresh)
                 res = r.copy()
-                _kernels._banded_matvec(Mb, self.kl, self.ku, acc, res)
+                _beam_kernels._banded_matvec(Mb, self.kl, self.ku, acc, res)
                 res += r
                 if refresh:
                     S = np.asfortranarray((1.0 - af) * K + c_m * Mb)
