@@ -16,10 +16,10 @@ import math
 import numba as nb
 import numpy as np
 
-from ancf._config import JIT
+from contact._config import JIT
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _fastsim_one(a, b, N, mu, xi, eta, phi, L1, L2, L3, nx, ny, elliptic):
     """FASTSIM (Kalker 1982) on one Hertz ellipse; returns ``(Fx, Fy, Mz)`` on the wheel.
 
@@ -87,7 +87,7 @@ def _fastsim_one(a, b, N, mu, xi, eta, phi, L1, L2, L3, nx, ny, elliptic):
 
 
 # ------------------------------------------------------------------ Carlson's integrals
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _rf(x, y, z):
     """Carlson's ``R_F(x, y, z)`` by duplication (Carlson 1995, Numer. Algorithms 10, §2)."""
     for _ in range(200):
@@ -111,7 +111,7 @@ def _rf(x, y, z):
     return (1.0 - E2 / 10.0 + E3 / 14.0 + E2 * E2 / 24.0 - 3.0 * E2 * E3 / 44.0) / math.sqrt(A)
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _rd(x, y, z):
     """Carlson's ``R_D(x, y, z)`` by duplication (Carlson 1995, §2)."""
     s = 0.0
@@ -146,7 +146,7 @@ def _rd(x, y, z):
 
 
 # ------------------------------------------------------------------ Hertz
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _log_ratio(t):
     """``log(B1/A1)`` of an ellipse with ``p = (minor/major)^2 = exp(t)``."""
     p = math.exp(t)
@@ -155,7 +155,7 @@ def _log_ratio(t):
     return math.log((3.0 * rf - rd) / (p * rd))
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _hertz_p(ratio):
     """``p = (minor/major)^2`` of the Hertz ellipse for the curvature ratio ``B1/A1 >= 1``.
 
@@ -188,46 +188,70 @@ def _hertz_p(ratio):
     return min(math.exp(t), 1.0)
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
+def _hertz_one(A, B, N, Es):
+    """Hertz ellipse of one contact: ``(a, b, pmax, approach, m, n)`` (``a`` along ``A``'s axis).
+
+    ``major^3 = N R_D / (2 pi E* A1)``, ``minor = major sqrt(p)``, ``pmax = 3N/(2 pi a b)``,
+    ``approach = 3 N R_F / (2 pi major E*)`` (Johnson 1985, §4.2; Carlson's ``R_F``, ``R_D`` at
+    ``(0, p, 1)``); ``m, n`` the semi-axes over ``(3N / (4 E* (A + B)))^(1/3)``.
+    """
+    a_major = A <= B
+    A1 = min(A, B)
+    p = _hertz_p(max(A, B) / A1)
+    rf = _rf(0.0, p, 1.0)
+    rd = _rd(0.0, p, 1.0)
+    major = (N * rd / (2.0 * math.pi * Es * A1)) ** (1.0 / 3.0)
+    minor = major * math.sqrt(p)
+    a = major if a_major else minor
+    b = minor if a_major else major
+    X = (3.0 * N / (4.0 * Es * (A + B))) ** (1.0 / 3.0)
+    return (a, b, 3.0 * N / (2.0 * math.pi * major * minor),
+            3.0 * N * rf / (2.0 * math.pi * major * Es), a / X, b / X)
+
+
+@nb.jit(**JIT)
+def _hertz_from_approach(A, B, d, Es):
+    """Load and ellipse of one contact from its approach ``d``: ``(N, a, b, pmax)``.
+
+    The inverse of :func:`_hertz_one`'s approach, ``N = (2 pi alpha E* d / (3 R_F))^(3/2)``
+    with ``alpha = (R_D / (2 pi E* A1))^(1/3)`` the major semi-axis per ``N^(1/3)``; one
+    eccentricity solve for both.
+    """
+    a_major = A <= B
+    A1 = min(A, B)
+    p = _hertz_p(max(A, B) / A1)
+    rf = _rf(0.0, p, 1.0)
+    rd = _rd(0.0, p, 1.0)
+    alpha = (rd / (2.0 * math.pi * Es * A1)) ** (1.0 / 3.0)
+    N = (2.0 * math.pi * alpha * Es * d / (3.0 * rf)) ** 1.5
+    major = alpha * N ** (1.0 / 3.0)
+    minor = major * math.sqrt(p)
+    a = major if a_major else minor
+    b = minor if a_major else major
+    return N, a, b, 3.0 * N / (2.0 * math.pi * a * b)
+
+
+@nb.jit(**JIT)
 def _hertz(A, B, N, Es, out):
     """Hertz ellipses: ``out[k] = (a, b, pmax, approach, m, n)`` for 1-D inputs of equal length."""
     for k in range(A.size):
-        a_major = A[k] <= B[k]
-        A1 = min(A[k], B[k])
-        p = _hertz_p(max(A[k], B[k]) / A1)
-        rf = _rf(0.0, p, 1.0)
-        rd = _rd(0.0, p, 1.0)
-        major = (N[k] * rd / (2.0 * math.pi * Es[k] * A1)) ** (1.0 / 3.0)
-        minor = major * math.sqrt(p)
-        if a_major:
-            out[k, 0] = major
-            out[k, 1] = minor
-        else:
-            out[k, 0] = minor
-            out[k, 1] = major
-        out[k, 2] = 3.0 * N[k] / (2.0 * math.pi * major * minor)
-        out[k, 3] = 3.0 * N[k] * rf / (2.0 * math.pi * major * Es[k])
-        X = (3.0 * N[k] / (4.0 * Es[k] * (A[k] + B[k]))) ** (1.0 / 3.0)
-        out[k, 4] = out[k, 0] / X
-        out[k, 5] = out[k, 1] / X
+        r = _hertz_one(A[k], B[k], N[k], Es[k])
+        for j in range(6):
+            out[k, j] = r[j]
     return out
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _hertz_load(A, B, d, Es, out):
     """Normal loads ``out[k]`` for the approaches ``d[k]`` (inverse of :func:`_hertz`)."""
     for k in range(A.size):
-        A1 = min(A[k], B[k])
-        p = _hertz_p(max(A[k], B[k]) / A1)
-        rf = _rf(0.0, p, 1.0)
-        rd = _rd(0.0, p, 1.0)
-        alpha = (rd / (2.0 * math.pi * Es[k] * A1)) ** (1.0 / 3.0)
-        out[k] = (2.0 * math.pi * alpha * Es[k] * d[k] / (3.0 * rf)) ** 1.5
+        out[k] = _hertz_from_approach(A[k], B[k], d[k], Es[k])[0]
     return out
 
 
 # ------------------------------------------------------------------ Kalker's coefficients
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _lagrange_inv(c0, c1, c2, nu):
     """Quadratic Lagrange in ``nu`` through 0, 0.25, 0.5 applied to ``1/C``."""
     inv = ((nu - 0.25) * (nu - 0.5) * 8.0 / c0 - (nu - 0.5) * nu * 16.0 / c1
@@ -235,7 +259,7 @@ def _lagrange_inv(c0, c1, c2, nu):
     return 1.0 / inv
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _table_row(table, case, g, nu, j):
     """Coefficient ``j`` (0..3) from the table at ``g`` in [0.1, 1] (linear), ``nu`` (Lagrange)."""
     t = min(max(g, 0.1), 1.0) * 10.0 - 1.0
@@ -251,7 +275,7 @@ def _table_row(table, case, g, nu, j):
     return _lagrange_inv(c0, c1, c2, nu)
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _asymptote(case, g, nu, j):
     """Kalker's asymptote of coefficient ``j`` for ``g -> 0`` (case 0: a << b, 1: a >> b)."""
     pi = math.pi
@@ -275,7 +299,7 @@ def _asymptote(case, g, nu, j):
     return 1.0
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _kalker_one(table, ratio, nu, j):
     """Kalker's coefficient ``j`` (0: C11, 1: C22, 2: C23, 3: C33) at ``a/b = ratio``."""
     case = 1 if ratio > 1.0 else 0
@@ -291,7 +315,7 @@ def _kalker_one(table, ratio, nu, j):
     return _asymptote(case, g, nu, j) * (1.0 + (edge / _asymptote(case, 0.1, nu, j) - 1.0) * w)
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _kalker(table, ratio, nu, out):
     """``out[k] = (C11, C22, C23, C33)`` for 1-D ``ratio``, ``nu`` of equal length."""
     for k in range(ratio.size):
@@ -301,7 +325,7 @@ def _kalker(table, ratio, nu, out):
 
 
 # ------------------------------------------------------------------ FASTSIM with its inputs
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _flex_one(table, xi, eta, phi, a, b, N, mu, G, nu, kind):
     """Flexibilities ``(L1, L2, L3)``; ``kind`` 0 three, 1 weighted mean, 2 blended."""
     c11 = _kalker_one(table, a / b, nu, 0)
@@ -334,7 +358,7 @@ def _flex_one(table, xi, eta, phi, a, b, N, mu, G, nu, kind):
     return (1.0 - w) * L1 + w * Lx, (1.0 - w) * L2 + w * Lx, (1.0 - w) * L3 + w * Lx
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _flex(table, xi, eta, phi, a, b, N, mu, G, nu, kind, out):
     """``out[k] = (L1, L2, L3)`` for 1-D inputs of equal length."""
     for k in range(a.size):
@@ -346,7 +370,7 @@ def _flex(table, xi, eta, phi, a, b, N, mu, G, nu, kind, out):
     return out
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _fastsim_all(table, xi, eta, phi, a, b, N, mu, G, nu, kind, nx, ny, elliptic, out):
     """FASTSIM with Kalker's flexibilities for many contacts (1-D inputs), ``out`` ``(m, 3)``."""
     for k in range(a.size):
@@ -361,7 +385,7 @@ def _fastsim_all(table, xi, eta, phi, a, b, N, mu, G, nu, kind, nx, ny, elliptic
 
 
 # ------------------------------------------------------------------ kinematics
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _contact_frames(n, R, direction, out):
     """Contact frames ``[t, l, n]``: ``n`` normalised, ``t`` the projection of ``R[:, :, 0]``.
 
@@ -388,7 +412,7 @@ def _contact_frames(n, R, direction, out):
     return -1
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _creepages(P, F, c, v, w, V, out):
     """``out[k] = (xi, eta, phi)``, ``v_P = v + w x (P - c)``; ``F`` ``(m, 3, 3)``."""
     for k in range(P.shape[0]):
@@ -403,20 +427,25 @@ def _creepages(P, F, c, v, w, V, out):
     return out
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
+def _combined_one(kw0, kw1, kr0, kr1, psi):
+    """``(A, B)``: eigenvalues of ``(K_w + R(psi) K_r R(psi)^T)/2``, ``A`` nearer ``x``."""
+    c = math.cos(psi)
+    s = math.sin(psi)
+    hxx = 0.5 * (kw0 + kr0 * c * c + kr1 * s * s)
+    hyy = 0.5 * (kw1 + kr0 * s * s + kr1 * c * c)
+    hxy = 0.5 * (kr0 - kr1) * s * c
+    mean = 0.5 * (hxx + hyy)
+    rad = math.hypot(0.5 * (hxx - hyy), hxy)
+    sign = 1.0 if hxx >= hyy else -1.0
+    return mean + sign * rad, mean - sign * rad
+
+
+@nb.jit(**JIT)
 def _combined(kw, kr, psi, out):
-    """``out[k] = (A, B)``: eigenvalues of ``(K_w + R(psi) K_r R(psi)^T)/2``, ``A`` nearer ``x``."""
+    """``out[k] = (A, B)`` of :func:`_combined_one` for ``kw``, ``kr`` ``(m, 2)``."""
     for k in range(kw.shape[0]):
-        c = math.cos(psi[k])
-        s = math.sin(psi[k])
-        hxx = 0.5 * (kw[k, 0] + kr[k, 0] * c * c + kr[k, 1] * s * s)
-        hyy = 0.5 * (kw[k, 1] + kr[k, 0] * s * s + kr[k, 1] * c * c)
-        hxy = 0.5 * (kr[k, 0] - kr[k, 1]) * s * c
-        mean = 0.5 * (hxx + hyy)
-        rad = math.hypot(0.5 * (hxx - hyy), hxy)
-        sign = 1.0 if hxx >= hyy else -1.0
-        out[k, 0] = mean + sign * rad
-        out[k, 1] = mean - sign * rad
+        out[k, 0], out[k, 1] = _combined_one(kw[k, 0], kw[k, 1], kr[k, 0], kr[k, 1], psi[k])
     return out
 
 
@@ -425,7 +454,7 @@ def _c(a) -> np.ndarray:
     return np.array(a, dtype=np.float64, order="C")
 
 
-@nb.njit(**JIT)
+@nb.jit(**JIT)
 def _tangential(table, n, R, direction, P, c, v, w, V, a, b, N, mu, G, nu, kind, nx, ny,
                 elliptic, frames, out):
     """Contact frames, creepages and FASTSIM of ``m`` contacts in one pass.

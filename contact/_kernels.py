@@ -18,6 +18,7 @@ import numba
 import numpy as np
 
 from contact._config import JIT
+from contact._creep_kernels import _combined_one, _hertz_from_approach
 
 # columns of one contact row
 C_YW = 0  # wheel profile lateral coordinate (m)
@@ -298,90 +299,6 @@ N_COLS_HERTZ = N_COLS + 12
 
 
 @numba.jit(**JIT)
-def _carlson_rf(x, y, z):
-    """Carlson's symmetric elliptic integral R_F (duplication; Carlson, Numer. Algorithms 10,
-    1995, algorithm 1)."""
-    for _ in range(100):
-        lam = math.sqrt(x * y) + math.sqrt(y * z) + math.sqrt(z * x)
-        x = 0.25 * (x + lam)
-        y = 0.25 * (y + lam)
-        z = 0.25 * (z + lam)
-        mu = (x + y + z) / 3.0
-        dx = 1.0 - x / mu
-        dy = 1.0 - y / mu
-        dz = 1.0 - z / mu
-        if max(abs(dx), abs(dy), abs(dz)) < 1e-4:
-            break
-    e2 = dx * dy - dz * dz
-    e3 = dx * dy * dz
-    return (1.0 - e2 / 10.0 + e3 / 14.0 + e2 * e2 / 24.0 - 3.0 * e2 * e3 / 44.0) / math.sqrt(mu)
-
-
-@numba.jit(**JIT)
-def _carlson_rd(x, y, z):
-    """Carlson's R_D (duplication; Carlson 1995, algorithm 4)."""
-    s = 0.0
-    f = 1.0
-    for _ in range(100):
-        lam = math.sqrt(x * y) + math.sqrt(y * z) + math.sqrt(z * x)
-        s += f / (math.sqrt(z) * (z + lam))
-        f *= 0.25
-        x = 0.25 * (x + lam)
-        y = 0.25 * (y + lam)
-        z = 0.25 * (z + lam)
-        mu = (x + y + 3.0 * z) / 5.0
-        dx = 1.0 - x / mu
-        dy = 1.0 - y / mu
-        dz = 1.0 - z / mu
-        if max(abs(dx), abs(dy), abs(dz)) < 1e-4:
-            break
-    ea = dx * dy
-    eb = dz * dz
-    ec = ea - eb
-    ed = ea - 6.0 * eb
-    ee = ed + ec + ec
-    t = (1.0 + ed * (-3.0 / 14.0 + 9.0 / 88.0 * ed - 4.5 / 26.0 * dz * ee)
-         + dz * (ee / 6.0 + dz * (-9.0 / 22.0 * ec + dz * 3.0 / 26.0 * ea)))
-    return 3.0 * s + f * t / (mu * math.sqrt(mu))
-
-
-@numba.jit(**JIT)
-def _log_ratio(t):
-    p = math.exp(t)
-    rf = _carlson_rf(0.0, p, 1.0)
-    rd = _carlson_rd(0.0, p, 1.0)
-    return math.log((3.0 * rf - rd) / (p * rd))
-
-
-@numba.jit(**JIT)
-def _hertz_p(ratio):
-    """``p = (minor/major)^2`` of the Hertz ellipse for a curvature ratio ``>= 1``:
-    ``(3 R_F - R_D)/(p R_D) = ratio`` (Johnson 1985, section 4.2), bracketed Newton in log p."""
-    if ratio <= 1.0:
-        return 1.0
-    target = math.log(ratio)
-    lo = math.log(min(1.0, ratio ** -2.0 * 1e-3))
-    hi = 0.0
-    t = max(lo, min(hi, -4.0 / 3.0 * target))
-    h = 1e-7
-    for _ in range(60):
-        f = _log_ratio(t) - target
-        if f > 0.0:
-            lo = t
-        else:
-            hi = t
-        df = (_log_ratio(t + h) - _log_ratio(t - h)) / (2.0 * h)
-        tn = t - f / df
-        if not (lo < tn < hi) or not math.isfinite(tn):
-            tn = 0.5 * (lo + hi)
-        if abs(tn - t) <= 1e-14 * max(1.0, abs(t)) or f == 0.0:
-            t = tn
-            break
-        t = tn
-    return min(math.exp(t), 1.0)
-
-
-@numba.jit(**JIT)
 def _hertz_row(row, yaw, Es, floor):
     """Relative curvatures, load from the penetration and the ellipse of one contact row."""
     dzr = row[C_DZR]
@@ -401,16 +318,7 @@ def _hertz_row(row, yaw, Es, floor):
     row[C_KR1] = kr1
     if kw1 + kr1 < floor:
         kr1 = floor - kw1
-    c = math.cos(yaw)
-    s = math.sin(yaw)
-    hxx = 0.5 * (kw0 + kr0 * c * c + kr1 * s * s)
-    hyy = 0.5 * (kw1 + kr0 * s * s + kr1 * c * c)
-    hxy = 0.5 * (kr0 - kr1) * s * c
-    mean = 0.5 * (hxx + hyy)
-    rad = math.hypot(0.5 * (hxx - hyy), hxy)
-    sg = 1.0 if hxx >= hyy else -1.0
-    A = mean + sg * rad
-    B = mean - sg * rad
+    A, B = _combined_one(kw0, kw1, kr0, kr1, yaw)
     row[C_A] = A
     row[C_B] = B
     row[C_N] = 0.0
@@ -420,22 +328,11 @@ def _hertz_row(row, yaw, Es, floor):
     d = row[C_PEN]
     if d <= 0.0 or A <= 0.0 or B <= 0.0:
         return
-    a_major = A <= B
-    ratio = B / A if a_major else A / B
-    p = _hertz_p(ratio)
-    rf = _carlson_rf(0.0, p, 1.0)
-    rd = _carlson_rd(0.0, p, 1.0)
-    amin = min(A, B)
-    alpha = (rd / (2.0 * math.pi * Es * amin)) ** (1.0 / 3.0)
-    N = (2.0 * math.pi * alpha * Es * d / (3.0 * rf)) ** 1.5
-    major = alpha * N ** (1.0 / 3.0)
-    minor = major * math.sqrt(p)
-    a = major if a_major else minor
-    b = minor if a_major else major
+    N, a, b, pmax = _hertz_from_approach(A, B, d, Es)
     row[C_N] = N
     row[C_SA] = a
     row[C_SB] = b
-    row[C_PMAX] = 3.0 * N / (2.0 * math.pi * a * b)
+    row[C_PMAX] = pmax
 
 
 @numba.jit(**JIT)
