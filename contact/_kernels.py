@@ -18,7 +18,7 @@ import numba
 import numpy as np
 
 from contact._config import JIT
-from contact._creep_kernels import _combined_one, _hertz_from_approach
+from contact._creep_kernels import _combined_one, _fastsim_one, _flex_one, _hertz_from_approach
 
 # columns of one contact row
 C_YW = 0  # wheel profile lateral coordinate (m)
@@ -368,3 +368,185 @@ def _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, ry
         counts[w] = cnt
         for k in range(cnt):
             _hertz_row(out[w, k], yaw, Es, floor)
+
+
+# ---------------------------------------------------------------------- creep (hot path)
+# columns of a creep row filled by :func:`_evaluate_creep` (vectors in global coordinates
+# unless named track)
+K_XI, K_ETA, K_PHI = 0, 1, 2  # creepages (-, -, 1/m)
+K_FX, K_FY, K_MZ = 3, 4, 5  # creep forces (N) and spin moment (N m) on the wheel, contact frame
+K_P = 6  # contact point (3)
+K_T = 9  # contact frame: rolling direction t (3), lateral l (3), normal n (3)
+K_L = 12
+K_N = 15
+K_FT = 18  # force Fx t + Fy l + N n on the wheel in the track frame (3)
+K_MT = 21  # spin moment Mz n in the track frame (3)
+N_CREEP = 24
+
+
+@numba.jit(**JIT)
+def _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu, kind, nx, ny,
+                  elliptic):
+    """Creepages and FASTSIM forces of every contact at the pitch rate ``rate``; returns the
+    total rolling moment ``sum ((P - c) x (Fx t + Fy l) + Mz n) . axle`` of the loaded ones."""
+    w = w0 + rate * axle
+    moment = 0.0
+    for s in range(2):
+        for k in range(counts[s]):
+            cr = creep[s, k]
+            r0 = cr[K_P] - c[0]
+            r1 = cr[K_P + 1] - c[1]
+            r2 = cr[K_P + 2] - c[2]
+            u0 = v[0] + w[1] * r2 - w[2] * r1
+            u1 = v[1] + w[2] * r0 - w[0] * r2
+            u2 = v[2] + w[0] * r1 - w[1] * r0
+            xi = (u0 * cr[K_T] + u1 * cr[K_T + 1] + u2 * cr[K_T + 2]) / V
+            eta = (u0 * cr[K_L] + u1 * cr[K_L + 1] + u2 * cr[K_L + 2]) / V
+            phi = (w[0] * cr[K_N] + w[1] * cr[K_N + 1] + w[2] * cr[K_N + 2]) / V
+            cr[K_XI] = xi
+            cr[K_ETA] = eta
+            cr[K_PHI] = phi
+            N = out[s, k, C_N]
+            fx = 0.0
+            fy = 0.0
+            mz = 0.0
+            if N > 0.0:
+                a = out[s, k, C_SA]
+                b = out[s, k, C_SB]
+                L1, L2, L3 = _flex_one(table, xi, eta, phi, a, b, N, mu, G, nu, kind)
+                fx, fy, mz = _fastsim_one(a, b, N, mu, xi, eta, phi, L1, L2, L3, nx, ny,
+                                          elliptic)
+                f0 = fx * cr[K_T] + fy * cr[K_L]
+                f1 = fx * cr[K_T + 1] + fy * cr[K_L + 1]
+                f2 = fx * cr[K_T + 2] + fy * cr[K_L + 2]
+                moment += ((r1 * f2 - r2 * f1) * axle[0] + (r2 * f0 - r0 * f2) * axle[1]
+                           + (r0 * f1 - r1 * f0) * axle[2])
+                moment += mz * (cr[K_N] * axle[0] + cr[K_N + 1] * axle[1]
+                                + cr[K_N + 2] * axle[2])
+            cr[K_FX] = fx
+            cr[K_FY] = fy
+            cr[K_MZ] = mz
+    return moment
+
+
+@numba.jit(**JIT)
+def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, rzs, rdzs,
+                    rddzs, rkls, nrs, Es, floor, prominence, window, refine_abs, stride,
+                    origins, local_frames, profile_frames, A, R, rates, solve, xtol, table, mu,
+                    G, nu, kind, nx, ny, elliptic, direction, out, counts, creep):
+    """Search, Hertz, contact frames, creepages and FASTSIM of a wheelset at one pose.
+
+    :func:`_evaluate_wheelset` fills ``out``/``counts``; per contact the point and the rail
+    normal follow from the rail-local row (``origins (2, 3)``, ``local_frames (2, 3, 3)``), the
+    contact frame from the rail's own ``profile_frames (2, 3, 3)`` (first axis projected onto
+    the contact plane, times ``direction``). The wheelset centre is ``R + A (0, y, rbar + z)``,
+    its velocity ``V t + v_y j + v_z k`` and angular velocity ``roll t + yaw k + rate axle``
+    (``rates = (V, v_y, v_z, yaw, roll, rate)`` in the track frame ``A = [t, j, k]``). With
+    ``solve`` the pitch rate is the root of the total rolling moment (Illinois regula falsi,
+    bracket widened around ``V / r_mean``). ``creep (2, max_contacts, N_CREEP)``.
+
+    Returns ``(rate, status)``: status 0 done, 1 no loaded contact, 2 no bracket found.
+    """
+    _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, rzs, rdzs,
+                       rddzs, rkls, nrs, Es, floor, prominence, window, refine_abs, stride,
+                       out, counts)
+    y, z, roll, yaw, pitch = pose[0], pose[1], pose[2], pose[3], pose[4]
+    cz, sz = math.cos(yaw), math.sin(yaw)
+    cx, sx = math.cos(roll), math.sin(roll)
+    # axle direction B[:, 1] of B = Rz Rx Ry (pitch does not move the axle)
+    ax_loc = np.array([-sz * cx, cz * cx, sx])
+    axle = A @ ax_loc
+    c = R + A @ np.array([0.0, y, rbar + z])
+    V = rates[0]
+    v = V * A[:, 0] + rates[1] * A[:, 1] + rates[2] * A[:, 2]
+    w0 = rates[4] * A[:, 0] + rates[3] * A[:, 2]
+    rsum = 0.0
+    nload = 0
+    for s in range(2):
+        F = local_frames[s]
+        T = profile_frames[s]
+        for k in range(counts[s]):
+            row = out[s, k]
+            cr = creep[s, k]
+            dzr = row[C_DZR]
+            cc = 1.0 / math.sqrt(1.0 + dzr * dzr)
+            X, Y, Zr = row[C_X], row[C_Y], row[C_ZR]
+            nl1, nl2 = -dzr * cc, cc
+            p = np.empty(3)
+            n = np.empty(3)
+            for i in range(3):
+                p[i] = origins[s, i] + F[i, 0] * X + F[i, 1] * Y + F[i, 2] * Zr
+                n[i] = F[i, 1] * nl1 + F[i, 2] * nl2
+                cr[K_P + i] = p[i]
+                cr[K_N + i] = n[i]
+            d = T[0, 0] * n[0] + T[1, 0] * n[1] + T[2, 0] * n[2]
+            t = np.empty(3)
+            for i in range(3):
+                t[i] = T[i, 0] - d * n[i]
+            tn = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
+            for i in range(3):
+                cr[K_T + i] = direction * t[i] / tn
+            cr[K_L] = n[1] * cr[K_T + 2] - n[2] * cr[K_T + 1]
+            cr[K_L + 1] = n[2] * cr[K_T] - n[0] * cr[K_T + 2]
+            cr[K_L + 2] = n[0] * cr[K_T + 1] - n[1] * cr[K_T]
+            if row[C_N] > 0.0:
+                q = p - c
+                qa = q[0] * axle[0] + q[1] * axle[1] + q[2] * axle[2]
+                rsum += math.sqrt(max(0.0, q[0] * q[0] + q[1] * q[1] + q[2] * q[2] - qa * qa))
+                nload += 1
+    rate = rates[5]
+    status = 0
+    if solve:
+        if nload == 0:
+            return rate, 1
+        base = V / (rsum / nload)
+        lo, hi = 0.98 * base, 1.02 * base
+        mlo = _creep_forces(table, out, counts, creep, c, v, w0, axle, lo, V, mu, G, nu, kind,
+                            nx, ny, elliptic)
+        mhi = _creep_forces(table, out, counts, creep, c, v, w0, axle, hi, V, mu, G, nu, kind,
+                            nx, ny, elliptic)
+        found = mlo * mhi <= 0.0
+        for _ in range(12):
+            if found:
+                break
+            lo, hi = base - 2.0 * (base - lo), base + 2.0 * (hi - base)
+            mlo = _creep_forces(table, out, counts, creep, c, v, w0, axle, lo, V, mu, G, nu,
+                                kind, nx, ny, elliptic)
+            mhi = _creep_forces(table, out, counts, creep, c, v, w0, axle, hi, V, mu, G, nu,
+                                kind, nx, ny, elliptic)
+            found = mlo * mhi <= 0.0
+        if not found:
+            return rate, 2
+        # Illinois: regula falsi, the weight of an end kept twice halved (both ends converge)
+        tol = xtol * base
+        rate = hi
+        prev = lo
+        for _ in range(200):
+            rate = (lo * mhi - hi * mlo) / (mhi - mlo)
+            m = _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu,
+                              kind, nx, ny, elliptic)
+            if m * mhi < 0.0:
+                lo, mlo = hi, mhi
+            else:
+                mlo *= 0.5
+            hi, mhi = rate, m
+            if m == 0.0 or abs(hi - lo) <= tol or abs(rate - prev) <= 1e-3 * tol:
+                break
+            prev = rate
+    _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu, kind, nx, ny,
+                  elliptic)
+    # track-frame force and spin moment
+    for s in range(2):
+        for k in range(counts[s]):
+            cr = creep[s, k]
+            N = out[s, k, C_N]
+            for i in range(3):
+                ft = 0.0
+                mt = 0.0
+                for j in range(3):
+                    g = cr[K_FX] * cr[K_T + j] + cr[K_FY] * cr[K_L + j] + N * cr[K_N + j]
+                    ft += A[j, i] * g
+                    mt += A[j, i] * cr[K_MZ] * cr[K_N + j]
+                cr[K_FT + i] = ft
+                cr[K_MT + i] = mt
+    return rate, status

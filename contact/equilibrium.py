@@ -24,6 +24,7 @@ Conformal contacts (flange root on the gauge corner) can have a lateral relative
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -32,12 +33,16 @@ from numpy.typing import NDArray
 from contact import _kernels as K
 from contact import hertz
 from contact._config import TOL
-from contact.errors import ConvergenceError, LoadError, MaterialError
+from contact.errors import ConvergenceError, CreepError, LoadError, MaterialError, NoContactError
+from contact.kalker import KALKER_TABLE
+
+_BOUNDS = ("parabolic", "elliptic")
+_FLEX = ("three", "weighted", "blended")  # kernel codes of contact._creep_kernels._flex_one
 from contact.search import SIDES, ContactSet, TrackSection, wheelset_contacts
 from contact.wheels import Wheelset, WheelsetPose
 
-__all__ = ["Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact",
-           "rigid_contact", "equilibrium", "CURVATURE_FLOOR"]
+__all__ = ["Material", "NormalContact", "Equilibrium", "ContactEvaluator", "WheelsetCreep",
+           "normal_contact", "rigid_contact", "equilibrium", "CURVATURE_FLOOR"]
 
 #: smallest lateral curvature sum k_wheel + k_rail (1/m) used for Hertz (conformal contacts)
 CURVATURE_FLOOR = 2.0
@@ -72,6 +77,15 @@ class Material:
             raise MaterialError(f"G={G} Pa: expected a positive shear modulus")
         E = 2.0 * G * (1.0 + float(nu))
         return replace(m, E1=E, E2=E)
+
+    @property
+    def kalker_constants(self) -> tuple[float, float]:
+        """Combined shear modulus and Poisson ratio of Kalker's theory:
+        ``2/G = 1/G1 + 1/G2``, ``nu = (G/2)(nu1/G1 + nu2/G2)`` (Kalker 1990, §1.6)."""
+        G1 = self.E1 / (2.0 * (1.0 + self.nu1))
+        G2 = self.E2 / (2.0 * (1.0 + self.nu2))
+        G = 2.0 / (1.0 / G1 + 1.0 / G2)
+        return float(G), float(0.5 * G * (self.nu1 / G1 + self.nu2 / G2))
 
 
 @dataclass(frozen=True)
@@ -293,6 +307,55 @@ def equilibrium(wheelset: Wheelset, section: TrackSection, loads: tuple[float, f
         f"{float(np.max(np.abs(r) / q23))}", residual=float(np.max(np.abs(r) / q23)))
 
 
+@dataclass(frozen=True)
+class WheelsetCreep:
+    """Normal and tangential contact of both wheels from :meth:`ContactEvaluator.evaluate_creep`.
+
+    Arrays are ``(2, max_contacts, ...)`` (wheel 0 left, 1 right); row ``k`` of wheel ``w`` is
+    a contact for ``k < counts[w]`` (by increasing gap, as :meth:`ContactEvaluator.evaluate`);
+    rows with ``N == 0`` (gap minima that do not penetrate) carry creepages but no forces.
+    Views of the evaluator's buffers: copy to keep them past the next evaluation.
+
+    Attributes
+    ----------
+    counts : (2,) int
+    rows : (2, max_contacts, n_columns) float
+        The search and Hertz rows (:attr:`ContactEvaluator.columns`).
+    N, a, b : (2, max_contacts) float
+        Normal force (N) and Hertz semi-axes (m, ``a`` rolling direction).
+    xi, eta, phi : (2, max_contacts) float
+        Creepages (-, -, 1/m) in the contact frames.
+    Fx, Fy, Mz : (2, max_contacts) float
+        Creep forces (N) and spin moment (N m) on the wheel in the contact frames.
+    points : (2, max_contacts, 3) float
+        Contact points on the rails (global).
+    frames : (2, max_contacts, 3, 3) float
+        Contact frames, columns ``[t, l, n]`` (global).
+    force_track, moment_track : (2, max_contacts, 3) float
+        ``Fx t + Fy l + N n`` (N) and ``Mz n`` (N m) on the wheel in the track frame
+        ``[t, j, k]`` at the station.
+    pitch_rate : float
+        Rotation rate about the axle used (rad/s; solved when not given).
+    """
+
+    counts: NDArray[np.int64]
+    rows: NDArray[np.float64]
+    N: NDArray[np.float64]
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    xi: NDArray[np.float64]
+    eta: NDArray[np.float64]
+    phi: NDArray[np.float64]
+    Fx: NDArray[np.float64]
+    Fy: NDArray[np.float64]
+    Mz: NDArray[np.float64]
+    points: NDArray[np.float64]
+    frames: NDArray[np.float64]
+    force_track: NDArray[np.float64]
+    moment_track: NDArray[np.float64]
+    pitch_rate: float
+
+
 class ContactEvaluator:
     """Fast evaluation of a wheelset's contact (search and Hertz) at one station.
 
@@ -349,6 +412,14 @@ class ContactEvaluator:
         self._stride = max(1, int(round(tol.scan_step / tol.wheel_step)))
         self._out = np.zeros((2, tol.max_contacts, K.N_COLS_HERTZ))
         self._counts = np.zeros(2, dtype=np.int64)
+        # tangential contact (:meth:`evaluate_creep`)
+        self._origins = np.ascontiguousarray(np.stack([r.origin for r in rs]))
+        self._frames = np.ascontiguousarray(np.stack([r.frame for r in rs]))
+        self._pframes = np.ascontiguousarray(np.stack([r.profile_frame for r in rs]))
+        self._A = np.ascontiguousarray(section.A, dtype=np.float64)
+        self._R = np.ascontiguousarray(section.R, dtype=np.float64)
+        self._kalker = material.kalker_constants
+        self._creep = np.zeros((2, tol.max_contacts, K.N_CREEP))
 
     def evaluate(self, pose: WheelsetPose) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
         """Contacts of both wheels at ``pose``.
@@ -368,3 +439,106 @@ class ContactEvaluator:
                              t.prominence, t.report_window, t.refine_abs, self._stride,
                              self._out, self._counts)
         return self._out, self._counts
+
+    def evaluate_creep(self, pose: WheelsetPose, V: float, lateral_rate: float = 0.0,
+                        vertical_rate: float = 0.0, yaw_rate: float = 0.0, roll_rate: float = 0.0,
+                        pitch_rate: float | None = None, mu: float = 0.3, nx: int = 20,
+                        ny: int | None = None, bound: str = "parabolic",
+                        flexibility: str = "blended", direction: float = 1.0,
+                        xtol: float = 1e-12) -> WheelsetCreep:
+        """Search, Hertz, creepages and FASTSIM of both wheels at ``pose`` in one kernel call.
+
+        The contact points and normals of :meth:`evaluate`; contact frames from each rail's own
+        profile frame (:func:`contact.creepage.contact_frames`); the creepages of the wheelset's
+        rigid motion (:func:`contact.creepage.creepages`, reference speed ``V``); FASTSIM with
+        Kalker's flexibilities on every loaded contact (:func:`contact.creep.fastsim`), G and nu
+        from :attr:`Material.kalker_constants`.  Equal to those public functions applied in turn
+        (tested).
+
+        Parameters
+        ----------
+        pose : WheelsetPose
+        V : float
+            Forward speed along the track tangent (m/s, > 0), the creepages' reference speed.
+        lateral_rate, vertical_rate : float
+            Centre velocity along the track's ``j`` and ``k`` (m/s).
+        yaw_rate, roll_rate : float
+            Angular rates about ``k`` and ``t`` (rad/s).
+        pitch_rate : float, optional
+            Rotation rate about the axle (rad/s).  ``None``: the rate at which the total rolling
+            moment of the creep forces vanishes (free rolling, as the Manchester benchmark;
+            Illinois regula falsi to ``xtol`` relative).
+        mu : float
+            Coulomb friction coefficient (>= 0).
+        nx, ny, bound, flexibility
+            As in :func:`contact.creep.fastsim` (``nx`` 20 here).
+        direction : float
+            ``+1`` or ``-1``, as in :func:`contact.creepage.contact_frames`.
+
+        Returns
+        -------
+        WheelsetCreep
+
+        Raises
+        ------
+        CreepError
+            Non-finite or non-positive speed, non-finite rates, ``mu < 0``, bad grid or options.
+        NoContactError
+            ``pitch_rate=None`` and no loaded contact; ConvergenceError when no rate brackets the
+            zero moment.
+
+        Examples
+        --------
+        See ``benchmarks/bench_creep.py``.
+        """
+        vals = [V, lateral_rate, vertical_rate, yaw_rate, roll_rate,
+                0.0 if pitch_rate is None else pitch_rate, mu, xtol]
+        try:
+            vals = [float(x) for x in vals]
+        except (TypeError, ValueError):
+            raise CreepError(f"speed, rates, mu and xtol must be numbers, got {vals!r}") from None
+        for name, x in zip(("V", "lateral_rate", "vertical_rate", "yaw_rate", "roll_rate",
+                            "pitch_rate", "mu", "xtol"), vals):
+            if not math.isfinite(x):
+                raise CreepError(f"{name}={x}: expected a finite number")
+        if not vals[0] > 0.0:
+            raise CreepError(f"V={vals[0]} m/s: expected a positive forward speed")
+        if vals[6] < 0.0:
+            raise CreepError(f"mu={vals[6]}: expected a friction coefficient >= 0")
+        if not vals[7] > 0.0:
+            raise CreepError(f"xtol={vals[7]}: expected a positive tolerance")
+        ny = nx if ny is None else ny
+        for name, k in (("nx", nx), ("ny", ny)):
+            if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)) or k < 1:
+                raise CreepError(f"grid size {name} must be an integer >= 1, got {k!r}")
+        if bound not in _BOUNDS:
+            raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
+        if flexibility not in _FLEX:
+            raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
+        if direction not in (1.0, -1.0):
+            raise CreepError(f"direction must be +1 or -1, got {direction!r}")
+        p = np.array([pose.y, pose.z, pose.roll, pose.yaw, pose.pitch])
+        t = self.tol
+        G, nu = self._kalker
+        rate, status = K._evaluate_creep(
+            p, self._rbar, self._e, self._Q, self._q0, *self._w, self._nw, self._r0, *self._r,
+            self._nr, self._Es, CURVATURE_FLOOR, t.prominence, t.report_window, t.refine_abs,
+            self._stride, self._origins, self._frames, self._pframes, self._A, self._R,
+            np.array(vals[:6]), pitch_rate is None, vals[7], KALKER_TABLE, vals[6], G, nu,
+            _FLEX.index(flexibility), int(nx), int(ny), bound == "elliptic", float(direction),
+            self._out, self._counts, self._creep)
+        if status == 1:
+            raise NoContactError(f"no loaded contact at lateral shift y={pose.y} m: the pitch rate "
+                                 "of zero rolling moment is undefined")
+        if status == 2:
+            raise ConvergenceError("no pitch rate found with a sign change of the rolling moment "
+                                   f"around V/r = {vals[0] / self._rbar} rad/s", residual=np.nan)
+        o, c = self._out, self._creep
+        return WheelsetCreep(
+            counts=self._counts, rows=o, N=o[:, :, K.C_N], a=o[:, :, K.C_SA], b=o[:, :, K.C_SB],
+            xi=c[:, :, K.K_XI], eta=c[:, :, K.K_ETA], phi=c[:, :, K.K_PHI], Fx=c[:, :, K.K_FX],
+            Fy=c[:, :, K.K_FY], Mz=c[:, :, K.K_MZ], points=c[:, :, K.K_P:K.K_P + 3],
+            frames=np.stack([c[:, :, K.K_T:K.K_T + 3], c[:, :, K.K_L:K.K_L + 3],
+                             c[:, :, K.K_N:K.K_N + 3]], axis=-1),
+            force_track=c[:, :, K.K_FT:K.K_FT + 3], moment_track=c[:, :, K.K_MT:K.K_MT + 3],
+            pitch_rate=float(rate))

@@ -136,3 +136,100 @@ def test_contact_evaluator_equals_search_plus_hertz(manchester, y, yaw):
         assert_allclose(r[:, C["sa"]], nc.a, rtol=1e-10, atol=1e-15)
         assert_allclose(r[:, C["sb"]], nc.b, rtol=1e-10, atol=1e-15)
         assert_allclose(r[:, C["pmax"]], nc.pmax, rtol=1e-10, atol=1e-3)
+
+
+# ---------------------------------------------------------------------- creep fast path
+def _manchester_setup():
+    from track.alignment import Alignment, Line
+    from track.profiles import RailProfile
+    from track.rails import RailPair
+    from track.surface import rail_surfaces
+
+    from contact.search import TrackSection
+    from contact.wheels import WheelProfile, Wheelset, WheelsetPose
+
+    rails = RailPair(Alignment([Line(10.0)]))
+    rail = RailProfile.uic60("1:40").placed_for_gauge(1.435, 2 * rails.left.half_gauge)
+    section = TrackSection(rail_surfaces(rails, rail), 5.0)
+    wheel = WheelProfile.s1002()
+    ws = Wheelset(wheel, wheel, back_to_back=1.360, flange_back=-0.070, radius=0.46,
+                  pose=WheelsetPose(station=5.0))
+    return ws, section
+
+
+@pytest.mark.parametrize("shift, solve, direction", [(5e-3, True, -1.0), (2e-3, False, 1.0)])
+def test_evaluate_creep_equals_step_by_step(shift, solve, direction):
+    from contact.creep import fastsim, to_track
+    from contact.creepage import contact_frames, creepages, solve_pitch_rate, wheelset_velocity
+    from contact.equilibrium import ContactEvaluator, Material, equilibrium
+    from contact.wheels import WheelsetPose
+
+    ws, sec = _manchester_setup()
+    mat = Material.from_shear(82e9, 0.28)
+    pose = WheelsetPose(station=5.0, y=-shift, yaw=-2.4 * shift)
+    eq = equilibrium(ws, sec, (1e4, 1e4), pose, mat)
+    V, ydot, psidot, mu = 3.0, 0.01, 0.02, 0.3
+    rate0 = None if solve else 1.01 * V / 0.46
+    ev = ContactEvaluator(ws, sec, mat)
+    r = ev.evaluate_creep(eq.pose, V, lateral_rate=ydot, yaw_rate=psidot, pitch_rate=rate0,
+                          mu=mu, nx=16, ny=12, direction=direction)
+    # step by step with the public functions, loaded contacts of both wheels
+    P, n, R, a, b, N, idx = [], [], [], [], [], [], []
+    for w, s in enumerate(("left", "right")):
+        nc = eq[s]
+        for k in range(len(nc.contacts)):
+            if nc.N[k] > 0:
+                P.append(nc.contacts.position[k])
+                n.append(nc.contacts.normal[k])
+                R.append(sec.rails[s].profile_frame)
+                a.append(nc.a[k])
+                b.append(nc.b[k])
+                N.append(nc.N[k])
+                # the evaluator's row of the same contact (rows are by gap, not by position)
+                j = np.argmin(np.abs(r.rows[w, :r.counts[w], ev.columns["yw"]]
+                                     - nc.contacts.wheel_y[k]))
+                idx.append((w, j))
+    P, n, a, b, N = map(np.array, (P, n, a, b, N))
+    F = contact_frames(n, np.array(R), direction=direction)
+    axle = sec.A @ eq.pose.rotation()[:, 1]
+    c = sec.R + sec.A @ np.array([0.0, eq.pose.y, 0.46 + eq.pose.z])
+    v, om = wheelset_velocity(sec.A, V, lateral_rate=ydot, yaw_rate=psidot)
+    G, nu = mat.kalker_constants
+
+    def forces(xi, eta, phi):
+        f = fastsim(xi, eta, phi, a, b, N, mu, G, nu, nx=16, ny=12)
+        return f.Fx, f.Fy, f.Mz
+
+    if solve:
+        rate, _ = solve_pitch_rate(P, F, c, v, om, axle, forces, V=V)
+    else:
+        rate = rate0
+    cr = creepages(P, F, c, v, om + rate * axle, V)
+    f = fastsim(cr.xi, cr.eta, cr.phi, a, b, N, mu, G, nu, nx=16, ny=12)
+    force, moment = to_track(f, N, np.einsum("ji,mjk->mik", sec.A, F))
+    assert_allclose(r.pitch_rate, rate, rtol=1e-10)
+    w_, j_ = np.array(idx).T
+    assert_allclose(r.N[w_, j_], N, rtol=1e-10)
+    assert_allclose(r.points[w_, j_], P, atol=1e-12)
+    assert_allclose(r.frames[w_, j_], F, atol=1e-12)
+    for got, want in ((r.xi, cr.xi), (r.eta, cr.eta), (r.phi * 0.46, cr.phi * 0.46)):
+        assert_allclose(got[w_, j_], want, atol=1e-11)
+    for got, want in ((r.Fx, f.Fx), (r.Fy, f.Fy)):
+        assert_allclose(got[w_, j_], want, rtol=1e-7, atol=1e-6)
+    assert_allclose(r.Mz[w_, j_], f.Mz, rtol=1e-7, atol=1e-9)
+    assert_allclose(r.force_track[w_, j_], force, rtol=1e-7, atol=1e-6)
+    assert_allclose(r.moment_track[w_, j_], moment, rtol=1e-7, atol=1e-9)
+
+
+@pytest.mark.parametrize("kw", [dict(V=0.0), dict(V=np.nan), dict(mu=-0.1), dict(nx=0),
+                                dict(bound="box"), dict(flexibility="x"), dict(direction=2.0),
+                                dict(yaw_rate=np.inf)])
+def test_evaluate_creep_bad_input(kw):
+    from contact.equilibrium import ContactEvaluator
+    from contact.errors import CreepError
+
+    ws, sec = _manchester_setup()
+    ev = ContactEvaluator(ws, sec)
+    args = dict(V=2.0) | kw
+    with pytest.raises(CreepError):
+        ev.evaluate_creep(ws.pose, **args)

@@ -45,6 +45,39 @@ def test_manchester_example(tmp_path):
     assert set(data) == {"cases"}
     assert all(keys <= set(p) for c in data["cases"] for p in c["left"] + c["right"])
     assert {"y_mm", "yaw_mrad", "delta_r_mm", "left", "right"} <= set(data["cases"][0])
+    # tangential fields, benchmark sign convention: xi > 0 on the right wheel (larger rolling
+    # radius), < 0 on the left, eta > 0 on both (positive shift and yaw)
+    for c in data["cases"]:
+        for p in c["left"] + c["right"]:
+            assert len(p["creep"]) == 3 and all(np.isfinite([p["Fx"], p["Fy"], *p["creep"]]))
+    for c in data["cases"][1:]:
+        main = {s: max(c[s], key=lambda p: p["N"]) for s in ("left", "right")}
+        assert main["right"]["creep"][0] > 0.0 > main["left"]["creep"][0]
+        assert main["right"]["creep"][1] > 0.0 and main["left"]["creep"][1] > 0.0
+
+
+def test_manchester_creep_is_linear_theory_at_small_creepage():
+    """With a friction far above saturation FASTSIM is Kalker's linear theory, in the
+    benchmark's convention too: Fx = -G c^2 C11 xi, Fy = -G c^2 (C22 eta + c C23 phi)."""
+    from contact.equilibrium import Material, equilibrium
+    from contact.kalker import linear_forces
+    from contact.wheels import WheelsetPose
+
+    mod = load("manchester_benchmark")
+    ws, section, _ = mod.setup()
+    G, nu = 82e9, 0.28
+    pose = WheelsetPose(station=mod.STATION, y=-2e-3, yaw=-4.8e-3)
+    eq = equilibrium(ws, section, (1e4, 1e4), pose, Material.from_shear(G, nu))
+    rows, rate = mod.creep_forces(eq, section, ws, V=2.0, mu=100.0, G=G, nu=nu, nx=200)
+    for s in ("left", "right"):
+        nc = eq[s]
+        on = nc.N > 0
+        c = mod._contacts(nc, 0.0, rows[s])
+        xi, eta, phi = (np.array([p["creep"][j] for p in c]) for j in range(3))
+        Fx, Fy, _ = linear_forces(xi, eta, phi * 1e3, nc.a[on], nc.b[on], G, nu)
+        assert_allclose([p["Fx"] for p in c], Fx, rtol=1e-2)  # grid error 0.5 %
+        assert_allclose([p["Fy"] for p in c], Fy, rtol=1e-2)
+    assert 2.0 / 0.47 < rate < 2.0 / 0.45
 
 
 def test_en15302_example(tmp_path):
