@@ -11,7 +11,14 @@ Run by hand: ``python benchmarks/bench_creep.py [--grid 40] [--wheelset-grid 20]
    default): Hertz ellipses from curvatures, contact frames, creepages and FASTSIM
    ``wheelset-grid`` squared on every contact, against the same chain with the naive FASTSIM.
    The contact search itself is not part of this chain (it belongs to ``contact.search``).
-3. With ``--accuracy``: FASTSIM's fitted grid-convergence orders, the pure longitudinal creep
+3. The full wheelset evaluation (Manchester geometry: S1002 on UIC60 1:40, 3 mm shift,
+   7.2 mrad yaw, about 10 kN per wheel, V = 2 m/s, mu = 0.3): contact search, Hertz, contact
+   frames from each rail's profile frame, creepages and FASTSIM ``wheelset-grid`` squared on
+   every contact in one call (:meth:`contact.equilibrium.ContactEvaluator.evaluate_creep`),
+   at a given pitch rate (the multibody case) and with the free-rolling pitch rate solved,
+   against a naive numpy version of the whole chain written here (brute-force locus search on
+   a ``--naive-step`` grid, ``contact.hertz``, numpy frames and creepages, the naive FASTSIM).
+4. With ``--accuracy``: FASTSIM's fitted grid-convergence orders, the pure longitudinal creep
    curve of CONTACT's "tractcurv" example against its published FASTSIM values, and a long
    strip against Carter's 2-D theory summed over strips.
 """
@@ -23,7 +30,15 @@ import time
 
 import numpy as np
 
+import importlib.util
+import os
+from dataclasses import replace
+from pathlib import Path
+
+from contact import hertz
 from contact._creep_kernels import _fastsim_all, _fastsim_one
+from contact.equilibrium import CURVATURE_FLOOR, ContactEvaluator, Material, rigid_contact
+from contact.kalker import coefficients
 from contact.creep import contact_creep, fastsim, flexibilities
 from contact.kalker import KALKER_TABLE
 from contact.creepage import contact_frames, creepages, wheelset_velocity
@@ -159,11 +174,128 @@ def bench_wheelset(grid: int, m: int, repeat: int) -> dict:
                 diff=diff)
 
 
+def _bench_contact():
+    path = Path(__file__).resolve().parent / "bench_contact.py"
+    spec = importlib.util.spec_from_file_location("bench_contact", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def naive_wheelset_creep(naive, pose, V, rate, mu, grid):
+    """The whole chain in numpy: brute-force locus search on the naive grid of
+    ``bench_contact.NaiveContact``, Hertz (``contact.hertz``), contact frames from each rail's
+    profile frame, creepages and the naive FASTSIM; per wheel ``(y_w, N, xi, eta, phi, Fx, Fy)``
+    of its loaded contacts."""
+    ws, sec, m = naive.ws, naive.sec, naive.mat
+    place = sec.placements(ws, [pose])
+    e = ws.taping_line_offset
+    B = pose.rotation()
+    axle = sec.A @ B[:, 1]
+    c = sec.R + sec.A @ np.array([0.0, pose.y, np.mean(ws.radii) + pose.z])
+    v = V * sec.A[:, 0]
+    w = rate * axle
+    Gk, nuk = m.kalker_constants
+    out = {}
+    for side, r0 in zip(("left", "right"), ws.radii):
+        M, o = place[side][0][0], place[side][1][0]
+        y, z, dz, ddz = naive.wheel[side]
+        t = M[0]
+        R = np.hypot(t[0], t[2])
+        th = np.arctan2(t[2], t[0]) + np.arcsin(np.clip(-dz * t[1] / R, -1, 1))
+        rho = r0 - z
+        L = np.stack([rho * np.sin(th), e + y, -rho * np.cos(th)], axis=1) @ M.T + o
+        yr, zr, dzr, ddzr = naive.rail
+        inside = (L[:, 1] > yr[0]) & (L[:, 1] < yr[-1])
+        g = np.where(inside, L[:, 2] - np.interp(L[:, 1], yr, zr), np.inf)
+        i = np.flatnonzero((g[1:-1] < g[:-2]) & (g[1:-1] <= g[2:])
+                           & np.isfinite(g[:-2]) & np.isfinite(g[2:])) + 1
+        i = i[g[i] <= g[i].min() + 2e-3]
+        Y = L[i, 1]
+        s_dzr = np.interp(Y, yr, dzr)
+        cr = 1 / np.sqrt(1 + s_dzr**2)
+        cw = 1 / np.sqrt(1 + dz[i] ** 2)
+        pen = -g[i] * cr
+        i, Y, s_dzr, cr, cw, pen = (q[pen > 0] for q in (i, Y, s_dzr, cr, cw, pen))
+        kw = np.stack([cw / rho[i], ddz[i] * cw**3], axis=1)
+        kr = np.stack([np.zeros_like(Y), -np.interp(Y, yr, ddzr) * cr**3], axis=1)
+        kr[:, 1] = np.where(kw[:, 1] + kr[:, 1] < CURVATURE_FLOOR, CURVATURE_FLOOR - kw[:, 1],
+                            kr[:, 1])
+        A_, B_ = hertz.combined_curvatures(kw, kr, abs(pose.yaw))
+        N = hertz.load_from_approach(A_, B_, pen, m.E1, m.nu1, m.E2, m.nu2)
+        el = hertz.ellipse(A_, B_, N, m.E1, m.nu1, m.E2, m.nu2)
+        rail = sec.rails[side]
+        loc = np.stack([L[i, 0], Y, np.interp(Y, yr, zr)], axis=1)
+        P = rail.origin + loc @ rail.frame.T
+        n = np.stack([np.zeros_like(Y), -s_dzr * cr, cr], axis=1) @ rail.frame.T
+        T = rail.profile_frame[:, 0]
+        tt = T - (n @ T)[:, None] * n
+        tt /= np.linalg.norm(tt, axis=1)[:, None]
+        ll = np.cross(n, tt)
+        vP = v + np.cross(w, P - c)
+        xi, eta, phi = (vP * tt).sum(1) / V, (vP * ll).sum(1) / V, (n @ w) / V
+        C = coefficients(el.a / el.b, nuk)
+        L1 = 8 * el.a / (3 * C.C11 * Gk)
+        L2 = 8 * el.a / (3 * C.C22 * Gk)
+        L3 = np.pi * el.a * np.sqrt(el.a / el.b) / (4 * C.C23 * Gk)
+        F = np.array([naive_fastsim(xi[k], eta[k], phi[k], el.a[k], el.b[k], N[k], mu, L1[k],
+                                    L2[k], L3[k], grid, grid, False) for k in range(N.size)])
+        out[side] = np.column_stack([y[i], N, xi, eta, phi, F[:, 0], F[:, 1]])
+    return out
+
+
+def bench_full(grid: int, repeat: int, naive_step: float) -> dict:
+    """Both Manchester poses: 3 mm / 7.2 mrad (tread contacts) and 5 mm / 12 mrad (the right
+    wheel on tread and flange root)."""
+    return {f"{y * 1e3:g}mm": _bench_full_pose(grid, repeat, naive_step, y, 2.4 * y)
+            for y in (3e-3, 5e-3)}
+
+
+def _bench_full_pose(grid: int, repeat: int, naive_step: float, shift: float,
+                     yaw: float) -> dict:
+    bc = _bench_contact()
+    ws, sec, rail = bc.setup()
+    mat = Material.from_shear(G, NU)
+    ev = ContactEvaluator(ws, sec, mat)
+    naive = bc.NaiveContact(ws, sec, rail, naive_step, mat)
+    V, mu = 2.0, 0.3
+    rigid, _ = rigid_contact(ws, sec, bc.WheelsetPose(station=bc.STATION, y=-shift, yaw=-yaw))
+    pose = replace(rigid, z=rigid.z - 5e-5)
+    solved = ev.evaluate_creep(pose, V, mu=mu, nx=grid, flexibility="three")
+    rate = solved.pitch_rate
+    t_fast = bc.median_time(lambda: ev.evaluate_creep(pose, V, pitch_rate=rate, mu=mu, nx=grid,
+                                                      flexibility="three"), repeat)
+    t_solve = bc.median_time(lambda: ev.evaluate_creep(pose, V, mu=mu, nx=grid,
+                                                       flexibility="three"), repeat)
+    t_normal = bc.median_time(lambda: ev.evaluate(pose), repeat)
+    t_naive = bc.median_time(lambda: naive_wheelset_creep(naive, pose, V, rate, mu, grid),
+                             max(3, repeat // 50))
+    r = ev.evaluate_creep(pose, V, pitch_rate=rate, mu=mu, nx=grid, flexibility="three")
+    ref = naive_wheelset_creep(naive, pose, V, rate, mu, grid)
+    C = ContactEvaluator.columns
+    dev = 0.0
+    for w, side in enumerate(("left", "right")):
+        k = int(np.argmax(r.N[w, :r.counts[w]]))
+        q = ref[side][int(np.argmax(ref[side][:, 1]))]
+        assert abs(r.rows[w, k, C["yw"]] - q[0]) < 1e-5
+        scale = mu * r.N[w, k]
+        dev = max(dev, abs(r.Fx[w, k] - q[5]) / scale, abs(r.Fy[w, k] - q[6]) / scale)
+    print(f"== full wheelset evaluation (search, Hertz, frames, creepages, FASTSIM {grid} x "
+          f"{grid} on {int(r.counts.sum())} contacts; {shift * 1e3:g} mm, {yaw * 1e3:g} mrad), "
+          f"median of {repeat}")
+    print(f"  evaluate_creep, given pitch rate  {t_fast * 1e3:7.3f} ms   (search + Hertz "
+          f"alone {t_normal * 1e3:.3f} ms)")
+    print(f"  evaluate_creep, pitch rate solved {t_solve * 1e3:7.3f} ms")
+    print(f"  naive numpy chain (grid {naive_step * 1e6:.0f} um) {t_naive * 1e3:9.2f} ms")
+    print(f"  ratio naive / given rate {t_naive / t_fast:7.0f}   naive / solved "
+          f"{t_naive / t_solve:6.0f}   main contacts: max |dF| / (mu N) {dev:.1e}")
+    return dict(fast_ms=t_fast * 1e3, solved_ms=t_solve * 1e3, normal_ms=t_normal * 1e3,
+                naive_ms=t_naive * 1e3, ratio=t_naive / t_fast, ratio_solved=t_naive / t_solve,
+                dev=dev)
+
+
 def accuracy() -> dict:
     """Grid convergence orders, the tractcurv curve and the Carter strip limit."""
-    import importlib.util
-    from pathlib import Path
-
     from contact.creep import shen_hedrick_elkins
 
     out: dict = {}
@@ -216,9 +348,11 @@ def accuracy() -> dict:
 
 
 def main(grid: int = 40, wheelset_grid: int = 20, contacts: int = 4, repeat: int = 200,
-         with_accuracy: bool = False) -> dict:
+         with_accuracy: bool = False, naive_step: float = 2e-6) -> dict:
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     out = dict(fastsim=bench_fastsim(grid, repeat),
-               wheelset=bench_wheelset(wheelset_grid, contacts, repeat))
+               wheelset=bench_wheelset(wheelset_grid, contacts, repeat),
+               full=bench_full(wheelset_grid, repeat, naive_step))
     if with_accuracy:
         out["accuracy"] = accuracy()
     return out
@@ -236,5 +370,7 @@ if __name__ == "__main__":
                    help="repeats, the best time is reported (default 200)")
     p.add_argument("--accuracy", action="store_true",
                    help="also print convergence orders and the creep-curve comparisons")
+    p.add_argument("--naive-step", type=float, default=2.0,
+                   help="grid of the naive numpy contact search, um (default 2)")
     a = p.parse_args()
-    main(a.grid, a.wheelset_grid, a.contacts, a.repeat, a.accuracy)
+    main(a.grid, a.wheelset_grid, a.contacts, a.repeat, a.accuracy, a.naive_step * 1e-6)

@@ -443,7 +443,8 @@ def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, 
     its velocity ``V t + v_y j + v_z k`` and angular velocity ``roll t + yaw k + rate axle``
     (``rates = (V, v_y, v_z, yaw, roll, rate)`` in the track frame ``A = [t, j, k]``). With
     ``solve`` the pitch rate is the root of the total rolling moment (Illinois regula falsi,
-    bracket widened around ``V / r_mean``). ``creep (2, max_contacts, N_CREEP)``.
+    bracket ``V / r_mean (1 -+ 1e-3)`` stepped out by doubling).
+    ``creep (2, max_contacts, N_CREEP)``.
 
     Returns ``(rate, status)``: status 0 done, 1 no loaded contact, 2 no bracket found.
     """
@@ -500,20 +501,28 @@ def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, 
         if nload == 0:
             return rate, 1
         base = V / (rsum / nload)
-        lo, hi = 0.98 * base, 1.02 * base
+        width = 1e-3 * base
+        lo, hi = base - width, base + width
         mlo = _creep_forces(table, out, counts, creep, c, v, w0, axle, lo, V, mu, G, nu, kind,
                             nx, ny, elliptic)
         mhi = _creep_forces(table, out, counts, creep, c, v, w0, axle, hi, V, mu, G, nu, kind,
                             nx, ny, elliptic)
         found = mlo * mhi <= 0.0
-        for _ in range(12):
+        for _ in range(30):
             if found:
                 break
-            lo, hi = base - 2.0 * (base - lo), base + 2.0 * (hi - base)
-            mlo = _creep_forces(table, out, counts, creep, c, v, w0, axle, lo, V, mu, G, nu,
-                                kind, nx, ny, elliptic)
-            mhi = _creep_forces(table, out, counts, creep, c, v, w0, axle, hi, V, mu, G, nu,
-                                kind, nx, ny, elliptic)
+            # step out on the side of the smaller moment (the root lies beyond it)
+            width *= 2.0
+            if abs(mhi) < abs(mlo):
+                lo, mlo = hi, mhi
+                hi = hi + width
+                mhi = _creep_forces(table, out, counts, creep, c, v, w0, axle, hi, V, mu, G,
+                                    nu, kind, nx, ny, elliptic)
+            else:
+                hi, mhi = lo, mlo
+                lo = max(lo - width, 0.5 * lo)
+                mlo = _creep_forces(table, out, counts, creep, c, v, w0, axle, lo, V, mu, G,
+                                    nu, kind, nx, ny, elliptic)
             found = mlo * mhi <= 0.0
         if not found:
             return rate, 2

@@ -420,6 +420,19 @@ class ContactEvaluator:
         self._R = np.ascontiguousarray(section.R, dtype=np.float64)
         self._kalker = material.kalker_constants
         self._creep = np.zeros((2, tol.max_contacts, K.N_CREEP))
+        o, c = self._out, self._creep
+        st = c.strides
+        self._creep_views = WheelsetCreep(
+            counts=self._counts, rows=o, N=o[:, :, K.C_N], a=o[:, :, K.C_SA],
+            b=o[:, :, K.C_SB], xi=c[:, :, K.K_XI], eta=c[:, :, K.K_ETA], phi=c[:, :, K.K_PHI],
+            Fx=c[:, :, K.K_FX], Fy=c[:, :, K.K_FY], Mz=c[:, :, K.K_MZ],
+            points=c[:, :, K.K_P:K.K_P + 3],
+            # columns t, l, n stored one after the other: frames[w, k, i, j] = c[w, k, K_T + 3j + i]
+            frames=np.lib.stride_tricks.as_strided(
+                c[:, :, K.K_T:], shape=(2, tol.max_contacts, 3, 3),
+                strides=(st[0], st[1], st[2], 3 * st[2]), writeable=False),
+            force_track=c[:, :, K.K_FT:K.K_FT + 3], moment_track=c[:, :, K.K_MT:K.K_MT + 3],
+            pitch_rate=0.0)
 
     def evaluate(self, pose: WheelsetPose) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
         """Contacts of both wheels at ``pose``.
@@ -533,12 +546,4 @@ class ContactEvaluator:
         if status == 2:
             raise ConvergenceError("no pitch rate found with a sign change of the rolling moment "
                                    f"around V/r = {vals[0] / self._rbar} rad/s", residual=np.nan)
-        o, c = self._out, self._creep
-        return WheelsetCreep(
-            counts=self._counts, rows=o, N=o[:, :, K.C_N], a=o[:, :, K.C_SA], b=o[:, :, K.C_SB],
-            xi=c[:, :, K.K_XI], eta=c[:, :, K.K_ETA], phi=c[:, :, K.K_PHI], Fx=c[:, :, K.K_FX],
-            Fy=c[:, :, K.K_FY], Mz=c[:, :, K.K_MZ], points=c[:, :, K.K_P:K.K_P + 3],
-            frames=np.stack([c[:, :, K.K_T:K.K_T + 3], c[:, :, K.K_L:K.K_L + 3],
-                             c[:, :, K.K_N:K.K_N + 3]], axis=-1),
-            force_track=c[:, :, K.K_FT:K.K_FT + 3], moment_track=c[:, :, K.K_MT:K.K_MT + 3],
-            pitch_rate=float(rate))
+        return replace(self._creep_views, pitch_rate=float(rate))
