@@ -71,9 +71,13 @@ class NaiveContact:
         yr = np.linspace(lo, hi, int((hi - lo) / step) + 1)
         self.rail = (yr, rail.z(yr), rail.z(yr, der=1), rail.z(yr, der=2))
 
-    def evaluate(self, pose: WheelsetPose):
+    def minima(self, pose: WheelsetPose):
+        """Per wheel the gap minima of the locus of every wheel sample: a dict of the sample
+        indices ``i``, rail-local points ``L``, rail slopes ``dzr``, penetrations ``pen`` and
+        the curvatures ``kw``, ``kr`` (the rail's lateral one floored as in the package)."""
         place = self.sec.placements(self.ws, [pose])
         e = self.ws.taping_line_offset
+        yr, zr, dzr, ddzr = self.rail
         out = {}
         for side, r0 in zip(("left", "right"), self.ws.radii):
             M, o = place[side][0][0], place[side][1][0]
@@ -84,7 +88,6 @@ class NaiveContact:
             rho = r0 - z
             p = np.stack([rho * np.sin(th), e + y, -rho * np.cos(th)], axis=1)
             L = p @ M.T + o
-            yr, zr, dzr, ddzr = self.rail
             inside = (L[:, 1] > yr[0]) & (L[:, 1] < yr[-1])
             g = np.where(inside, L[:, 2] - np.interp(L[:, 1], yr, zr), np.inf)
             i = np.flatnonzero((g[1:-1] < g[:-2]) & (g[1:-1] <= g[2:])
@@ -94,20 +97,26 @@ class NaiveContact:
             s_dzr = np.interp(Y, yr, dzr)
             cr = 1 / np.sqrt(1 + s_dzr**2)
             cw = 1 / np.sqrt(1 + dz[i] ** 2)
-            pen = -g[i] * cr
             kw = np.stack([cw / rho[i], ddz[i] * cw**3], axis=1)
             kr = np.stack([np.zeros_like(Y), -np.interp(Y, yr, ddzr) * cr**3], axis=1)
             kr[:, 1] = np.where(kw[:, 1] + kr[:, 1] < CURVATURE_FLOOR,
                                 CURVATURE_FLOOR - kw[:, 1], kr[:, 1])
+            out[side] = dict(i=i, L=L[i], dzr=s_dzr, pen=-g[i] * cr, kw=kw, kr=kr)
+        return out
+
+    def evaluate(self, pose: WheelsetPose):
+        out = {}
+        for side, q in self.minima(pose).items():
+            pen = q["pen"]
             on = pen > 0
-            N = np.zeros(i.size)
-            a = np.zeros(i.size)
+            N = np.zeros(pen.size)
+            a = np.zeros(pen.size)
             if np.any(on):
-                A, B = hertz.combined_curvatures(kw[on], kr[on], abs(pose.yaw))
+                A, B = hertz.combined_curvatures(q["kw"][on], q["kr"][on], abs(pose.yaw))
                 m = self.mat
                 N[on] = hertz.load_from_approach(A, B, pen[on], m.E1, m.nu1, m.E2, m.nu2)
                 a[on] = hertz.ellipse(A, B, N[on], m.E1, m.nu1, m.E2, m.nu2).a
-            out[side] = (y[i], pen, N, a)
+            out[side] = (self.wheel[side][0][q["i"]], pen, N, a)
         return out
 
 

@@ -188,44 +188,24 @@ def naive_wheelset_creep(naive, pose, V, rate, mu, grid):
     profile frame, creepages and the naive FASTSIM; per wheel ``(y_w, N, xi, eta, phi, Fx, Fy)``
     of its loaded contacts."""
     ws, sec, m = naive.ws, naive.sec, naive.mat
-    place = sec.placements(ws, [pose])
-    e = ws.taping_line_offset
     B = pose.rotation()
     axle = sec.A @ B[:, 1]
     c = sec.R + sec.A @ np.array([0.0, pose.y, np.mean(ws.radii) + pose.z])
     v = V * sec.A[:, 0]
     w = rate * axle
     Gk, nuk = m.kalker_constants
+    yr, zr = naive.rail[:2]
     out = {}
-    for side, r0 in zip(("left", "right"), ws.radii):
-        M, o = place[side][0][0], place[side][1][0]
-        y, z, dz, ddz = naive.wheel[side]
-        t = M[0]
-        R = np.hypot(t[0], t[2])
-        th = np.arctan2(t[2], t[0]) + np.arcsin(np.clip(-dz * t[1] / R, -1, 1))
-        rho = r0 - z
-        L = np.stack([rho * np.sin(th), e + y, -rho * np.cos(th)], axis=1) @ M.T + o
-        yr, zr, dzr, ddzr = naive.rail
-        inside = (L[:, 1] > yr[0]) & (L[:, 1] < yr[-1])
-        g = np.where(inside, L[:, 2] - np.interp(L[:, 1], yr, zr), np.inf)
-        i = np.flatnonzero((g[1:-1] < g[:-2]) & (g[1:-1] <= g[2:])
-                           & np.isfinite(g[:-2]) & np.isfinite(g[2:])) + 1
-        i = i[g[i] <= g[i].min() + 2e-3]
-        Y = L[i, 1]
-        s_dzr = np.interp(Y, yr, dzr)
+    for side, q in naive.minima(pose).items():
+        on = q["pen"] > 0
+        i, L, s_dzr, pen, kw, kr = (q[k][on] for k in ("i", "L", "dzr", "pen", "kw", "kr"))
+        Y = L[:, 1]
         cr = 1 / np.sqrt(1 + s_dzr**2)
-        cw = 1 / np.sqrt(1 + dz[i] ** 2)
-        pen = -g[i] * cr
-        i, Y, s_dzr, cr, cw, pen = (q[pen > 0] for q in (i, Y, s_dzr, cr, cw, pen))
-        kw = np.stack([cw / rho[i], ddz[i] * cw**3], axis=1)
-        kr = np.stack([np.zeros_like(Y), -np.interp(Y, yr, ddzr) * cr**3], axis=1)
-        kr[:, 1] = np.where(kw[:, 1] + kr[:, 1] < CURVATURE_FLOOR, CURVATURE_FLOOR - kw[:, 1],
-                            kr[:, 1])
         A_, B_ = hertz.combined_curvatures(kw, kr, abs(pose.yaw))
         N = hertz.load_from_approach(A_, B_, pen, m.E1, m.nu1, m.E2, m.nu2)
         el = hertz.ellipse(A_, B_, N, m.E1, m.nu1, m.E2, m.nu2)
         rail = sec.rails[side]
-        loc = np.stack([L[i, 0], Y, np.interp(Y, yr, zr)], axis=1)
+        loc = np.stack([L[:, 0], Y, np.interp(Y, yr, zr)], axis=1)
         P = rail.origin + loc @ rail.frame.T
         n = np.stack([np.zeros_like(Y), -s_dzr * cr, cr], axis=1) @ rail.frame.T
         T = rail.profile_frame[:, 0]
@@ -240,7 +220,8 @@ def naive_wheelset_creep(naive, pose, V, rate, mu, grid):
         L3 = np.pi * el.a * np.sqrt(el.a / el.b) / (4 * C.C23 * Gk)
         F = np.array([naive_fastsim(xi[k], eta[k], phi[k], el.a[k], el.b[k], N[k], mu, L1[k],
                                     L2[k], L3[k], grid, grid, False) for k in range(N.size)])
-        out[side] = np.column_stack([y[i], N, xi, eta, phi, F[:, 0], F[:, 1]])
+        out[side] = np.column_stack([naive.wheel[side][0][i], N, xi, eta, phi, F[:, 0],
+                                     F[:, 1]])
     return out
 
 

@@ -99,6 +99,22 @@ def _prepare(xi, eta, phi, a, b, N, mu, G, nu):
     return arrs
 
 
+def _fastsim_options(nx, ny, bound: str, flexibility: str, direction: float = 1.0
+                     ) -> tuple[int, int, bool, int]:
+    """Validated FASTSIM options: ``(nx, ny, elliptic, flexibility code)``."""
+    if bound not in _BOUNDS:
+        raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
+    if flexibility not in _FLEX:
+        raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
+    ny = nx if ny is None else ny
+    for name, k in (("nx", nx), ("ny", ny)):
+        if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)) or k < 1:
+            raise CreepError(f"grid size {name} must be an integer >= 1, got {k!r}")
+    if direction not in (1.0, -1.0):
+        raise CreepError(f"direction must be +1 or -1, got {direction!r}")
+    return int(nx), int(ny), bound == "elliptic", _FLEX.index(flexibility)
+
+
 def flexibilities(
     a: ArrayLike, b: ArrayLike, G: ArrayLike = 8.2e10, nu: ArrayLike = 0.28,
     kind: str = "three", xi: ArrayLike = 0.0, eta: ArrayLike = 0.0, phi: ArrayLike = 0.0,
@@ -194,19 +210,12 @@ def fastsim(
     >>> f.Fy.shape, round(float(f.Fy / (0.3 * 8.2e4)), 3)
     ((), -0.643)
     """
-    if bound not in _BOUNDS:
-        raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
-    ny = nx if ny is None else ny
-    for name, n in (("nx", nx), ("ny", ny)):
-        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or n < 1:
-            raise CreepError(f"grid size {name} must be an integer >= 1, got {n!r}")
-    if flexibility not in _FLEX:
-        raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
+    nx, ny, elliptic, kind = _fastsim_options(nx, ny, bound, flexibility)
     xi, eta, phi, a, b, N, mu, G, nu = _prepare(xi, eta, phi, a, b, N, mu, G, nu)
     shape = xi.shape
     flat = [_c(v).ravel() for v in (xi, eta, phi, a, b, N, mu, G, nu)]
-    out = _fastsim_all(KALKER_TABLE, *flat, _FLEX.index(flexibility), int(nx), int(ny),
-                       bound == "elliptic", np.empty((flat[0].size, 3)))
+    out = _fastsim_all(KALKER_TABLE, *flat, kind, nx, ny, elliptic,
+                       np.empty((flat[0].size, 3)))
     return CreepForces(Fx=out[:, 0].reshape(shape), Fy=out[:, 1].reshape(shape),
                        Mz=out[:, 2].reshape(shape))
 
@@ -257,16 +266,7 @@ def contact_creep(
     >>> round(float(cr.xi[0]), 5), bool(f.Fx[0] < 0)
     (0.00217, True)
     """
-    if bound not in _BOUNDS:
-        raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
-    if flexibility not in _FLEX:
-        raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
-    ny = nx if ny is None else ny
-    for name, k in (("nx", nx), ("ny", ny)):
-        if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)) or k < 1:
-            raise CreepError(f"grid size {name} must be an integer >= 1, got {k!r}")
-    if direction not in (1.0, -1.0):
-        raise CreepError(f"direction must be +1 or -1, got {direction!r}")
+    nx, ny, elliptic, kind = _fastsim_options(nx, ny, bound, flexibility, direction)
     P = _c(points)
     n = _c(normals)
     R = _c(reference_frames)
@@ -300,8 +300,7 @@ def contact_creep(
     frames = np.empty((m, 3, 3))
     out = np.empty((m, 6))
     bad = _tangential(KALKER_TABLE, n, R, float(direction), P, cc, vv, ww, V, _c(a), _c(b),
-                      _c(N), _c(mu), _c(G), _c(nu), _FLEX.index(flexibility), int(nx), int(ny),
-                      bound == "elliptic", frames, out)
+                      _c(N), _c(mu), _c(G), _c(nu), kind, nx, ny, elliptic, frames, out)
     if bad >= 0:
         raise CreepError(f"contact {bad}: the normal {n[bad].tolist()} is zero or parallel to "
                          "the rolling direction (no contact plane)")

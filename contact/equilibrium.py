@@ -33,11 +33,9 @@ from numpy.typing import NDArray
 from contact import _kernels as K
 from contact import hertz
 from contact._config import TOL
+from contact.creep import _fastsim_options
 from contact.errors import ConvergenceError, CreepError, LoadError, MaterialError, NoContactError
 from contact.kalker import KALKER_TABLE
-
-_BOUNDS = ("parabolic", "elliptic")
-_FLEX = ("three", "weighted", "blended")  # kernel codes of contact._creep_kernels._flex_one
 from contact.search import SIDES, ContactSet, TrackSection, wheelset_contacts
 from contact.wheels import Wheelset, WheelsetPose
 
@@ -520,16 +518,7 @@ class ContactEvaluator:
             raise CreepError(f"mu={vals[6]}: expected a friction coefficient >= 0")
         if not vals[7] > 0.0:
             raise CreepError(f"xtol={vals[7]}: expected a positive tolerance")
-        ny = nx if ny is None else ny
-        for name, k in (("nx", nx), ("ny", ny)):
-            if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)) or k < 1:
-                raise CreepError(f"grid size {name} must be an integer >= 1, got {k!r}")
-        if bound not in _BOUNDS:
-            raise CreepError(f"unknown traction bound {bound!r}; expected one of {_BOUNDS}")
-        if flexibility not in _FLEX:
-            raise CreepError(f"unknown flexibility kind {flexibility!r}; expected one of {_FLEX}")
-        if direction not in (1.0, -1.0):
-            raise CreepError(f"direction must be +1 or -1, got {direction!r}")
+        nx, ny, elliptic, kind = _fastsim_options(nx, ny, bound, flexibility, direction)
         p = np.array([pose.y, pose.z, pose.roll, pose.yaw, pose.pitch])
         t = self.tol
         G, nu = self._kalker
@@ -538,7 +527,7 @@ class ContactEvaluator:
             self._nr, self._Es, CURVATURE_FLOOR, t.prominence, t.report_window, t.refine_abs,
             self._stride, self._origins, self._frames, self._pframes, self._A, self._R,
             np.array(vals[:6]), pitch_rate is None, vals[7], KALKER_TABLE, vals[6], G, nu,
-            _FLEX.index(flexibility), int(nx), int(ny), bound == "elliptic", float(direction),
+            kind, nx, ny, elliptic, float(direction),
             self._out, self._counts, self._creep)
         if status == 1:
             raise NoContactError(f"no loaded contact at lateral shift y={pose.y} m: the pitch rate "
