@@ -7,9 +7,10 @@ Dynamics 46(1-2), 2008.  Gauge 1435 mm measured 14 mm below the top of each rail
 wheel, lateral shift 0 ... 10 mm in 0.5 mm steps with a yaw of 2.4 mrad per mm of shift.
 G = 82 GPa, nu = 0.28 for both bodies.
 
-For each shift the wheelset's height and roll are solved so that each wheel carries 10 kN, the
-load of a wheel being shared between its contact points by their elastic penetration (rigid
-search plus Hertz approach, :mod:`contact.equilibrium`).  Steady rolling at V = 2 m/s along the
+For each shift the wheelset's height and roll are solved so that each wheel carries 10 kN
+vertically, normal and creep forces together (the creep forces of a flange contact carry part
+of the load), the normal load of a wheel being shared between its contact points by their
+elastic penetration (rigid search plus Hertz approach, :mod:`contact.equilibrium`).  Steady rolling at V = 2 m/s along the
 track, mu = 0.3: contact frames from each rail's own profile frame, creepages of the rigid
 wheelset (:mod:`contact.creepage`), FASTSIM 20 x 20 (parabolic bound, blended flexibilities)
 on every loaded contact, and the pitch rate at which the total rolling moment of the creep
@@ -98,7 +99,8 @@ def creep_forces(eq, section, wheelset, V: float, mu: float, G: float, nu: float
     pitch rate of zero total rolling moment.
 
     Returns ``({"left": (k, 5), "right": (k, 5)}`` rows ``(xi, eta, phi, Fx, Fy)`` in the
-    package's convention, the pitch rate in rad/s).
+    package's convention, the pitch rate in rad/s, the vertical components of the creep forces
+    on the left and right wheel in N).
     """
     sides = ("left", "right")
     P, n, R, a, b, N, side = [], [], [], [], [], [], []
@@ -128,7 +130,39 @@ def creep_forces(eq, section, wheelset, V: float, mu: float, G: float, nu: float
     f = fastsim(cr.xi, cr.eta, cr.phi, a, b, N, mu, G, nu, nx=nx, bound=bound)
     rows = np.stack([cr.xi, cr.eta, cr.phi, f.Fx, f.Fy], axis=1)
     side = np.array(side)
-    return {s: rows[side == s] for s in sides}, rate
+    # vertical (track k) component of the creep forces on each wheel
+    up = (frames[:, :, 0] * f.Fx[:, None] + frames[:, :, 1] * f.Fy[:, None]) @ section.A[:, 2]
+    return {s: rows[side == s] for s in sides}, rate, np.array([up[side == s].sum()
+                                                               for s in sides])
+
+
+def loaded_state(ws, section, pose, load: float, mat, V: float, mu: float, G: float,
+                 nu: float, rtol: float = 1e-6, iterations: int = 30):
+    """Equilibrium and creep forces with the vertical load carried by the normal and the creep
+    forces together: each wheel's share of normal force ``Q_n`` solves
+    ``Q_n + F_creep,z(Q_n) = load`` (secant method per wheel; the creep forces of a flange
+    contact push the wheel up, so its normal force is smaller than ``load / cos(delta)``).
+
+    Returns ``(Equilibrium, creep rows, pitch rate)`` as :func:`creep_forces`.
+    """
+    q = np.array([load, load], dtype=float)
+    q_prev = r_prev = None
+    for _ in range(iterations):
+        eq = equilibrium(ws, section, tuple(q), pose, mat)
+        cr, rate, up = creep_forces(eq, section, ws, V, mu, G, nu)
+        r = q + up - load
+        if np.all(np.abs(r) <= rtol * load):
+            return eq, cr, rate
+        if q_prev is None:
+            step = -r
+        else:
+            slope = np.where(np.abs(q - q_prev) > 0, (r - r_prev) / np.where(
+                np.abs(q - q_prev) > 0, q - q_prev, 1.0), 1.0)
+            step = -r / np.where(np.abs(slope) > 0.1, slope, 1.0)
+        q_prev, r_prev = q, r
+        q = np.maximum(q + step, 0.05 * load)
+    raise RuntimeError(f"vertical load balance with creep forces did not converge: residual "
+                       f"{float(np.max(np.abs(r)))} N")
 
 
 def main(shifts_mm=np.arange(0.0, 10.01, 0.5), yaw_per_mm: float = 2.4e-3,
@@ -141,10 +175,9 @@ def main(shifts_mm=np.arange(0.0, 10.01, 0.5), yaw_per_mm: float = 2.4e-3,
     for yb in np.asarray(shifts_mm, dtype=float):
         yaw_b = yaw_per_mm * yb
         pose = WheelsetPose(station=STATION, y=-yb * 1e-3, yaw=-yaw_b)
-        eq = equilibrium(ws, section, (load, load), pose, mat)
+        eq, cr, rate = loaded_state(ws, section, pose, load, mat, V, mu, G, nu)
         rr = {s: float(eq[s].contacts.rolling_radius[np.argmax(eq[s].N)]) for s in
               ("left", "right")}
-        cr, rate = creep_forces(eq, section, ws, V, mu, G, nu)
         cases.append({"y_mm": float(yb), "yaw_mrad": float(yaw_b * 1e3),
                       "delta_r_mm": (rr["right"] - rr["left"]) * 1e3,
                       "roll_mrad": float(eq.pose.roll * 1e3), "pitch_rate": float(rate),

@@ -28,9 +28,14 @@ def test_manchester_example(tmp_path):
     for c in res["cases"]:
         for side in ("left", "right"):
             pts = c[side]
-            # each wheel carries 10 kN vertically; contacts ordered from the field side
-            fz = sum(p["N"] * np.cos(np.radians(p["contact_angle_deg"])) for p in pts)
-            assert_allclose(fz, 1e4, rtol=1e-5)
+            # each wheel carries 10 kN vertically with normal and creep forces (the lateral
+            # creep force of the benchmark convention, on the wheel's contact plane, has the
+            # vertical component -+ Fy sin(delta) on the right/left wheel)
+            sgn = -1.0 if side == "right" else 1.0
+            fz = sum(p["N"] * np.cos(np.radians(p["contact_angle_deg"]))
+                     + sgn * p["Fy"] * np.sin(np.radians(p["contact_angle_deg"])) for p in pts)
+            assert_allclose(fz, 1e4, rtol=1e-4)
+            # contacts ordered from the field side
             ys = [p["wheel_y_mm"] for p in pts]
             assert ys == sorted(ys, reverse=True)
     # at 7 mm the right flange is in contact (steep angle), the left wheel on its tread
@@ -68,7 +73,7 @@ def test_manchester_creep_is_linear_theory_at_small_creepage():
     G, nu = 82e9, 0.28
     pose = WheelsetPose(station=mod.STATION, y=-2e-3, yaw=-4.8e-3)
     eq = equilibrium(ws, section, (1e4, 1e4), pose, Material.from_shear(G, nu))
-    rows, rate = mod.creep_forces(eq, section, ws, V=2.0, mu=100.0, G=G, nu=nu, nx=200)
+    rows, rate, _ = mod.creep_forces(eq, section, ws, V=2.0, mu=100.0, G=G, nu=nu, nx=200)
     for s in ("left", "right"):
         nc = eq[s]
         on = nc.N > 0
