@@ -500,7 +500,24 @@ class ContactEvaluator:
 
         Examples
         --------
-        See ``benchmarks/bench_creep.py``.
+        S1002 on UIC60 1:40, 3 mm shift and 7.2 mrad yaw (nose to the right), 50 um below the
+        rigid contact, free rolling at 2 m/s: the yaw gives ``eta = sin(7.2 mrad)``.
+
+        >>> from dataclasses import replace
+        >>> from track.alignment import Alignment, Line
+        >>> from track.profiles import RailProfile
+        >>> from track.rails import RailPair
+        >>> from track.surface import rail_surfaces
+        >>> from contact import TrackSection, WheelProfile, Wheelset, WheelsetPose
+        >>> rails = RailPair(Alignment([Line(10.0)]))
+        >>> rail = RailProfile.uic60("1:40").placed_for_gauge(1.435, 1.5)
+        >>> sec = TrackSection(rail_surfaces(rails, rail), 5.0)
+        >>> w = WheelProfile.s1002()
+        >>> ws = Wheelset(w, w, radius=0.46, pose=WheelsetPose(station=5.0, y=-3e-3, yaw=-7.2e-3))
+        >>> pose, _ = rigid_contact(ws, sec)
+        >>> r = ContactEvaluator(ws, sec).evaluate_creep(replace(pose, z=pose.z - 5e-5), V=2.0)
+        >>> r.counts.tolist(), round(r.pitch_rate * 0.46 / 2.0, 3), r.eta[:, 0].round(4).tolist()
+        ([1, 1], 1.0, [0.0072, 0.0072])
         """
         vals = [V, lateral_rate, vertical_rate, yaw_rate, roll_rate,
                 0.0 if pitch_rate is None else pitch_rate, mu, xtol]
