@@ -6,7 +6,10 @@ public function that validates the input: :func:`contact.hertz.ellipse` and
 :func:`contact.kalker.coefficients` (``_kalker``), :func:`contact.creep.flexibilities`
 (``_flex``) and :func:`contact.creep.fastsim` (``_fastsim_all``). They are checked against
 slow references in the tests: scipy's ``elliprf``/``elliprd`` and a scalar elliptic-integral
-solve (Hertz), Kalker's table (coefficients) and ``naive_fastsim`` (FASTSIM).
+solve (Hertz), Kalker's table (coefficients) and ``naive_fastsim`` (FASTSIM). The scalar
+helpers ``_hertz_one``, ``_hertz_from_approach``, ``_combined_one``, ``_flex_one`` and
+``_fastsim_one`` are also the Hertz and FASTSIM steps of the wheelset kernels in
+:mod:`contact._kernels` (one implementation for both).
 """
 
 from __future__ import annotations

@@ -5,9 +5,15 @@ function that validates its input:
 
 * :func:`_search_poses` <-> :func:`contact.search.wheelset_contacts` and
   :func:`contact.search.wheel_contacts` (contact locus of a wheel on a rail cross-section);
-* :func:`_hermite` <-> :class:`contact.search.RailSection` (table lookup).
+* :func:`_hermite` <-> :class:`contact.search.RailSection` (table lookup);
+* :func:`_evaluate_wheelset` <-> :meth:`contact.equilibrium.ContactEvaluator.evaluate` (search
+  and Hertz of both wheels, with the Hertz solution of :mod:`contact._creep_kernels` shared
+  with :mod:`contact.hertz`);
+* :func:`_evaluate_creep` <-> :meth:`contact.equilibrium.ContactEvaluator.evaluate_creep`
+  (plus contact frames, creepages, FASTSIM and the free-rolling pitch rate).
 
-Output columns of :func:`_search_poses` are the ``C_*`` constants below.
+Output columns of :func:`_search_poses` are the ``C_*`` constants below, those of the creep
+rows of :func:`_evaluate_creep` the ``K_*`` constants.
 """
 
 from __future__ import annotations
@@ -496,7 +502,6 @@ def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, 
                 rsum += math.sqrt(max(0.0, q[0] * q[0] + q[1] * q[1] + q[2] * q[2] - qa * qa))
                 nload += 1
     rate = rates[5]
-    status = 0
     if solve:
         if nload == 0:
             return rate, 1
@@ -558,4 +563,4 @@ def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, 
                     mt += A[j, i] * cr[K_MZ] * cr[K_N + j]
                 cr[K_FT + i] = ft
                 cr[K_MT + i] = mt
-    return rate, status
+    return rate, 0

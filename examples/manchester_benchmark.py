@@ -26,9 +26,9 @@ highest point of the inclined rail, positive towards the track centre; ``contact
 positive when the rail normal leans towards the track centre; contacts ordered from the field
 side (tread first); only loaded contacts are listed.  ``"creep": [xi, eta, phi_per_mm]`` and
 ``"Fx"``, ``"Fy"`` (N) in the benchmark's (CONTACT's) convention: the creepages of the rail
-relative to the wheel and the creep forces that go with them, along the track's forward
-direction and the lateral direction to the right in the contact plane, spin about the
-downward normal.  In the package's convention (wheel relative to rail, forces on the wheel,
+relative to the wheel and the creep forces on the rail, along the track's forward direction
+and the lateral direction to the right in the contact plane (equivalently the forces on the
+wheel along the backward and the leftward directions), spin about the downward normal.  In the package's convention (wheel relative to rail, forces on the wheel,
 frame ``[t, l, n]`` with ``l`` to the left and ``n`` up) this is
 ``(xi, eta, phi, Fx, Fy) -> (-xi, eta, phi, -Fx, Fy)``; Kalker's linear law keeps its sign,
 ``Fx = -G c^2 C11 xi``, ``Fy = -G c^2 (C22 eta + c C23 phi)``, and a larger rolling radius
