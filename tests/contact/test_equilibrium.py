@@ -233,3 +233,30 @@ def test_evaluate_creep_bad_input(kw):
     args = dict(V=2.0) | kw
     with pytest.raises(CreepError):
         ev.evaluate_creep(ws.pose, **args)
+
+
+def test_evaluate_creep_without_load_needs_a_pitch_rate():
+    """Lifted 1 mm off the rails: no contact carries load, so free rolling is undefined; with a
+    given pitch rate the creepages are still reported and the forces are zero."""
+    from dataclasses import replace
+
+    from contact.equilibrium import ContactEvaluator, rigid_contact
+    from contact.errors import NoContactError
+
+    ws, sec = _manchester_setup()
+    pose, _ = rigid_contact(ws, sec)
+    lifted = replace(pose, z=pose.z + 1e-3)
+    ev = ContactEvaluator(ws, sec)
+    with pytest.raises(NoContactError):
+        ev.evaluate_creep(lifted, 2.0)
+    r = ev.evaluate_creep(lifted, 2.0, pitch_rate=2.0 / 0.46)
+    for w in range(2):
+        k = r.counts[w]
+        assert k >= 1
+        assert_allclose(r.N[w, :k], 0.0, atol=0.0)
+        assert_allclose(r.Fx[w, :k], 0.0, atol=0.0)
+        # creepage of the wheel at the rail point, rho + gap below the axle (rolling at
+        # V / 0.46): xi = 1 - (rho + gap) / 0.46
+        rho = r.rows[w, :k, ev.columns["rho"]]
+        gap = r.rows[w, :k, ev.columns["gap"]]
+        assert_allclose(r.xi[w, :k], 1.0 - (rho + gap) / 0.46, atol=2e-6)
