@@ -172,9 +172,14 @@ class System:
         self.F_dead_r = self.reduce(self.dead.F)
         self._mass_e = None
         self._mass_band = None
-        TtT = (T.T @ T).tocsr()
-        diag = TtT.diagonal()
-        self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
+        # T^T T is diagonal when no row of T couples two columns (the usual case: single
+        # fixed or tied coordinates); project is then a scaled T^T
+        if np.all(np.diff(T.indptr) <= 1):
+            self._diag_normal = np.bincount(T.indices, weights=T.data**2, minlength=self.n)
+        else:
+            TtT = (T.T @ T).tocsr()
+            diag = TtT.diagonal()
+            self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
         self._no_vel = np.zeros(0)
 
     # ------------------------------------------------------------ coordinates
@@ -327,9 +332,16 @@ def _build_reduction(model):
     :meth:`ancf.Model.reduction`)."""
     from ancf.model import Reduction
 
-    B0 = model.base_basis()
-    n0 = B0.shape[1]
     n = model.mesh.n_dofs
+    identity = not model.c2 and model.mesh.joints.size == 0  # B0 = I: skip it
+    if identity:
+        ar = np.arange(n + 1, dtype=np.int64)
+        B0r = (ar, ar[:-1], np.ones(n))
+        n0 = n
+    else:
+        B0 = model.base_basis()
+        B0r = (B0.indptr, B0.indices, B0.data)
+        n0 = B0.shape[1]
     d_p = np.zeros(n0)
     new_cols: list[tuple[float, NDArray, NDArray]] = []  # (position key, rows, values)
     touched = np.zeros(0, dtype=np.int64)
@@ -337,7 +349,6 @@ def _build_reduction(model):
     if constraints:
         # each constraint row c . q[dofs] = g becomes a sparse row over the columns of B0
         rows = []
-        B0r = (B0.indptr, B0.indices, B0.data)
         for dofs, coef, val in constraints:
             acc: dict[int, float] = {}
             for dof, cf in zip(dofs.tolist(), coef.tolist()):
@@ -370,6 +381,10 @@ def _build_reduction(model):
         for k in range(len(rows)):
             groups.setdefault(find(k), []).append(k)
         for members in groups.values():
+            if len(members) == 1 and rows[members[0]][0].size == 1:  # one coordinate fixed
+                c0, a0, g0 = rows[members[0]]
+                d_p[c0[0]] = g0 / a0[0]
+                continue
             cols = np.unique(np.concatenate([rows[k][0] for k in members]))
             pos = {c: j for j, c in enumerate(cols.tolist())}
             As = np.zeros((len(members), cols.size))
@@ -401,18 +416,22 @@ def _build_reduction(model):
     order = np.argsort(keys, kind="stable")
     newpos = np.empty(keys.size, dtype=np.int64)
     newpos[order] = np.arange(keys.size)
-    r_i = [untouched] + [r for _, r, _ in new_cols]
-    c_i = [newpos[: untouched.size]] + [
+    r_i = np.concatenate([untouched] + [r for _, r, _ in new_cols])
+    c_i = np.concatenate([newpos[: untouched.size]] + [
         np.full(r.size, newpos[untouched.size + m]) for m, (_, r, _) in enumerate(new_cols)
-    ]
-    v_i = [np.ones(untouched.size)] + [v for _, _, v in new_cols]
-    T0 = sps.csr_matrix(
-        (np.concatenate(v_i), (np.concatenate(r_i), np.concatenate(c_i))), shape=(n0, keys.size)
-    )
-    T = sps.csr_matrix(B0 @ T0)
+    ]).astype(np.int64)
+    v_i = np.concatenate([np.ones(untouched.size)] + [v for _, _, v in new_cols])
+    # T0 in CSR straight from the triplets (rows of T0 are the columns of B0)
+    o = np.lexsort((c_i, r_i))
+    indptr = np.concatenate([[0], np.cumsum(np.bincount(r_i, minlength=n0))]).astype(np.int64)
+    T0 = sps.csr_matrix((v_i[o], c_i[o], indptr), shape=(n0, keys.size))
+    if identity:
+        T, q_p = T0, d_p
+    else:
+        T = sps.csr_matrix(B0 @ T0)
+        q_p = np.asarray(B0 @ d_p).ravel()
     T.eliminate_zeros()
     T.sort_indices()
-    q_p = np.asarray(B0 @ d_p).ravel()
     # bandwidth of T^T K T for element-local K (and the dofs coupled by joints and moments)
     ed = model.mesh.element_dofs
     cmin = np.full(n, np.iinfo(np.int64).max)
