@@ -35,7 +35,8 @@ Normal contact and equilibrium (:mod:`contact.hertz`, :mod:`contact.equilibrium`
 --------------------------------------------------------------------------------
 HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach -- Hertz
 Material, normal_contact, rigid_contact, equilibrium -- Hertz loads shared by penetration
-ContactEvaluator -- search and Hertz of a wheelset in one numba kernel (the hot path)
+ContactEvaluator, WheelsetCreep -- search and Hertz (``evaluate``), and with creepages and
+    FASTSIM on every contact (``evaluate_creep``), of a wheelset in one numba kernel
 
 Tables (:mod:`contact.conicity`)
 --------------------------------
@@ -71,7 +72,8 @@ from contact.creepage import (
     Creepages, contact_frames, creepages, rolling_moment, solve_pitch_rate, wheelset_velocity,
 )
 from contact.equilibrium import (
-    ContactEvaluator, Equilibrium, Material, NormalContact, equilibrium, normal_contact,
+    ContactEvaluator, Equilibrium, Material, NormalContact, WheelsetCreep, equilibrium,
+    normal_contact,
     rigid_contact,
 )
 from contact.errors import (
@@ -94,7 +96,7 @@ __all__: list[str] = [
     "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
     # normal contact (Hertz) and equilibrium
     "HertzEllipse", "combined_curvatures", "effective_modulus", "ellipse", "load_from_approach",
-    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact",
+    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "WheelsetCreep", "normal_contact",
     "rigid_contact", "equilibrium",
     # tables
     "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
