@@ -142,6 +142,8 @@ def _newton(system: System, d, lam, tol, step_tol, max_iter, scale):
     """Newton iterations at load factor ``lam`` (:func:`ancf._kernels._static_newton`);
     returns (ok, d, residual history, how) with ``how`` the acceptance ("residual",
     "update", "round-off floor"; None on failure)."""
+    if not getattr(system, "fused", True):  # a beam system iterates itself (ancf.beam)
+        return system.newton(d, lam, tol, step_tol, max_iter, scale)
     hist = np.empty(max_iter + 2)
     dn = np.array(d, dtype=float)
     try:
@@ -524,7 +526,12 @@ def solve_dynamic(
     e = system.elastic
     dd, vv, aa = d.copy(), vd.copy(), ad.copy()
     try:
-        status = _kernels._ga_run(
+        if not getattr(system, "fused", True):  # a beam system steps itself (ancf.beam)
+            status = system.ga_run(dd, vv, aa, Mb, n_steps, float(dt), am, af, beta, gamma,
+                                   tol * system.length, int(max_iter), int(stride), D, Vd, U,
+                                   iters, newton == "modified", njac, hist)
+        else:
+            status = _kernels._ga_run(
             dd, vv, aa, Mb, system.kl, system.ku, *system._args(), n_steps, float(dt), am, af,
             beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
             e.damping_axial, e.damping_bending, newton == "modified", njac, hist,

@@ -35,7 +35,8 @@ Normal contact and equilibrium (:mod:`contact.hertz`, :mod:`contact.equilibrium`
 --------------------------------------------------------------------------------
 HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach -- Hertz
 Material, normal_contact, rigid_contact, equilibrium -- Hertz loads shared by penetration
-ContactEvaluator -- search and Hertz of a wheelset in one numba kernel (the hot path)
+ContactEvaluator, WheelsetCreep -- search and Hertz (``evaluate``), and with creepages and
+    FASTSIM on every contact (``evaluate_creep``), of a wheelset in one numba kernel
 
 Tables (:mod:`contact.conicity`)
 --------------------------------
@@ -49,6 +50,12 @@ CreepForces, contact_creep, fastsim, flexibilities, shen_hedrick_elkins, polach,
     y_over_q, nadal_limit -- creep force laws, frames, derailment
 Creepages, contact_frames, creepages, wheelset_velocity, rolling_moment, solve_pitch_rate --
     creepages from the wheelset's velocities
+
+Runs along a track (:mod:`contact.run`, :mod:`contact.sweeps`)
+--------------------------------------------------------------
+Vehicle, RunResult -- a wheelset or bogie along an alignment (:func:`contact.run.run`), exact
+    against shared rail geometry
+sweep, Case -- scenario grids through any ``concurrent.futures`` executor
 
 Errors (:mod:`contact.errors`)
 ------------------------------
@@ -65,7 +72,8 @@ from contact.creepage import (
     Creepages, contact_frames, creepages, rolling_moment, solve_pitch_rate, wheelset_velocity,
 )
 from contact.equilibrium import (
-    ContactEvaluator, Equilibrium, Material, NormalContact, equilibrium, normal_contact,
+    ContactEvaluator, Equilibrium, Material, NormalContact, WheelsetCreep, equilibrium,
+    normal_contact,
     rigid_contact,
 )
 from contact.errors import (
@@ -76,7 +84,9 @@ from contact.hertz import (
     HertzEllipse, combined_curvatures, effective_modulus, ellipse, load_from_approach,
 )
 from contact.kalker import CreepCoefficients, coefficients, linear_forces
+from contact.run import RunResult, Vehicle
 from contact.search import ContactSet, RailSection, TrackSection, search_3d, wheelset_contacts
+from contact.sweeps import Case, sweep
 from contact.wheels import WheelProfile, Wheelset, WheelsetPose, s1002_height
 
 __all__: list[str] = [
@@ -86,7 +96,7 @@ __all__: list[str] = [
     "TrackSection", "RailSection", "ContactSet", "wheelset_contacts", "search_3d",
     # normal contact (Hertz) and equilibrium
     "HertzEllipse", "combined_curvatures", "effective_modulus", "ellipse", "load_from_approach",
-    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "normal_contact",
+    "Material", "NormalContact", "Equilibrium", "ContactEvaluator", "WheelsetCreep", "normal_contact",
     "rigid_contact", "equilibrium",
     # tables
     "RollingRadiusTable", "rolling_radius_table", "equivalent_conicity",
@@ -98,6 +108,8 @@ __all__: list[str] = [
     # creepages
     "Creepages", "contact_frames", "creepages", "wheelset_velocity", "rolling_moment",
     "solve_pitch_rate",
+    # runs along a track (the function is contact.run.run)
+    "Vehicle", "RunResult", "sweep", "Case",
     # errors
     "ContactError", "ProfileError", "WheelsetError", "NoContactError", "MaterialError",
     "LoadError", "CreepError", "ConvergenceError", "ConformalContactError",

@@ -5,9 +5,15 @@ function that validates its input:
 
 * :func:`_search_poses` <-> :func:`contact.search.wheelset_contacts` and
   :func:`contact.search.wheel_contacts` (contact locus of a wheel on a rail cross-section);
-* :func:`_hermite` <-> :class:`contact.search.RailSection` (table lookup).
+* :func:`_hermite` <-> :class:`contact.search.RailSection` (table lookup);
+* :func:`_evaluate_wheelset` <-> :meth:`contact.equilibrium.ContactEvaluator.evaluate` (search
+  and Hertz of both wheels, with the Hertz solution of :mod:`contact._creep_kernels` shared
+  with :mod:`contact.hertz`);
+* :func:`_evaluate_creep` <-> :meth:`contact.equilibrium.ContactEvaluator.evaluate_creep`
+  (plus contact frames, creepages, FASTSIM and the free-rolling pitch rate).
 
-Output columns of :func:`_search_poses` are the ``C_*`` constants below.
+Output columns of :func:`_search_poses` are the ``C_*`` constants below, those of the creep
+rows of :func:`_evaluate_creep` the ``K_*`` constants.
 """
 
 from __future__ import annotations
@@ -18,6 +24,7 @@ import numba
 import numpy as np
 
 from contact._config import JIT
+from contact._creep_kernels import _combined_one, _fastsim_one, _flex_one, _hertz_from_approach
 
 # columns of one contact row
 C_YW = 0  # wheel profile lateral coordinate (m)
@@ -298,90 +305,6 @@ N_COLS_HERTZ = N_COLS + 12
 
 
 @numba.jit(**JIT)
-def _carlson_rf(x, y, z):
-    """Carlson's symmetric elliptic integral R_F (duplication; Carlson, Numer. Algorithms 10,
-    1995, algorithm 1)."""
-    for _ in range(100):
-        lam = math.sqrt(x * y) + math.sqrt(y * z) + math.sqrt(z * x)
-        x = 0.25 * (x + lam)
-        y = 0.25 * (y + lam)
-        z = 0.25 * (z + lam)
-        mu = (x + y + z) / 3.0
-        dx = 1.0 - x / mu
-        dy = 1.0 - y / mu
-        dz = 1.0 - z / mu
-        if max(abs(dx), abs(dy), abs(dz)) < 1e-4:
-            break
-    e2 = dx * dy - dz * dz
-    e3 = dx * dy * dz
-    return (1.0 - e2 / 10.0 + e3 / 14.0 + e2 * e2 / 24.0 - 3.0 * e2 * e3 / 44.0) / math.sqrt(mu)
-
-
-@numba.jit(**JIT)
-def _carlson_rd(x, y, z):
-    """Carlson's R_D (duplication; Carlson 1995, algorithm 4)."""
-    s = 0.0
-    f = 1.0
-    for _ in range(100):
-        lam = math.sqrt(x * y) + math.sqrt(y * z) + math.sqrt(z * x)
-        s += f / (math.sqrt(z) * (z + lam))
-        f *= 0.25
-        x = 0.25 * (x + lam)
-        y = 0.25 * (y + lam)
-        z = 0.25 * (z + lam)
-        mu = (x + y + 3.0 * z) / 5.0
-        dx = 1.0 - x / mu
-        dy = 1.0 - y / mu
-        dz = 1.0 - z / mu
-        if max(abs(dx), abs(dy), abs(dz)) < 1e-4:
-            break
-    ea = dx * dy
-    eb = dz * dz
-    ec = ea - eb
-    ed = ea - 6.0 * eb
-    ee = ed + ec + ec
-    t = (1.0 + ed * (-3.0 / 14.0 + 9.0 / 88.0 * ed - 4.5 / 26.0 * dz * ee)
-         + dz * (ee / 6.0 + dz * (-9.0 / 22.0 * ec + dz * 3.0 / 26.0 * ea)))
-    return 3.0 * s + f * t / (mu * math.sqrt(mu))
-
-
-@numba.jit(**JIT)
-def _log_ratio(t):
-    p = math.exp(t)
-    rf = _carlson_rf(0.0, p, 1.0)
-    rd = _carlson_rd(0.0, p, 1.0)
-    return math.log((3.0 * rf - rd) / (p * rd))
-
-
-@numba.jit(**JIT)
-def _hertz_p(ratio):
-    """``p = (minor/major)^2`` of the Hertz ellipse for a curvature ratio ``>= 1``:
-    ``(3 R_F - R_D)/(p R_D) = ratio`` (Johnson 1985, section 4.2), bracketed Newton in log p."""
-    if ratio <= 1.0:
-        return 1.0
-    target = math.log(ratio)
-    lo = math.log(min(1.0, ratio ** -2.0 * 1e-3))
-    hi = 0.0
-    t = max(lo, min(hi, -4.0 / 3.0 * target))
-    h = 1e-7
-    for _ in range(60):
-        f = _log_ratio(t) - target
-        if f > 0.0:
-            lo = t
-        else:
-            hi = t
-        df = (_log_ratio(t + h) - _log_ratio(t - h)) / (2.0 * h)
-        tn = t - f / df
-        if not (lo < tn < hi) or not math.isfinite(tn):
-            tn = 0.5 * (lo + hi)
-        if abs(tn - t) <= 1e-14 * max(1.0, abs(t)) or f == 0.0:
-            t = tn
-            break
-        t = tn
-    return min(math.exp(t), 1.0)
-
-
-@numba.jit(**JIT)
 def _hertz_row(row, yaw, Es, floor):
     """Relative curvatures, load from the penetration and the ellipse of one contact row."""
     dzr = row[C_DZR]
@@ -401,16 +324,7 @@ def _hertz_row(row, yaw, Es, floor):
     row[C_KR1] = kr1
     if kw1 + kr1 < floor:
         kr1 = floor - kw1
-    c = math.cos(yaw)
-    s = math.sin(yaw)
-    hxx = 0.5 * (kw0 + kr0 * c * c + kr1 * s * s)
-    hyy = 0.5 * (kw1 + kr0 * s * s + kr1 * c * c)
-    hxy = 0.5 * (kr0 - kr1) * s * c
-    mean = 0.5 * (hxx + hyy)
-    rad = math.hypot(0.5 * (hxx - hyy), hxy)
-    sg = 1.0 if hxx >= hyy else -1.0
-    A = mean + sg * rad
-    B = mean - sg * rad
+    A, B = _combined_one(kw0, kw1, kr0, kr1, yaw)
     row[C_A] = A
     row[C_B] = B
     row[C_N] = 0.0
@@ -420,22 +334,11 @@ def _hertz_row(row, yaw, Es, floor):
     d = row[C_PEN]
     if d <= 0.0 or A <= 0.0 or B <= 0.0:
         return
-    a_major = A <= B
-    ratio = B / A if a_major else A / B
-    p = _hertz_p(ratio)
-    rf = _carlson_rf(0.0, p, 1.0)
-    rd = _carlson_rd(0.0, p, 1.0)
-    amin = min(A, B)
-    alpha = (rd / (2.0 * math.pi * Es * amin)) ** (1.0 / 3.0)
-    N = (2.0 * math.pi * alpha * Es * d / (3.0 * rf)) ** 1.5
-    major = alpha * N ** (1.0 / 3.0)
-    minor = major * math.sqrt(p)
-    a = major if a_major else minor
-    b = minor if a_major else major
+    N, a, b, pmax = _hertz_from_approach(A, B, d, Es)
     row[C_N] = N
     row[C_SA] = a
     row[C_SB] = b
-    row[C_PMAX] = 3.0 * N / (2.0 * math.pi * a * b)
+    row[C_PMAX] = pmax
 
 
 @numba.jit(**JIT)
@@ -471,3 +374,193 @@ def _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, ry
         counts[w] = cnt
         for k in range(cnt):
             _hertz_row(out[w, k], yaw, Es, floor)
+
+
+# ---------------------------------------------------------------------- creep (hot path)
+# columns of a creep row filled by :func:`_evaluate_creep` (vectors in global coordinates
+# unless named track)
+K_XI, K_ETA, K_PHI = 0, 1, 2  # creepages (-, -, 1/m)
+K_FX, K_FY, K_MZ = 3, 4, 5  # creep forces (N) and spin moment (N m) on the wheel, contact frame
+K_P = 6  # contact point (3)
+K_T = 9  # contact frame: rolling direction t (3), lateral l (3), normal n (3)
+K_L = 12
+K_N = 15
+K_FT = 18  # force Fx t + Fy l + N n on the wheel in the track frame (3)
+K_MT = 21  # spin moment Mz n in the track frame (3)
+N_CREEP = 24
+
+
+@numba.jit(**JIT)
+def _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu, kind, nx, ny,
+                  elliptic):
+    """Creepages and FASTSIM forces of every contact at the pitch rate ``rate``; returns the
+    total rolling moment ``sum ((P - c) x (Fx t + Fy l) + Mz n) . axle`` of the loaded ones."""
+    w = w0 + rate * axle
+    moment = 0.0
+    for s in range(2):
+        for k in range(counts[s]):
+            cr = creep[s, k]
+            r0 = cr[K_P] - c[0]
+            r1 = cr[K_P + 1] - c[1]
+            r2 = cr[K_P + 2] - c[2]
+            u0 = v[0] + w[1] * r2 - w[2] * r1
+            u1 = v[1] + w[2] * r0 - w[0] * r2
+            u2 = v[2] + w[0] * r1 - w[1] * r0
+            xi = (u0 * cr[K_T] + u1 * cr[K_T + 1] + u2 * cr[K_T + 2]) / V
+            eta = (u0 * cr[K_L] + u1 * cr[K_L + 1] + u2 * cr[K_L + 2]) / V
+            phi = (w[0] * cr[K_N] + w[1] * cr[K_N + 1] + w[2] * cr[K_N + 2]) / V
+            cr[K_XI] = xi
+            cr[K_ETA] = eta
+            cr[K_PHI] = phi
+            N = out[s, k, C_N]
+            fx = 0.0
+            fy = 0.0
+            mz = 0.0
+            if N > 0.0:
+                a = out[s, k, C_SA]
+                b = out[s, k, C_SB]
+                L1, L2, L3 = _flex_one(table, xi, eta, phi, a, b, N, mu, G, nu, kind)
+                fx, fy, mz = _fastsim_one(a, b, N, mu, xi, eta, phi, L1, L2, L3, nx, ny,
+                                          elliptic)
+                f0 = fx * cr[K_T] + fy * cr[K_L]
+                f1 = fx * cr[K_T + 1] + fy * cr[K_L + 1]
+                f2 = fx * cr[K_T + 2] + fy * cr[K_L + 2]
+                moment += ((r1 * f2 - r2 * f1) * axle[0] + (r2 * f0 - r0 * f2) * axle[1]
+                           + (r0 * f1 - r1 * f0) * axle[2])
+                moment += mz * (cr[K_N] * axle[0] + cr[K_N + 1] * axle[1]
+                                + cr[K_N + 2] * axle[2])
+            cr[K_FX] = fx
+            cr[K_FY] = fy
+            cr[K_MZ] = mz
+    return moment
+
+
+@numba.jit(**JIT)
+def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, rzs, rdzs,
+                    rddzs, rkls, nrs, Es, floor, prominence, window, refine_abs, stride,
+                    origins, local_frames, profile_frames, A, R, rates, solve, xtol, table, mu,
+                    G, nu, kind, nx, ny, elliptic, direction, out, counts, creep):
+    """Search, Hertz, contact frames, creepages and FASTSIM of a wheelset at one pose.
+
+    :func:`_evaluate_wheelset` fills ``out``/``counts``; per contact the point and the rail
+    normal follow from the rail-local row (``origins (2, 3)``, ``local_frames (2, 3, 3)``), the
+    contact frame from the rail's own ``profile_frames (2, 3, 3)`` (first axis projected onto
+    the contact plane, times ``direction``). The wheelset centre is ``R + A (0, y, rbar + z)``,
+    its velocity ``V t + v_y j + v_z k`` and angular velocity ``roll t + yaw k + rate axle``
+    (``rates = (V, v_y, v_z, yaw, roll, rate)`` in the track frame ``A = [t, j, k]``). With
+    ``solve`` the pitch rate is the root of the total rolling moment (Illinois regula falsi,
+    bracket ``V / r_mean (1 -+ 1e-3)`` stepped out by doubling).
+    ``creep (2, max_contacts, N_CREEP)``.
+
+    Returns ``(rate, status)``: status 0 done, 1 no loaded contact, 2 no bracket found.
+    """
+    _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, rzs, rdzs,
+                       rddzs, rkls, nrs, Es, floor, prominence, window, refine_abs, stride,
+                       out, counts)
+    y, z, roll, yaw, pitch = pose[0], pose[1], pose[2], pose[3], pose[4]
+    cz, sz = math.cos(yaw), math.sin(yaw)
+    cx, sx = math.cos(roll), math.sin(roll)
+    # axle direction B[:, 1] of B = Rz Rx Ry (pitch does not move the axle)
+    ax_loc = np.array([-sz * cx, cz * cx, sx])
+    axle = A @ ax_loc
+    c = R + A @ np.array([0.0, y, rbar + z])
+    V = rates[0]
+    v = V * A[:, 0] + rates[1] * A[:, 1] + rates[2] * A[:, 2]
+    w0 = rates[4] * A[:, 0] + rates[3] * A[:, 2]
+    rsum = 0.0
+    nload = 0
+    for s in range(2):
+        F = local_frames[s]
+        T = profile_frames[s]
+        for k in range(counts[s]):
+            row = out[s, k]
+            cr = creep[s, k]
+            dzr = row[C_DZR]
+            cc = 1.0 / math.sqrt(1.0 + dzr * dzr)
+            X, Y, Zr = row[C_X], row[C_Y], row[C_ZR]
+            nl1, nl2 = -dzr * cc, cc
+            p = np.empty(3)
+            n = np.empty(3)
+            for i in range(3):
+                p[i] = origins[s, i] + F[i, 0] * X + F[i, 1] * Y + F[i, 2] * Zr
+                n[i] = F[i, 1] * nl1 + F[i, 2] * nl2
+                cr[K_P + i] = p[i]
+                cr[K_N + i] = n[i]
+            d = T[0, 0] * n[0] + T[1, 0] * n[1] + T[2, 0] * n[2]
+            t = np.empty(3)
+            for i in range(3):
+                t[i] = T[i, 0] - d * n[i]
+            tn = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
+            for i in range(3):
+                cr[K_T + i] = direction * t[i] / tn
+            cr[K_L] = n[1] * cr[K_T + 2] - n[2] * cr[K_T + 1]
+            cr[K_L + 1] = n[2] * cr[K_T] - n[0] * cr[K_T + 2]
+            cr[K_L + 2] = n[0] * cr[K_T + 1] - n[1] * cr[K_T]
+            if row[C_N] > 0.0:
+                q = p - c
+                qa = q[0] * axle[0] + q[1] * axle[1] + q[2] * axle[2]
+                rsum += math.sqrt(max(0.0, q[0] * q[0] + q[1] * q[1] + q[2] * q[2] - qa * qa))
+                nload += 1
+    rate = rates[5]
+    if solve:
+        if nload == 0:
+            return rate, 1
+        base = V / (rsum / nload)
+        width = 1e-3 * base
+        lo, hi = base - width, base + width
+        mlo = _creep_forces(table, out, counts, creep, c, v, w0, axle, lo, V, mu, G, nu, kind,
+                            nx, ny, elliptic)
+        mhi = _creep_forces(table, out, counts, creep, c, v, w0, axle, hi, V, mu, G, nu, kind,
+                            nx, ny, elliptic)
+        found = mlo * mhi <= 0.0
+        for _ in range(30):
+            if found:
+                break
+            # step out on the side of the smaller moment (the root lies beyond it)
+            width *= 2.0
+            if abs(mhi) < abs(mlo):
+                lo, mlo = hi, mhi
+                hi = hi + width
+                mhi = _creep_forces(table, out, counts, creep, c, v, w0, axle, hi, V, mu, G,
+                                    nu, kind, nx, ny, elliptic)
+            else:
+                hi, mhi = lo, mlo
+                lo = max(lo - width, 0.5 * lo)
+                mlo = _creep_forces(table, out, counts, creep, c, v, w0, axle, lo, V, mu, G,
+                                    nu, kind, nx, ny, elliptic)
+            found = mlo * mhi <= 0.0
+        if not found:
+            return rate, 2
+        # Illinois: regula falsi, the weight of an end kept twice halved (both ends converge)
+        tol = xtol * base
+        rate = hi
+        prev = lo
+        for _ in range(200):
+            rate = (lo * mhi - hi * mlo) / (mhi - mlo)
+            m = _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu,
+                              kind, nx, ny, elliptic)
+            if m * mhi < 0.0:
+                lo, mlo = hi, mhi
+            else:
+                mlo *= 0.5
+            hi, mhi = rate, m
+            if m == 0.0 or abs(hi - lo) <= tol or abs(rate - prev) <= 1e-3 * tol:
+                break
+            prev = rate
+    _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu, kind, nx, ny,
+                  elliptic)
+    # track-frame force and spin moment
+    for s in range(2):
+        for k in range(counts[s]):
+            cr = creep[s, k]
+            N = out[s, k, C_N]
+            for i in range(3):
+                ft = 0.0
+                mt = 0.0
+                for j in range(3):
+                    g = cr[K_FX] * cr[K_T + j] + cr[K_FY] * cr[K_L + j] + N * cr[K_N + j]
+                    ft += A[j, i] * g
+                    mt += A[j, i] * cr[K_MZ] * cr[K_N + j]
+                cr[K_FT + i] = ft
+                cr[K_MT + i] = mt
+    return rate, 0
