@@ -162,10 +162,15 @@ class BeamMesh(CableMesh):
         ``r_x`` is the unit direction ``t``, ``r_z`` the unit ``up`` made normal to ``t`` and
         ``r_y = r_z x t`` (:func:`section_frame`); the parameter is the arc length from 0.
         """
-        if isinstance(length, bool) or not np.isfinite(length) or length <= 0:
+        from ancf._validate import check_size, real_number
+
+        length = real_number("length", length, MeshError)
+        if length <= 0:
             raise MeshError(f"length must be positive and finite, got {length!r}")
-        if isinstance(n_elements, bool) or int(n_elements) != n_elements or n_elements < 1:
+        n_elements = real_number("n_elements", n_elements, MeshError)
+        if int(n_elements) != n_elements or n_elements < 1:
             raise MeshError(f"n_elements must be a positive integer, got {n_elements!r}")
+        check_size("n_elements", n_elements + 1, "max_nodes", n_elements)
         t = _unit("direction", direction)
         o = _real_array("origin", origin)
         if o.shape != (3,) or not np.isfinite(o).all():

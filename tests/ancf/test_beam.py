@@ -1,6 +1,8 @@
 """Beam3243: generated code, exact tangent, rigid motion, published benchmarks (Nachbagauer et
 al. 2011/2013 via Exudyn's ANCFBeamTest.py / ANCFBeamEigTest.py, Chrono's 3243 textbook checks)."""
 
+import re
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -316,3 +318,15 @@ def test_princeton_beam_against_ansys():
         u = _tip(m, steps=10)[0]
         assert_allclose(abs(u[1]), uy, rtol=2e-2, atol=1e-9)
         assert_allclose(u[2], uz, rtol=5e-3, atol=1e-9)
+
+
+@pytest.mark.parametrize("args, error, text", [
+    ((2.0, 10**10), "LimitError", "max_nodes"),
+    (("2", 3), "MeshError", "'2'"),
+    ((True, 3), "MeshError", "True"),
+    ((2.0, 2.5), "MeshError", "2.5"),
+    ((-1.0, 3), "MeshError", "-1.0"),
+])
+def test_straight_beam_refuses_bad_input_before_allocating(args, error, text):
+    with pytest.raises(getattr(ancf, error), match=re.escape(text)):
+        BeamMesh.straight(*args)
