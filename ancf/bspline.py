@@ -1,7 +1,7 @@
 """Exact conversion between ANCF cable meshes and B-splines, and C2 constraints.
 
 A cubic (quintic) ANCF element is a cubic (quintic) Bezier segment with the same parameter
-(ancf.md 2.2): for ``u = (x - x_e)/L``, ``P0 = r0``, ``P1 = r0 + L r0'/3``, ``P2 = r1 - L r1'/3``,
+(Sanborn & Shabana 2009): for ``u = (x - x_e)/L``, ``P0 = r0``, ``P1 = r0 + L r0'/3``, ``P2 = r1 - L r1'/3``,
 ``P3 = r1``. A mesh is therefore a B-spline whose interior knots are the nodes, with
 multiplicity ``p - c`` where ``c`` is the continuity order actually present at the node
 (Piegl & Tiller, *The NURBS Book*, 2.5; Lan & Shabana 2010):

@@ -1,6 +1,6 @@
 """Elastic forces, exact tangent stiffness, mass and load vectors of ANCF cables.
 
-Elastic-line cable (Gerstmayr & Irschik 2008, J. Sound Vib. 318:461; ancf.md 1.4 a), per unit
+Elastic-line cable (Gerstmayr & Irschik 2008, J. Sound Vib. 318:461-487), per unit
 reference length ``x``:
 
 .. math::
@@ -8,7 +8,7 @@ reference length ``x``:
     \\varepsilon = |r'| - 1, \\qquad K = \\frac{r' \\times r''}{|r'|^2}, \\qquad
     U = \\frac12 \\int EA (\\varepsilon - \\varepsilon_0)^2 + EI |K - K_0|^2 \\, dx .
 
-A constant end moment gives the exact circle ``K = M / EI`` with ``N = 0`` (ancf.md 5.2).
+A constant end moment gives the exact circle ``K = M / EI`` with ``N = 0`` (exact here).
 The generalised elastic force is ``f = dU/dq``; the tangent stiffness ``d2U/dq2`` is exact and
 analytic (gradient and Hessian of both densities in ``a = r'``, ``b = r''``):
 
@@ -47,8 +47,8 @@ axial freedoms per pinned chain (``u'`` is a C1 quadratic spline), so it samples
 ``n + 2`` points (:func:`c2_spline_rule`: element midpoints, 2-point Radau in the end
 elements, weights exact on the quadratic splines, no blend). The points are unisolvent for
 the quadratic splines, so the axial stiffness has no zero-energy mode (the earlier nodal rule,
-``n + 1`` samples, had one: axial eigenvalue 0 unblended, and the flexible pendulum of ancf.md
-5.4 showed ``|r'|`` oscillating between 0.1 and 3.8), and the constraints never outnumber the
+``n + 1`` samples, had one: axial eigenvalue 0 unblended, and the flexible pendulum of Berzeri
+& Shabana 2000 showed ``|r'|`` oscillating between 0.1 and 3.8), and the constraints never outnumber the
 freedoms, so no locking: 4-element error 5.2e-4, constant for EA/EI = 1e2 ... 1e10 (3 Gauss
 or Lobatto samples per element lock C2: 3.4e-3 at EA/EI = 1e4, 2.9e-2 at 1e8). Sampling the
 chain ends matters for a free end: with 2-point Gauss in the end elements the pendulum's tip

@@ -10,7 +10,7 @@ formulas for a regular curve with any parameter:
 
 :func:`fit` builds a mesh from any curve ``curve(x, nu)``; with ``c2=True`` a cubic mesh is made
 curvature-continuous by solving for the nodal slopes (linear conditions on ``r_xx`` at the
-interior nodes) without raising the order (Lan & Shabana 2010; ancf.md 2.3-2.4).
+interior nodes) without raising the order (Lan & Shabana 2010, Nonlinear Dyn. 61:193).
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ A :class:`Model` couples a :class:`~ancf.mesh.CableMesh` (the reference configur
 :mod:`ancf.forces`, the solvers in :mod:`ancf.solve`.
 
 The element is the elastic-line cable of Gerstmayr & Irschik (2008, J. Sound Vib. 318:461),
-in 3D as Exudyn's ``ObjectANCFCable`` (ancf.md 1.4 a): axial strain ``eps = |r'| - 1`` and the
+in 3D as Exudyn's ``ObjectANCFCable`` (Gerstmayr & Irschik 2008): axial strain ``eps = |r'| - 1`` and the
 curvature vector per reference length ``K = (r' x r'') / |r'|^2``. Nodes are indices into the
 mesh's nodes, negative values counting from the end (``-1`` is the last node).
 
@@ -545,7 +545,7 @@ class Model:
         """Clamp a node: position and slope **direction** fixed at their reference values.
 
         The length of the slope ``|r_x|`` stays free (the axial strain at the clamp is not
-        prescribed), as Exudyn's cable clamp ``[1, 1, 0, 1]`` (ancf.md 4.1, 7). For a reference
+        prescribed), as Exudyn's cable clamp ``[1, 1, 0, 1]`` (ANCFcantileverTest.py). For a reference
         slope ``t0`` the constraints are ``r = r_ref`` and ``n_k . r_x = 0`` for two unit
         vectors ``n_1, n_2`` normal to ``t0``. For ``Cable5``, ``r_xx`` stays free
         (``section`` does not apply to cables).
@@ -685,7 +685,7 @@ class Model:
         cable's own axis ``t`` does no work on this element (``t x r_x = 0``): the cable has no
         torsion. In a plane containing ``r_x`` with ``M`` normal to it, ``Q`` is the
         variation of ``M theta``, a conservative load; a constant moment gives an exact circle
-        (ancf.md 5.2).
+        (``K = M / EI``, ``N = 0``).
         """
         self._moments.append((self.node(node), self._vec3("M", M)))
         self._changed()

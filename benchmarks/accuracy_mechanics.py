@@ -1,10 +1,10 @@
 """Accuracy study of the ANCF cable mechanics against independent reference solutions.
 
-Prints (1) the case-1 cantilever of the reference note ancf.md §7 (FL^2/EI = 3, converged
+Prints (1) the case-1 cantilever of Exudyn ANCFcantileverTest.py (FL^2/EI = 3, converged
 ux = -0.508537304326, uy = -1.207239854550): tip error and free coordinates for Cable3,
 C2-constrained Cable3 and Cable5 at 4, 16, 32 elements with the fitted order; (2) the
 membrane-locking sweep (4 elements, PL^2/EI = 5, EA/EI = 1e2..1e10, against the extensible
-elastica solved by shooting); (3) the flexible pendulum of ancf.md §5.4 (largest stretch and
+elastica solved by shooting); (3) the pendulum of Berzeri & Shabana 2000 (largest stretch and
 energy drift over 1 s). These are the figures quoted in the README.
 
     python benchmarks/accuracy_mechanics.py

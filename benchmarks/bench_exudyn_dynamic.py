@@ -6,7 +6,7 @@ Run by hand::
     python benchmarks/bench_exudyn_dynamic.py --sizes 8 32 --dt 2e-3
 
 Model (the stiff flexible pendulum of Exudyn ``Examples/flexiblePendulumANCF.py``,
-``ancf.md`` section 5.4): L = 1, b = h = 0.05, E = 2.1e10, rho A = 10 kg/m, released at rest
+Berzeri & Shabana 2000): L = 1, b = h = 0.05, E = 2.1e10, rho A = 10 kg/m, released at rest
 from the horizontal, pinned at node 0 (position fixed, slope free), g = 9.81 in -y.
 
 Both codes: generalised-alpha (Chung-Hulbert) with the same spectral radius (default 0.9,

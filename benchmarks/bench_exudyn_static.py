@@ -5,7 +5,7 @@ Run by hand::
     python benchmarks/bench_exudyn_static.py                 # full tables
     python benchmarks/bench_exudyn_static.py --sizes 8 32    # quicker
 
-Part 1, timing (case 1 of ``ancf.md`` section 7, 3D cable): L = 2, E = 2.07e11, b = h = 0.1,
+Part 1, timing (Exudyn ``ANCFcantileverTest.py``, 3D cable): L = 2, E = 2.07e11, b = h = 0.1,
 tip dead load 3 EI / L^2 in -y, clamp (position and slope direction, slope length free),
 8, 32, 128 and 512 elements, the same number of equal load steps and the same relative
 residual tolerance in both codes (default 1e-6: Exudyn's Newton stalls at its round-off
@@ -41,7 +41,7 @@ import _exudyn_models as xm
 import ancf
 from tests.ancf.reference_solutions import cantilever_elastica
 
-# case 1 of ancf.md section 7
+# case 1 of Exudyn Examples/ANCFcantileverTest.py
 L1, E1, B1, RHO1 = 2.0, 2.07e11, 0.1, 7800.0
 A1, I1 = B1 * B1, B1**4 / 12.0
 EA1, EI1 = E1 * A1, E1 * I1
@@ -49,7 +49,7 @@ P1 = 3.0 * EI1 / L1**2
 UX1, UY1 = -0.508537304326, -1.207239854550
 
 
-# Exudyn's quadrature rules (useReducedOrderIntegration 0 and 2), ancf.md 1.4 (a)
+# Exudyn's quadrature rules (useReducedOrderIntegration 0 and 2), ObjectANCFCable.rst
 EXUDYN_RULES = {0: (("gauss", 5), ("gauss", 3)), 2: (("lobatto", 3), ("gauss", 2))}
 
 

@@ -10,7 +10,7 @@ import numpy as np
 
 
 def hermite_cubic(xi, L, der=0):
-    """Cubic Hermite shape functions (ancf.md 1.1, Exudyn ObjectANCFCable2D eq.), x-derivatives."""
+    """Cubic Hermite shape functions (Exudyn ObjectANCFCable2D.rst), x-derivatives."""
     x = xi * L
     # S1..S4 as functions of x on [0, L], differentiated by hand
     if der == 0:
@@ -28,7 +28,7 @@ def hermite_cubic(xi, L, der=0):
 
 
 def hermite_quintic(xi, L, der=0):
-    """Quintic Hermite basis of ancf.md 1.2 (H1..H6), x-derivatives by numpy polynomials."""
+    """Quintic Hermite basis H1..H6 (unit r, r_x, r_xx at 0, L), derivatives by numpy."""
     P = np.polynomial.Polynomial
     t = P([0, 1])
     H = [1 - 10 * t**3 + 15 * t**4 - 6 * t**5,

@@ -1,6 +1,6 @@
 """Rail profiles: readers, the 60E1 (UIC60) profile, inclination, smooth evaluation.
 
-A rail profile is a plane curve ``(y, z)`` in metres in the rail **profile frame** (DESIGN.md):
+A rail profile is a plane curve ``(y, z)`` in metres in the rail **profile frame**:
 ``y`` positive towards the field side, ``z`` up, origin at the top of the head centre *before*
 inclination.  Points are stored ordered from the gauge side (small ``y``) to the field side, so
 that the outward normal ``(-z', y') / |(y', z')|`` points out of the rail (up on the crown).
@@ -24,8 +24,8 @@ Sign conventions
 
 Sources: the 60E1 points are the Manchester Contact Benchmark file ``MBench_UIC60_v3.prr``
 (eve70a/CONTACT, see ``track/data/README.md``); SIMPACK ``.prr`` keys as documented in that file's
-header; reference note contact.md section 2.2-2.3 and 8.2, track.md section 2 (inclinations
-1:20 = 2.8624 deg, 1:40 = 1.4321 deg).
+header; head radii R300 - R80 - R13 of EN 13674-1 (inclinations
+atan(1/20) = 2.8624 deg, atan(1/40) = 1.4321 deg).
 """
 
 from __future__ import annotations
@@ -102,7 +102,7 @@ def inclination_angle(inclination: float | str | None) -> float:
     -------
     alpha : float
         ``atan(ratio)``; 1:20 -> 0.049958 rad (2.8624 deg), 1:40 -> 0.024995 rad (1.4321 deg)
-        (track.md section 2).
+        (``atan(1/20)``, ``atan(1/40)``).
     """
     if inclination is None:
         return 0.0
@@ -525,7 +525,7 @@ class RailProfile(PlaneProfile):
         Parameters
         ----------
         inclination : float, str or None
-            ``None`` (default): upright profile, the profile frame of DESIGN.md.  ``"1:40"``
+            ``None`` (default): upright profile, the profile frame above.  ``"1:40"``
             keeps the file's inclination (same points as the file up to a translation);
             ``"1:20"`` etc. for other track standards.
         smoothing : float or None

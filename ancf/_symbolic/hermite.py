@@ -8,8 +8,8 @@ respect to the reference coordinate ``x`` carry ``1/L**der``.
 
 The derivation solves the Hermite interpolation conditions for a polynomial of degree
 ``2 m - 1`` (``m`` vectors per node) instead of copying textbook formulas, so the same code
-derives both elements (Shabana, *Computational Continuum Mechanics*, ch. 6; reference
-formulas in ancf.md 1.1 and 1.2).
+derives both elements (Shabana, *Computational Continuum Mechanics*, ch. 6; Exudyn
+ObjectANCFCable2D.rst for the cubic case).
 """
 
 from __future__ import annotations

@@ -26,7 +26,7 @@ class Helix:
 
 
 class Clothoid:
-    """Planar clothoid, curvature kappa = s / A^2, parameter = arc length s (track.md / Fresnel)."""
+    """Planar clothoid, curvature kappa = s / A^2, parameter = arc length s (Fresnel integrals)."""
 
     def __init__(self, A=1.0):
         self.A = A

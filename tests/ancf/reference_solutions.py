@@ -5,15 +5,15 @@ directly from the equilibrium equations (shooting with ``scipy.integrate.solve_i
 scalar root finder), closed forms for the end-moment arc, and the classical Euler-Bernoulli
 and axial-bar frequency equations solved with ``scipy.optimize.brentq``.
 
-References (the ANCF reference note, ancf.md):
+References:
 
-- section 1.4 (a): the elastic-line cable of Gerstmayr & Irschik (2008), axial strain
+- the elastic-line cable of Gerstmayr & Irschik (2008), axial strain
   ``eps = |r'| - 1`` and curvature per reference length ``K = theta'``;
-- section 5.1: the cantilever elastica with a tip dead load (Bisshopp & Drucker 1945), in its
+- the cantilever elastica with a tip dead load (Bisshopp & Drucker 1945), in its
   inextensible form ``EI theta'' = P cos(theta)`` and the extensible form
   ``EI theta'' = (1 + eps) P cos(theta)``, ``eps = -P sin(theta) / EA``;
-- section 5.2: the end-moment arc; section 5.3: ``beta_n L`` roots and axial frequencies;
-- section 7, cases 1-4 and 10.
+- the end-moment arc ``kappa = M / EI``; Euler-Bernoulli ``beta_n L`` roots and axial frequencies;
+- Exudyn Examples/ANCFcantileverTest.py, MiniExamples/ObjectANCFCable.py, ANCFtestHalfcircle.py.
 
 The planar model (plane ``x, y``, reference axis along ``+x``, clamp at ``s = 0``): with
 ``s`` the reference arc length, ``theta`` the tangent angle, ``n(s)`` the internal force
@@ -107,7 +107,7 @@ def cantilever_elastica(length, EA, EI, tip_force=(0.0, 0.0), tip_moment=0.0,
 
     Notes
     -----
-    Elastic-line model of ``ancf.md`` section 1.4 (a): ``N = EA (|r'| - 1)``, ``M = EI theta'``
+    Elastic-line model (Gerstmayr & Irschik 2008): ``N = EA (|r'| - 1)``, ``M = EI theta'``
     with ``theta'`` per reference length. The root ``theta'(L) = M_tip / EI`` is followed by
     continuation in the load factor (secant iteration from the previous step's root), which
     selects the stable branch connected to the straight configuration.

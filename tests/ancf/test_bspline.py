@@ -112,7 +112,7 @@ def test_knot_multiplicities_follow_continuity():
 
 
 def test_c2_cubic_mesh_equals_c2_bspline_with_3n_plus_9_coordinates():
-    """ancf.md 2.4: n elements, 6(n+1) - 3(n-1) = 3(n+3) free coordinates, q = B d."""
+    """Lan & Shabana 2010: n elements, 6(n+1) - 3(n-1) = 3(n+3) free coordinates, q = B d."""
     n = 8
     x = np.sort(np.concatenate([[0, 6], np.random.default_rng(3).uniform(0, 6, n - 1)]))
     m = ancf.fit(Clothoid(3.0), x, c2=True)

@@ -1,9 +1,9 @@
-"""Generalised-alpha dynamics of cables (Chung & Hulbert 1993; ancf.md 5.4, 7 case 16).
+"""Generalised-alpha dynamics of cables (Chung & Hulbert 1993; Berzeri & Shabana 2000).
 
 References: the exact harmonic motion of a linear mode (eigenpair from ``ancf.eigen``, checked
 in test_eigen.py), conservation of total energy for ``rho_inf = 1`` (no numerical
 dissipation), self-convergence in the time step with the integrator's order 2, and the
-flexible pendulum of ancf.md 5.4 (published only as plots: energy and convergence checks).
+flexible pendulum of Berzeri & Shabana (published only as plots: energy and convergence checks).
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ def test_pendulum_converges_in_time_step_with_order_two():
 
 
 def test_flexible_pendulum_berzeri_shabana():
-    """ancf.md 5.4: L = 1.2, A = 0.0018, I = 1.215e-8, rho = 5540, E = 0.7e6, pinned, released
+    """Berzeri & Shabana: L = 1.2, A = 0.0018, I = 1.215e-8, rho = 5540, E = 0.7e6, pinned, released
     horizontally. Published as plots only: energy is conserved (rho_inf = 1) to 1e-4 of the
     released energy and the cable stretches visibly (tip below the rigid-pendulum reach)."""
     s = ancf.Section(E=0.7e6, A=0.0018, I=1.215e-8, rho=5540.0)
@@ -176,7 +176,7 @@ def test_modified_newton_matches_full_newton():
 
 
 def _pendulum_stretch(**kw):
-    """ancf.md 5.4 flexible pendulum, 8 elements, 1 s, dt = 1e-3, rho_inf = 1: |r'| over the
+    """Berzeri & Shabana pendulum, 8 elements, 1 s, dt = 1e-3, rho_inf = 1: |r'| over the
     cable (121 points) at every 10th step, and the energy drift relative to the released."""
     s = ancf.Section(E=0.7e6, A=0.0018, I=1.215e-8, rho=5540.0)
     mesh = ancf.CableMesh.straight(1.2, 8, order=kw.pop("order", 3))
@@ -189,7 +189,7 @@ def _pendulum_stretch(**kw):
 
 
 def test_c2_flexible_pendulum_stretch_matches_cable5():
-    """ancf.md 5.4 with c2=True: the largest stretch max |r'| over cable and time is within
+    """Berzeri-Shabana pendulum, c2=True: the largest stretch max |r'| over cable and time is within
     3 % of Cable5's (measured 1.439 and 1.430), the field is smooth like Cable5's (1st
     percentile of |r'| over cable and time 0.86, Cable5 0.95; largest second difference along
     the cable 0.12, Cable5 0.23; only the free tip's whip dips lower, in every element type)

@@ -1,7 +1,7 @@
-"""Natural frequencies of cables (ancf.md 5.3, 7 case 10).
+"""Natural frequencies of cables (Euler-Bernoulli and axial-bar frequency equations).
 
 References: Euler-Bernoulli ``beta_n L`` roots and axial-bar frequencies
-(``tests/ancf/reference_solutions.py``, ancf.md 5.3); a naive Euler-Bernoulli Hermite finite
+(``tests/ancf/reference_solutions.py``, solved by brentq); a naive Euler-Bernoulli Hermite finite
 element model (the linearisation of the cable about a straight state must coincide with it);
 the string-beam formula for a pre-tensioned pinned-pinned cable.
 """
@@ -73,7 +73,7 @@ def test_bending_frequencies_converge_to_euler_bernoulli(bc):
 
 def test_axial_frequencies_fixed_free():
     """The clamp fixes the position, the slope length is free: an axial fixed-free bar,
-    omega = (2k - 1) pi / (2L) sqrt(E / rho) (ancf.md 5.3), converging with order about 4."""
+    omega = (2k - 1) pi / (2L) sqrt(E / rho) (fixed-free bar), converging with order about 4."""
     L = 1.3
     s = ancf.Section.rectangle(0.02, 0.02, E=2.1e11, nu=0.3, rho=7850.0)
     exact = ref.axial_frequencies("fixed-free", 2, L, s.EA, s.rhoA)
@@ -146,7 +146,7 @@ def test_free_free_rigid_modes_and_bad_input():
 @pytest.mark.parametrize("kind", ["c2", "cable5"])
 def test_c2_and_cable5_clamped_free_frequencies(kind):
     """C2-constrained Cable3 (about half the coordinates) keeps order 4; Cable5 converges with
-    order about 8 (ancf.md 5.3 exact beta_n L)."""
+    order about 8 (exact beta_n L of cos(bL) cosh(bL) = -1)."""
     L = 1.3
     s = ancf.Section.rectangle(0.02, 0.02, E=2.1e11, nu=0.3, rho=7850.0)
     exact = ref.bending_frequencies("clamped-free", 3, L, s.EI, s.rhoA)
@@ -175,7 +175,7 @@ def _axial_c2(model, mesh):
 @pytest.mark.parametrize("bc", ["clamp", "pin"])
 def test_c2_axial_frequencies_converge_without_hourglass(bc):
     """C2-constrained Cable3 (c2=True): the pinned or clamped (slope length free) cable is an
-    axial fixed-free bar, omega_k = (2k - 1) pi / (2L) sqrt(E / rho) (ancf.md 5.3). The
+    axial fixed-free bar, omega_k = (2k - 1) pi / (2L) sqrt(E / rho). The
     spline rule's lowest axial frequencies converge to it with a fitted order about 3 (16,
     32, 64 elements) and none is near zero; the former nodal rule (2-point Lobatto, n + 1 samples for n + 2 axial
     freedoms) has an axial eigenvalue 0, and 56 % too low a fundamental when blended."""

@@ -54,7 +54,7 @@ def test_reproduces_line(el):
 @pytest.mark.parametrize("el", ELEMENTS)
 @pytest.mark.parametrize("der", [0, 1, 2, 3])
 def test_against_textbook_formulas(el, der):
-    """Generated shape functions equal the independent formulas of ancf.md 1.1 / 1.2."""
+    """Generated shape functions equal the independent formulas of tests/reference.py."""
     L = 1.3
     xi = np.linspace(0, 1, 9)
     got = el.shape_functions(xi, L, der)
@@ -73,7 +73,7 @@ def test_derivatives_by_finite_differences(el, der):
 
 @pytest.mark.parametrize("el", ELEMENTS)
 def test_mass_and_load_integrals(el):
-    """Exact integrals against 8-point Gauss quadrature; the Cable3 mass matrix is ancf.md case 20."""
+    """Exact integrals against 8-point Gauss quadrature; Cable3 mass: the classical Hermite one."""
     L = 2.5
     g, w = np.polynomial.legendre.leggauss(8)
     xi = 0.5 * (g + 1)

@@ -1,4 +1,4 @@
-"""Interpolation of curves: convergence orders (fitted), C2 constraints, ancf.md 2.5 arc values."""
+"""Interpolation of curves: convergence orders (fitted), C2 constraints, cubic arc errors."""
 
 import numpy as np
 import pytest
@@ -70,7 +70,7 @@ def test_c2_mesh_is_curvature_continuous_and_c1_is_not():
      (22.5, 6.18e-5, 1.17e-2, 5.25e-5), (11.25, 3.87e-6, 2.97e-3, 3.30e-6)],
 )
 def test_circular_arc_accuracy_reference(phi_deg, radial, kappa, strain):
-    """ancf.md 2.5 / 7 case 17: unit-slope cubic nodes on a circle, one element per angle phi."""
+    """Recomputed by sampling: unit-slope cubic nodes on a circle, one element per angle phi."""
     R = 250.0
     phi = np.radians(phi_deg)
 
@@ -83,9 +83,9 @@ def test_circular_arc_accuracy_reference(phi_deg, radial, kappa, strain):
     xs = np.linspace(0, L, 4001)
     P = m.evaluate(xs)
     assert_allclose(np.abs(np.linalg.norm(P[:, :2], axis=1) - R).max() / R, radial, rtol=0.01)
-    # The note's curvature column is a few per cent below the true maximum, which sits at the
+    # The tabulated curvature column is a few per cent below the true maximum, which sits at the
     # element ends; check the maximum against the closed form at the end instead, from the end
-    # formula of ancf.md 2.2: r''(0) = (-6 r0 - 4 L r0' + 6 r1 - 2 L r1') / L^2, kappa = r0' x r''(0).
+    # cubic Hermite: r''(0) = (-6 r0 - 4 L r0' + 6 r1 - 2 L r1') / L^2, kappa = r0' x r''(0).
     r0, r1 = np.array([1.0, 0.0]), np.array([np.cos(phi), np.sin(phi)])
     t0, t1 = np.array([0.0, 1.0]), np.array([-np.sin(phi), np.cos(phi)])
     d2 = (-6 * r0 - 4 * phi * t0 + 6 * r1 - 2 * phi * t1) / phi**2

@@ -1,8 +1,8 @@
-"""Element sanity of the elastic-line cable forces (ancf.md 1.4 a, 5.6, 7 case 20).
+"""Element sanity of the elastic-line cable forces (Gerstmayr & Irschik 2008).
 
 References: a naive numpy energy written from the formulas (mesh evaluation + Gauss-Legendre),
-central finite differences of energy and forces, the classical Hermite mass matrix of
-ancf.md 1.1, rigid-body invariance (5.6), the virtual work of a moment on a rotating slope.
+central finite differences of energy and forces, the classical Hermite mass matrix,
+rigid-body invariance, the virtual work of a moment on a rotating slope.
 """
 
 from __future__ import annotations
@@ -109,7 +109,7 @@ def _rotation(axis, angle):
 
 @pytest.mark.parametrize("order", [3, 5])
 def test_rigid_motion_gives_zero_force(order):
-    """Translation plus a large rotation (ancf.md 5.6): zero strain energy and force, for the
+    """Translation plus a large rotation (rigid motion): zero strain energy and force, for the
     straight unit-slope state and, with relative strains, for a curved reference in its plane."""
     R = _rotation((0.3, -0.5, 0.8), 2.1)
     mesh = ancf.CableMesh.straight(2.0, 5, order=order, direction=(1, 2, -1))
@@ -144,7 +144,7 @@ def test_curved_reference_is_stressed_without_relative_strain():
 
 
 def test_mass_matrix_classical_and_total_mass():
-    """Cable3 mass = rhoA L/420 [156, 22L, 54, -13L; ...] (x) I3 (ancf.md 1.1, 7 case 20); SPD;
+    """Cable3 mass = rhoA L/420 [156, 22L, 54, -13L; ...] (x) I3 (classical Hermite); SPD;
     a rigid translation has mass rhoA L."""
     L = 0.7
     mesh = ancf.CableMesh(np.array([0.0, L]), np.zeros((2, 3)), np.tile([1.0, 0, 0], (2, 1)))
@@ -332,7 +332,7 @@ def test_relative_strain_not_objective_out_of_plane_as_documented():
     """Model(relative_strain=True) subtracts K0 in the global frame (documented): a quarter arc
     (R = 3, 8 elements, steel 0.1 x 0.1) rotated rigidly by alpha about x (in the arc's plane)
     gets U = EI kappa0^2 L (1 - cos alpha) (closed form from |Q K0 - K0|^2 = 2 (1 - cos alpha)
-    |K0|^2; the cubic arc's curvature error, ancf.md 2.5, allows 1 %); a rotation about z
+    |K0|^2; the cubic arc's curvature error, 3e-3 at 11.25 deg, allows 1 %); a rotation about z
     (in-plane) gives zero."""
     R, n = 3.0, 8
     th = np.linspace(0.0, np.pi / 2, n + 1)

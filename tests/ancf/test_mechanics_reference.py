@@ -1,4 +1,4 @@
-"""Cable mechanics against independent references (reference note ancf.md).
+"""Cable mechanics against independent references (elastica, Exudyn examples).
 
 - The reference solvers of ``tests/ancf/reference_solutions.py`` (shooting on the elastica
   ODE, closed forms, frequency equations; they never import ``ancf``) against the published
@@ -41,7 +41,7 @@ def fitted_order(h, err):
     return np.polyfit(np.log(h), np.log(err), 1)[0]
 
 
-# case 1 (ancf.md section 7): L = 2, E = 2.07e11, b = h = 0.1, tip load 3 EI / L^2
+# case 1 (Exudyn ANCFcantileverTest.py): L = 2, E = 2.07e11, b = h = 0.1, tip load 3 EI / L^2
 CASE1 = {"L": 2.0, "E": 2.07e11, "b": 0.1, "rho": 7800.0}
 CASE1_U = (-0.508537304326, -1.207239854550)  # converged (Exudyn, extensible elastica)
 
@@ -55,7 +55,7 @@ def case1_section():
 
 
 def test_reference_elastica_reproduces_published_case1():
-    """Shooting solution of the extensible and inextensible elastica (ancf.md 4.1, 7)."""
+    """Shooting solution of the extensible and inextensible elastica (Bisshopp & Drucker 1945)."""
     s = case1_section()
     P = 3.0 * s.EI / CASE1["L"] ** 2
     ext = ref.cantilever_elastica(CASE1["L"], s.EA, s.EI, tip_force=(0.0, -P))
@@ -65,7 +65,7 @@ def test_reference_elastica_reproduces_published_case1():
 
 
 def test_reference_elastica_reproduces_heavy_cantilever():
-    """Case 3 continuum values (ancf.md 7)."""
+    """Case 3 (Exudyn MiniExamples/ObjectANCFCable.py) continuum values."""
     tip = ref.cantilever_elastica(2.0, 1e6, 833.3333333333333, distributed=(0.0, -78 * 9.81))
     assert_allclose((tip.ux, tip.uy), (-0.50130584705, -1.23251006317), rtol=0, atol=1e-10)
     assert_allclose(tip.angle, -0.896124, rtol=0, atol=1e-6)
@@ -77,14 +77,14 @@ def test_reference_elastica_reproduces_heavy_cantilever():
      (3.0, 0.254420, 0.603253, 56.4946), (10.0, 0.554996, 0.810609, 81.9493)],
 )
 def test_reference_bisshopp_drucker_table(alpha, u, v, angle):
-    """Inextensible elastica against the table of ancf.md 5.1 (6 digits)."""
+    """Inextensible elastica against Bisshopp & Drucker 1945, recomputed (6 digits)."""
     got = ref.bisshopp_drucker(alpha)
     assert_allclose(got[:2], (u, v), rtol=0, atol=6e-7)
     assert_allclose(got[2], angle, rtol=0, atol=6e-5)
 
 
 def test_reference_beta_l_roots():
-    """Frequency-equation roots against ancf.md 5.3."""
+    """Frequency-equation roots against the classical beta_n L values."""
     assert_allclose(ref.beta_l("clamped-free", 4), [1.875104, 4.694091, 7.854757, 10.995541],
                     rtol=0, atol=6e-7)
     assert_allclose(ref.beta_l("free-free", 4), [4.730041, 7.853205, 10.995608, 14.137165],
@@ -102,7 +102,7 @@ def test_reference_beta_l_roots():
 @pytest.mark.parametrize("plane", ["xy", "xz"])
 def test_combined_loads_against_extensible_elastica(plane):
     """Oblique tip force, tip moment and a distributed load at once, in the x-y and in the
-    x-z plane, against the extensible elastica (shooting, ancf.md 1.4 a, 5.1): the tip
+    x-z plane, against the extensible elastica (shooting, Gerstmayr & Irschik 2008): the tip
     position converges with order about 4 and the tip angle with it."""
     L = 1.7
     s = ancf.Section.rectangle(0.03, 0.05, E=1.1e11, nu=0.34, rho=8900.0)
@@ -146,7 +146,7 @@ def bending_and_axial(omega, modes, mesh):
 
 def test_pinned_pinned_axial_frequencies():
     """Both ends pinned: the axial modes are those of a fixed-fixed bar,
-    ``k pi / L sqrt(EA / rho A)`` (ancf.md 5.3), converging fast (C1 cubic on a second-order
+    ``k pi / L sqrt(EA / rho A)`` (classical), converging fast (C1 cubic on a second-order
     operator: towards h^6), between the bending modes ``(k pi)^2 sqrt(EI / rho A L^4)``."""
     L = 2.4
     # stocky section so that the first axial modes fall among the first bending modes
@@ -174,7 +174,7 @@ def test_pinned_pinned_axial_frequencies():
 # ------------------------------------------------- Exudyn's own numbers with Exudyn's rules
 
 #: Exudyn's ObjectANCFCable(2D) quadrature (useReducedOrderIntegration = 0): 5 Gauss points for
-#: the axial strain, 3 for the curvature (ancf.md 1.4 a). With these rules ancf-rail's element
+#: the axial strain, 3 for the curvature (ObjectANCFCable.rst). With these rules ancf-rail's element
 #: is Exudyn's element, so Exudyn's stored results must come out to their printed digits.
 EXUDYN_RULES = {"axial_quadrature": ("gauss", 5), "bending_quadrature": ("gauss", 3)}
 
@@ -185,7 +185,7 @@ EXUDYN_RULES = {"axial_quadrature": ("gauss", 5), "bending_quadrature": ("gauss"
      (4, (-0.507428715119, -1.205533702234)), (8, (-0.508509236497, -1.207197756020))],
 )
 def test_exudyn_rules_reproduce_exudyn_case1(n, u):
-    """Case 1 per element count, Exudyn ANCFcantileverTest.py (ancf.md 7)."""
+    """Case 1 per element count, Exudyn Examples/ANCFcantileverTest.py."""
     s = case1_section()
     P = 3.0 * s.EI / CASE1["L"] ** 2
     mesh = ancf.CableMesh.straight(CASE1["L"], n)
@@ -195,7 +195,7 @@ def test_exudyn_rules_reproduce_exudyn_case1(n, u):
 
 
 def test_exudyn_rules_reproduce_exudyn_heavy_cantilever():
-    """Case 3, Exudyn 3D cable, 32 elements: ux = -0.5013058140308919 (ancf.md 4.1, 7)."""
+    """Case 3, Exudyn 3D cable, 32 elements: ux = -0.5013058140308919 (ObjectANCFCable.py)."""
     s = ancf.Section(E=1e6, A=1.0, I=833.3333333333333e-6, rho=78.0)
     mesh = ancf.CableMesh.straight(2.0, 32)
     model = ancf.Model(mesh, s, **EXUDYN_RULES).clamp(0).gravity((0.0, -9.81, 0.0))
@@ -210,7 +210,7 @@ def test_exudyn_rules_reproduce_exudyn_heavy_cantilever():
      (1.0, 4, (-2.3212025688, 0.1766091650)), (1.0, 16, (-2.0002163503, 7.4e-8))],
 )
 def test_exudyn_rules_reproduce_exudyn_end_moments(fraction, n, u):
-    """Case 4, Exudyn 1.13.6 table of ancf.md 4.1 item 3 (10 digits)."""
+    """Case 4, ANCFtestHalfcircle.py recomputed here with Exudyn 1.13.6 (10 digits)."""
     L, b = 2.0, 0.01
     s = ancf.Section(E=2.07e11, A=b * b, I=b**4 / 12.0, rho=7800.0)
     M = fraction * 2.0 * np.pi * s.EI / L

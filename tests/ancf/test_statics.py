@@ -1,8 +1,8 @@
-"""Statics of the elastic-line cable against continuum references (ancf.md 5.1, 5.2, 7).
+"""Statics of the elastic-line cable against continuum references (elastica, end-moment arc).
 
-The references are independent of ``ancf``: the converged values of ancf.md section 7
-(cases 1, 3, 4), the shooting solutions of the extensible and inextensible elastica in
-``tests/ancf/reference_solutions.py`` (ancf.md 5.1), the end-moment arc (5.2) and linear
+The references are independent of ``ancf``: the converged values of Exudyn's ANCFcantileverTest.py,
+ObjectANCFCable.py and ANCFtestHalfcircle.py, the shooting solutions of the extensible and inextensible elastica in
+``tests/ancf/reference_solutions.py`` (Bisshopp & Drucker 1945), the end-moment arc and linear
 cantilever theory.
 """
 
@@ -42,7 +42,7 @@ def _order(ns, errs):
 
 
 def test_case1_cantilever_converges_with_order_four():
-    """ancf.md 7 case 1: converged (ux, uy) = (-0.508537304326, -1.207239854550)."""
+    """ANCFcantileverTest.py: converged (ux, uy) = (-0.508537304326, -1.207239854550)."""
     ns = np.array([4, 8, 16, 32])
     errs = []
     for n in ns:
@@ -53,7 +53,7 @@ def test_case1_cantilever_converges_with_order_four():
     p = _order(ns, errs)
     assert 3.6 < p < 5.0, (errs, p)
     assert errs[-1] < 2e-8
-    # better than Exudyn's stored 4-element value (-0.50742871546, -1.20553370256), ancf.md 7
+    # better than Exudyn's stored 4-element value (-0.50742871546, -1.20553370256), same file
     assert errs[0] < 0.2 * np.hypot(-0.50742871546 - CASE1["ux"], -1.20553370256 - CASE1["uy"])
 
 
@@ -92,7 +92,7 @@ def test_no_membrane_locking_by_default():
 
 def test_c2_spline_rule_does_not_lock():
     """c2=True, the n + 2 point spline rule (ancf.forces.c2_spline_rule): the 4-element tip
-    error against the extensible elastica (ancf.md 5.1) is flat over EA/EI = 1e2 ... 1e10
+    error against the extensible elastica (Bisshopp & Drucker) is flat over EA/EI = 1e2 ... 1e10
     (measured 5.2e-4 throughout); full Gauss integration of the same C2 space locks (error
     x 40 from 1e2 to 1e6)."""
     ratios = [1e2, 1e4, 1e6, 1e8, 1e10]
@@ -103,7 +103,7 @@ def test_c2_spline_rule_does_not_lock():
 
 
 def test_heavy_cantilever_case3():
-    """ancf.md 7 case 3: L = 2, rho A = 78, EA = 1e6, EI = 833.33, g = 9.81 (-y), 32 el;
+    """Exudyn ObjectANCFCable.py: L = 2, rho A = 78, EA = 1e6, EI = 833.33, g = 9.81 (-y), 32 el;
     continuum (ux, uy) = (-0.50130584705, -1.23251006317), Exudyn 32 el ux = -0.5013058140308919."""
     s = ancf.Section(E=1e6, A=1.0, I=833.3333333333333e-6, rho=78.0)
     model = ancf.Model(ancf.CableMesh.straight(2.0, 32), s).clamp(0).gravity((0.0, -9.81, 0.0))
@@ -115,8 +115,8 @@ def test_heavy_cantilever_case3():
 
 @pytest.mark.parametrize("f,tols", [(0.25, (2e-6, 2e-6)), (0.5, (3e-5, 5e-5)), (1.0, (5e-4, 1e-3))])
 def test_end_moment_circles(f, tols):
-    """ancf.md 7 case 4: M = f 2 pi EI / L bends the cantilever into a quarter, half, full
-    circle (exact tip from 5.2); 16-element error at most Exudyn's (ancf.md 4.1 table) and
+    """ANCFtestHalfcircle.py: M = f 2 pi EI / L bends the cantilever into a quarter, half, full
+    circle (exact tip (sin kL, 1 - cos kL)/k); 16-element error at most Exudyn 1.13.6's and
     convergence of order about 4 over 8, 16, 32 elements."""
     b, L = 0.01, 2.0
     s = ancf.Section(E=2.07e11, A=b * b, I=b**4 / 12, rho=7800.0)
@@ -141,7 +141,7 @@ def test_end_moment_circles(f, tols):
 
 @pytest.mark.parametrize("alpha", [1.0, 3.0, 10.0])
 def test_inextensible_limit_bisshopp_drucker(alpha):
-    """EA L^2 / EI = 1e9: the tip matches the inextensible elastica (ancf.md 5.1 table,
+    """EA L^2 / EI = 1e9: the tip matches the inextensible elastica (shooting,
     Bisshopp & Drucker 1945) to 1e-5 of L with 16 elements."""
     L, EI = 1.5, 2.0e3
     s = ancf.Section(E=1e9 * EI / L**2, A=1.0, I=L**2 / 1e9)

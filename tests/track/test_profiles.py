@@ -1,8 +1,8 @@
 """Tests of track.profiles: readers, 60E1, inclination, smooth evaluation.
 
-References: contact.md section 2.2 (60E1 head radii R300 - R80 - R13), section 8.2 and 1.6 (the
-MBench UIC60 file is inclined 1:40, z down, +y field side), track.md section 2 / check 22
-(1:20 = 2.8624 deg, 1:40 = 1.4321 deg).
+References: EN 13674-1 (60E1 head radii R300 - R80 - R13); the Manchester Contact Benchmark
+file MBench_UIC60_v3.prr of eve70a/CONTACT (inclined 1:40, z down, +y field side), checked
+here; atan(1/20) = 2.8624 deg, atan(1/40) = 1.4321 deg.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ def kasa_radius(y, z):
     [("1:20", 2.8624), ("1:40", 1.4321), ("1/40", 1.4321), (1 / 20, 2.8624), (None, 0.0)],
 )
 def test_inclination_angle_matches_track_md(value, degrees):
-    # track.md section 6, check 22
+    # atan(1/20) = 2.8624 deg, atan(1/40) = 1.4321 deg
     assert_allclose(np.degrees(inclination_angle(value)), degrees, atol=5e-5)
 
 
@@ -139,7 +139,7 @@ def test_uic60_upright_is_symmetric_with_origin_on_top():
 
 
 def test_uic60_file_is_inclined_1_in_40():
-    # contact.md 1.6 / 8.2: undoing 1:40 makes the head symmetric; 1:20 or 0 do not
+    # MBench_UIC60_v3.prr: undoing 1:40 makes the head symmetric; 1:20 or 0 do not
     from importlib import resources
 
     raw = read_prr(resources.files("track").joinpath("data", "MBench_UIC60_v3.prr"))
@@ -156,7 +156,7 @@ def test_uic60_keep_inclination_reproduces_the_file_points():
     shift = raw.points - kept.points
     assert_allclose(shift, shift[0] + 0 * shift, atol=1e-12)  # a pure translation
     # the head centre of the inclined file is on the gauge side of its highest point by
-    # about R300 * sin(1:40) = 7.5 mm (contact.md 1.6)
+    # about R300 * sin(1:40) = 7.5 mm (R300 crown tilted by atan(1/40))
     assert_allclose(shift[0, 0], -0.0075, atol=2e-4)
 
 
@@ -166,7 +166,7 @@ def test_uic60_keep_inclination_reproduces_the_file_points():
      ((0.028, 0.034), 0.013), ((-0.034, -0.028), 0.013)],
 )
 def test_uic60_head_radii(y_window, radius):
-    # contact.md 2.2: 60E1 head radii R300 (crown) - R80 - R13 (gauge corner)
+    # EN 13674-1: 60E1 head radii R300 (crown) - R80 - R13 (gauge corner)
     prof = RailProfile.uic60()
     y, z = prof.points.T
     sel = (y > y_window[0]) & (y < y_window[1])
