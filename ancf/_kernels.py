@@ -14,8 +14,11 @@ from ancf._config import JIT
 from ancf._generated import cable3 as _g3
 from ancf._generated import cable5 as _g5
 
-_shape3 = nb.njit(**JIT)(_g3.cable3_shape)
-_shape5 = nb.njit(**JIT)(_g5.cable5_shape)
+# Leaf kernels called from many kernels get one explicit signature: without it numba compiles
+# one specialisation per literal ``der`` a caller passes (0, 1, 2 and a variable: 4 copies).
+_SHAPE_SIG = "void(float64, float64, int64, float64[::1])"
+_shape3 = nb.njit(_SHAPE_SIG, **JIT)(_g3.cable3_shape)
+_shape5 = nb.njit(_SHAPE_SIG, **JIT)(_g5.cable5_shape)
 
 
 @nb.njit(**JIT)
@@ -32,7 +35,7 @@ def _locate(x0, xp):
     return lo
 
 
-@nb.njit(**JIT)
+@nb.njit("void(int64, float64, float64, int64, float64[::1])", **JIT)
 def _shape(kernel, xi, length, der, out):
     """Shape functions of the element with kernel id ``kernel`` (``Element.kernel``): 0
     Cable3, 1 Cable5. A new element adds its generated kernel here."""
@@ -925,9 +928,13 @@ def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lord
     ipiv = np.empty(n, dtype=np.int64)
     dd = np.empty(n)
     nh = 0
+    # run-time flags, not the literals True/False: a literal argument makes numba compile one
+    # more specialisation of the whole _system_eval call tree per literal value
+    with_jac = max_iter >= 0
+    no_jac = max_iter < 0
     for it in range(max_iter + 1):
         _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                     diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, True, kl, ku,
+                     diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, with_jac, kl, ku,
                      q, r, ab, d[:0], 0.0, 0.0, 0.0)
         res = 0.0
         for i in range(n):
@@ -958,7 +965,7 @@ def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lord
         if small or (stalled and step <= stall_abs):
             # the update (the error estimate of quadratic convergence) is at round-off level
             _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                         diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, False, kl,
+                         diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, no_jac, kl,
                          ku, q, r, ab, d[:0], 0.0, 0.0, 0.0)
             res = 0.0
             for i in range(n):
@@ -1015,6 +1022,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     have_lu = False
     row = 1
     njac = 0
+    no_jac = n_steps < 0  # a run-time flag, not a literal (see _static_newton)
     for step in range(n_steps):
         for i in range(n):
             d_pred[i] = d[i] + dt * v[i] + dt * dt * (0.5 - beta) * a[i]
@@ -1084,7 +1092,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                 V_out[row, i] = v[i]
             U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
                                       lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0,
-                                      jk, md, mM, F_r, False, kl, ku, q, r, ab, v_mid[:0], 0.0,
+                                      jk, md, mM, F_r, no_jac, kl, ku, q, r, ab, v_mid[:0], 0.0,
                                       0.0, 0.0)
             row += 1
     jac_out[0] = njac

@@ -420,6 +420,7 @@ def solve_dynamic(
     tol: float = 1e-10,
     max_iter: int = 20,
     newton: str = "full",
+    max_steps: int = 10_000_000,
 ) -> DynamicResult:
     """Time integration with the generalised-alpha method (Chung & Hulbert 1993).
 
@@ -466,6 +467,10 @@ def solve_dynamic(
         ``"full"``: exact iteration matrix at every iteration. ``"modified"``: keep the
         factorised matrix across iterations and steps, refresh it when the iteration contracts
         slowly (fewer Jacobians, more but cheaper iterations, as Exudyn's default).
+    max_steps : int
+        Largest number of time steps ``ceil(t_end / dt)`` accepted (default 10 000 000); a run
+        needing more is refused before anything is allocated. Raise it deliberately for long
+        runs (and use ``stride`` to keep the stored states small).
 
     Returns
     -------
@@ -487,6 +492,7 @@ def solve_dynamic(
     stride = _count("stride", stride)
     max_iter = _count("max_iter", max_iter)
     tol = _real("tol", tol)
+    max_steps = _count("max_steps", max_steps)
     if newton not in ("full", "modified"):
         raise ParameterError(f"newton must be 'full' or 'modified', got {_plain(newton)!r}")
     system = as_system(model)
@@ -498,7 +504,12 @@ def solve_dynamic(
     v0 = None if v0 is None else _state("v0", v0, nq)
     red = system.reduction
     # equal steps ending exactly at t_end: n = ceil(t_end / dt), dt = t_end / n (<= the given dt)
-    n_steps = max(1, int(np.ceil(t_end / dt - 1e-9)))
+    steps = np.ceil(t_end / dt - 1e-9)
+    if not steps <= max_steps:
+        raise ParameterError(
+            f"t_end / dt = {float(t_end):g} / {float(dt):g} needs {float(steps):.6g} time steps, "
+            f"more than max_steps = {int(max_steps)}; use a larger dt or raise max_steps")
+    n_steps = max(1, int(steps))
     dt = t_end / n_steps
     am = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0)
     af = rho_inf / (rho_inf + 1.0)
@@ -513,7 +524,7 @@ def solve_dynamic(
         ad = system.factor_solve(Mb.copy(order="F"), -r0)  # consistent initial acceleration
     except np.linalg.LinAlgError as exc:
         raise ParameterError(f"singular mass matrix: {exc}") from None
-    rows = [0] + [k for k in range(1, n_steps + 1) if k % stride == 0 or k == n_steps]
+    rows = np.unique(np.r_[0, np.arange(stride, n_steps + 1, stride), n_steps])
     D = np.empty((len(rows), system.n))
     Vd = np.empty((len(rows), system.n))
     U = np.empty(len(rows))

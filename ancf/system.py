@@ -244,7 +244,9 @@ class System:
             d = self.project(d)
         q = np.empty(self.q_p.size)
         r = np.empty(self.n)
-        ab = self.band() if jac else np.zeros((1, 1), order="F")
+        # the unused band of a residual-only call is (2, 2), not (1, 1): numba types an array
+        # that is both C- and F-contiguous as C, which would compile a second kernel
+        ab = self.band() if jac else np.zeros((2, 2), order="F")
         e = self.elastic
         vd = self._no_vel if v is None else np.ascontiguousarray(v, dtype=float)
         U = _kernels._system_eval(np.ascontiguousarray(d), float(lam), *self._args(), bool(jac),

@@ -14,9 +14,9 @@ non-trivial), it times
   stiffness matrices (exact analytic Jacobian);
 - ``ancf.forces.elastic_forces(model, q)``: plus the assembly into a global
   ``scipy.sparse`` CSR matrix;
-- the solvers' own path (internal ``ancf.solve._System.internal``): reduced residual and
-  tangent written straight into LAPACK band storage, clamped at node 0, as used in every
-  Newton iteration of ``solve_static`` and ``solve_dynamic``;
+- the solvers' own path (``ancf.System(model).evaluate(d, 0.0, jac=...)``): the reduced
+  residual alone, and with the tangent written straight into LAPACK band storage, clamped at
+  node 0, as used in every Newton iteration of ``solve_static`` and ``solve_dynamic``;
 
 and prints the wall time (best of ``--repeat``, after a warm-up call that also absorbs the
 numba compile or cache load, reported separately) and the throughput in elements per second.
@@ -66,8 +66,10 @@ def best_time(fn, repeat):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--elements", type=int, default=10_000)
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--elements", type=int, default=10_000,
+                    help="number of elements of each mesh (default 10000)")
+    ap.add_argument("--repeat", type=int, default=5,
+                    help="timed repetitions, the best is reported (default 5)")
     args = ap.parse_args(argv)
     n = args.elements
     print(f"ancf-rail {ancf.__version__}: elastic forces and Jacobian, {n} elements, "
@@ -87,17 +89,13 @@ def main(argv=None):
              lambda m=model, q=q: forces.element_forces(m, q, jacobian=True)),
             ("forces + Jacobian, global CSR", lambda m=model, q=q: forces.elastic_forces(m, q)),
         ]
-        try:  # internal API of ancf.solve: skipped if it changes
-            from ancf.solve import _System
-
-            system = _System(ancf.Model(model.mesh, model.section).clamp(0))
-            # free coordinates d of q = q_p + T d (older versions took q itself)
-            d = system.project(q) if hasattr(system, "project") else q
-            system.internal(d, 0.0, jac=True)
-            cases.append(("reduced residual + band tangent",
-                          lambda s=system, d=d: s.internal(d, 0.0, jac=True)))
-        except (ImportError, AttributeError, TypeError) as exc:
-            print(f"(band assembly skipped: {exc})")
+        system = ancf.System(ancf.Model(model.mesh, model.section).clamp(0))
+        d = system.project(q)  # free coordinates of q = q_p + T d
+        system.evaluate(d, 0.0, jac=True)
+        cases.append(("reduced residual only",
+                      lambda s=system, d=d: s.evaluate(d, 0.0, jac=False)))
+        cases.append(("reduced residual + band tangent",
+                      lambda s=system, d=d: s.evaluate(d, 0.0, jac=True)))
         for what, fn in cases:
             t = best_time(fn, args.repeat)
             print(f"{name:>8} {what:<34} {1e3 * t:10.2f} {n / t:12.3e}")

@@ -285,3 +285,21 @@ def test_rigid_kink_joint_dynamics_both_paths_conserve_energy():
     aa, bb = fast.q[:, 15:18], fast.q[:, 21:24]
     ang = np.arccos(np.einsum("ij,ij->i", aa, bb) / np.linalg.norm(aa, axis=1) / np.linalg.norm(bb, axis=1))
     assert np.abs(ang - a).max() < 1e-3 * a
+
+
+def test_too_many_steps_refused_before_allocating():
+    """t_end / dt = 1e15 steps is refused at once (no 1e15-row arrays), naming the step count
+    and the adjustable limit; a raised limit lets a longer run through."""
+    import time
+
+    model = _pendulum(2)
+    t0 = time.perf_counter()
+    with pytest.raises(ParameterError, match=r"1e\+15 time steps.*max_steps = 10000000"):
+        ancf.solve_dynamic(model, t_end=1e6, dt=1e-9)
+    assert time.perf_counter() - t0 < 5.0
+    with pytest.raises(ParameterError, match="max_steps = 10"):
+        ancf.solve_dynamic(model, t_end=0.011, dt=1e-3, max_steps=10)
+    res = ancf.solve_dynamic(model, t_end=0.011, dt=1e-3, max_steps=11, stride=4)
+    assert_allclose(res.t, [0.0, 0.004, 0.008, 0.011], rtol=0, atol=1e-15)
+    with pytest.raises(ParameterError, match="max_steps"):
+        ancf.solve_dynamic(model, t_end=0.01, dt=1e-3, max_steps=0)
