@@ -419,7 +419,7 @@ def solve_dynamic(
     stride: int = 1,
     tol: float = 1e-10,
     max_iter: int = 20,
-    newton: str = "full",
+    newton: str = "modified",
     max_steps: int = 10_000_000,
 ) -> DynamicResult:
     """Time integration with the generalised-alpha method (Chung & Hulbert 1993).
@@ -439,7 +439,7 @@ def solve_dynamic(
     alpha x_n``. Second-order accurate; ``rho_inf = 1`` has no numerical dissipation
     (trapezoidal rule with midpoint forces), smaller values damp the high frequencies. The
     initial acceleration is consistent, ``a_0 = M^-1 (F - f(q_0))``. Each step runs Newton
-    iterations with the exact tangent ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
+    iterations with the iteration matrix (kept from an earlier iterate unless ``newton="full"``) ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
     gamma/(beta dt) C)`` (the ``q``-dependence of ``C`` left out) until the update is below
     ``tol * L``. The whole loop, end moments (configuration-dependent, non-symmetric tangent)
     included, runs in one numba kernel with a banded LU with partial pivoting
@@ -463,10 +463,15 @@ def solve_dynamic(
     tol : float
         Newton tolerance on the update, relative to the model's length.
     max_iter : int
-    newton : {"full", "modified"}
-        ``"full"``: exact iteration matrix at every iteration. ``"modified"``: keep the
-        factorised matrix across iterations and steps, refresh it when the iteration contracts
-        slowly (fewer Jacobians, more but cheaper iterations, as Exudyn's default).
+    newton : {"modified", "full"}
+        ``"modified"`` (default): keep the factorised iteration matrix across iterations and
+        steps and refresh it at the next iterate when the iteration contracts slowly: an
+        update ``|du_k|_inf > 0.25 |du_{k-1}|_inf`` (contraction rate above 1/4) or a 7th
+        iteration in a step (fewer Jacobians, more but cheaper iterations; Exudyn's modified
+        Newton with restarts). ``"full"``: the exact iteration matrix at every iteration.
+        Both stop when the update ``|du|_inf <= tol * L``; with a contraction rate ``<= 1/4``
+        the remaining error is at most a third of the last update (docs/mechanics.md relates
+        this to Exudyn's residual-based relative tolerance).
     max_steps : int
         Largest number of time steps ``ceil(t_end / dt)`` accepted (default 10 000 000); a run
         needing more is refused before anything is allocated. Raise it deliberately for long

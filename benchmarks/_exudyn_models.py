@@ -92,7 +92,7 @@ class ExudynCable:
 
 
 def build_cable(n_elements, length, EA, EI, rhoA, *, tip_force=None, gravity=(0.0, 0.0, 0.0),
-                constraints0=(1, 1, 1, 0, 1, 1), reduced_integration=0):
+                constraints0=(1, 1, 1, 0, 1, 1), constraints1=None, reduced_integration=0):
     """Straight cable along ``+x`` from the origin, Exudyn ``ObjectANCFCable``.
 
     Parameters
@@ -107,6 +107,8 @@ def build_cable(n_elements, length, EA, EI, rhoA, *, tip_force=None, gravity=(0.
     constraints0 : 6 flags
         Coordinate constraints of the first node ``[x, y, z, r'_x, r'_y, r'_z]``:
         ``(1, 1, 1, 0, 1, 1)`` clamp, ``(1, 1, 1, 0, 0, 0)`` pin.
+    constraints1 : 6 flags or None
+        The same for the last node (None: free).
     reduced_integration : {0, 1, 2}
         Exudyn's ``useReducedOrderIntegration`` (0: 5 Gauss points for the axial strain and 3
         for curvature; 1: 4 and 2; 2: 3 Lobatto and 2 Gauss, its locking-free option).
@@ -130,7 +132,8 @@ def build_cable(n_elements, length, EA, EI, rhoA, *, tip_force=None, gravity=(0.
         mbs, positionOfNode0=[0.0, 0.0, 0.0], positionOfNode1=[float(length), 0.0, 0.0],
         numberOfElements=int(n_elements), cableTemplate=template,
         massProportionalLoad=list(map(float, gravity)),
-        fixedConstraintsNode0=list(constraints0), fixedConstraintsNode1=None)
+        fixedConstraintsNode0=list(constraints0),
+        fixedConstraintsNode1=None if constraints1 is None else list(constraints1))
     load = None
     if tip_force is not None:
         marker = mbs.AddMarker(MarkerNodePosition(nodeNumber=nodes[-1]))

@@ -1,25 +1,36 @@
-"""Pinned cable swinging under gravity for 1 s, ancf-rail next to Exudyn in one process.
+"""Cables under gravity, ancf-rail next to Exudyn in one process, each at its best settings.
 
 Run by hand::
 
     python benchmarks/bench_exudyn_dynamic.py
-    python benchmarks/bench_exudyn_dynamic.py --sizes 8 32 --dt 2e-3
+    python benchmarks/bench_exudyn_dynamic.py --cases flexible rail --sizes 8 32 --dt 2e-3
 
-Model (the stiff flexible pendulum of Exudyn ``Examples/flexiblePendulumANCF.py``,
-``ancf.md`` section 5.4): L = 1, b = h = 0.05, E = 2.1e10, rho A = 10 kg/m, released at rest
-from the horizontal, pinned at node 0 (position fixed, slope free), g = 9.81 in -y.
+Cases (``--cases``, default all three), each released at rest from the straight reference
+under g = 9.81 m/s^2 in -y:
+
+- ``stiff``: the pendulum of Exudyn ``Examples/flexiblePendulumANCF.py``: L = 1 m,
+  b = h = 0.05 m, E = 2.1e10 Pa, rho A = 10 kg/m, pinned at node 0 (position fixed, slope
+  free), probe: the tip;
+- ``flexible``: the flexible pendulum of Berzeri & Shabana (2000), the data of
+  ``examples/flexible_pendulum.py``: L = 1.2 m, A = 0.0018 m^2, I = 1.215e-8 m^4,
+  E = 0.7 MPa, rho = 5540 kg/m^3, pinned at node 0, probe: the tip;
+- ``rail``: a steel rail, 60E1 section of EN 13674-1 (A = 76.70 cm^2, I_y = 3038.3 cm^4),
+  E = 2.1e11 Pa, rho = 7850 kg/m^3, 20 m, pinned at both ends (positions fixed, slopes
+  free), probe: the midspan node (even ``--sizes``; else the node left of midspan).
 
 Both codes: generalised-alpha (Chung-Hulbert) with the same spectral radius (default 0.9,
-Exudyn's default), the same fixed step, end time and element count. Newton tolerance
-``--tol`` (default 1e-6): Exudyn stops on the residual (relative 1e-6, absolute 1e-6 times
-the weight rho A L g; it cannot reach 1e-8 from 32 elements), ancf-rail on the update
-(below ``tol * L``). Both codes run with full Newton (a new Jacobian every iteration) and
-with modified Newton (the iteration matrix kept while Newton contracts; Exudyn's default for
-time integration, ancf-rail's ``newton="modified"``); Exudyn uses EigenSparse. Wall time of
-the time integration only, best of ``--repeat``; ancf-rail keeps only the first and last
-states (``stride``). The first ancf-rail run (numba JIT or cache load) is reported as the
-cold start. The tip positions at ``t_end`` are printed to show that both codes compute
-the same motion.
+Exudyn's default), the same fixed step, end time and element count. Each code runs with full
+Newton (a new Jacobian every iteration) and with modified Newton (the iteration matrix kept
+while Newton contracts; Exudyn's default for time integration and ancf-rail's default);
+Exudyn uses EigenSparse. Newton tolerance ``--tol`` (default 1e-6): Exudyn stops on the
+residual (relative ``tol``, absolute ``tol`` times the weight rho A L g), ancf-rail on the
+update (``|du|_inf <= tol * L``). The ratio reported is ancf-rail's default (modified)
+against the FASTER of Exudyn's two settings. Accuracy: the probe's position at ``t_end``
+against a converged reference (ancf-rail, full Newton, the same step, Newton tolerance
+``--ref-tol``, default 1e-12), for both codes: the difference of the time integration with
+equal steps is then the error of the Newton stopping rule alone. Wall time of the time
+integration only, best of ``--repeat``; ancf-rail keeps only the first and last states
+(``stride``). The first ancf-rail run (numba JIT or cache load) is reported as the cold start.
 
 Prints a table; exits 0 with a message when Exudyn is not installed.
 """
@@ -41,114 +52,132 @@ import _exudyn_models as xm
 
 import ancf
 
-LEN, B, E, RHOA, G = 1.0, 0.05, 2.1e10, 10.0, 9.81
-A, I = B * B, B**4 / 12.0
-RHO = RHOA / A
-WEIGHT = RHOA * LEN * G
+G = 9.81
+#: name -> (L [m], E [Pa], A [m^2], I [m^4], rho [kg/m^3], pinned at both ends)
+CASES = {
+    "stiff": (1.0, 2.1e10, 0.05**2, 0.05**4 / 12.0, 10.0 / 0.05**2, False),
+    "flexible": (1.2, 0.7e6, 0.0018, 1.215e-8, 5540.0, False),
+    "rail": (20.0, 2.1e11, 76.70e-4, 3038.3e-8, 7850.0, True),
+}
 
 
-def ancf_pendulum(n):
-    mesh = ancf.CableMesh.straight(LEN, n)
-    model = ancf.Model(mesh, ancf.Section(E=E, A=A, I=I, rho=RHO))
+def probe_node(case, n):
+    """Node whose position is compared: the tip of a pendulum, midspan of the rail."""
+    return n // 2 if CASES[case][5] else n
+
+
+def ancf_model(case, n):
+    L, E, A, I, rho, both = CASES[case]
+    model = ancf.Model(ancf.CableMesh.straight(L, n), ancf.Section(E=E, A=A, I=I, rho=rho))
     model.pin(0)
+    if both:
+        model.pin(n)
     model.gravity((0.0, -G, 0.0))
     return model
 
 
-def ancf_run(n, t_end, dt, rho_inf, tol, newton="full"):
-    """One ancf-rail run; returns (seconds, tip (3,), result). ``newton`` is passed only when
-    it is not the default, so older versions without the option still run."""
-    model = ancf_pendulum(n)
+def ancf_run(case, n, t_end, dt, rho_inf, tol, newton=None):
+    """One ancf-rail run; returns (seconds, probe position (3,), result). ``newton=None``
+    runs the package default."""
+    model = ancf_model(case, n)
     n_steps = round(t_end / dt)
     # stride = n_steps: keep the first and the last state only (Exudyn writes no output either)
-    kw = {} if newton == "full" else {"newton": newton}
+    kw = {} if newton is None else {"newton": newton}
     t0 = time.perf_counter()
     res = ancf.solve_dynamic(model, t_end, dt, rho_inf=rho_inf, tol=tol, stride=n_steps, **kw)
     seconds = time.perf_counter() - t0
-    tip = np.asarray(res.q[-1])[-6:-3]
-    return seconds, tip, res
+    k = probe_node(case, n)
+    probe = np.asarray(res.q[-1])[6 * k:6 * k + 3]
+    return seconds, probe, res
 
 
-def has_modified_newton():
+def exudyn_run(case, n, t_end, dt, rho_inf, tol, modified_newton):
+    L, E, A, I, rho, both = CASES[case]
+    pin = (1, 1, 1, 0, 0, 0)
+    model = xm.build_cable(n, L, E * A, E * I, rho * A, gravity=(0.0, -G, 0.0),
+                           constraints0=pin, constraints1=pin if both else None)
     try:
-        ancf_run(2, 2e-3, 1e-3, 0.9, 1e-6, newton="modified")
-    except TypeError:
-        return False
-    return True
-
-
-def exudyn_run(n, t_end, dt, rho_inf, tol, modified_newton):
-    model = xm.build_cable(n, LEN, E * A, E * I, RHOA, gravity=(0.0, -G, 0.0),
-                           constraints0=(1, 1, 1, 0, 0, 0))
-    try:
-        seconds, ok, its, jacs = xm.solve_dynamic(model, t_end, dt, WEIGHT,
+        seconds, ok, its, jacs = xm.solve_dynamic(model, t_end, dt, rho * A * L * G,
                                                   spectral_radius=rho_inf, tol=tol,
                                                   modified_newton=modified_newton)
     except xm.load_exudyn().SolverError:  # a step failed
         return np.nan, None, -1, -1
-    tip = model.node_positions()[-1]
-    return seconds, (tip if ok else None), its, jacs
+    probe = model.node_positions()[probe_node(case, n)]
+    return seconds, (probe if ok else None), its, jacs
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--sizes", type=int, nargs="+", default=[8, 32, 128])
-    ap.add_argument("--t-end", type=float, default=1.0)
-    ap.add_argument("--dt", type=float, default=1e-3)
-    ap.add_argument("--rho-inf", type=float, default=0.9, help="spectral radius (both codes)")
-    ap.add_argument("--tol", type=float, default=1e-6, help="relative Newton tolerance")
-    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--cases", nargs="+", choices=sorted(CASES), default=list(CASES),
+                    help="models to run (default: all)")
+    ap.add_argument("--sizes", type=int, nargs="+", default=[8, 16, 32, 128],
+                    help="element counts (default 8 16 32 128)")
+    ap.add_argument("--t-end", type=float, default=1.0, help="end time [s] (default 1)")
+    ap.add_argument("--dt", type=float, default=1e-3, help="time step [s] (default 1e-3)")
+    ap.add_argument("--rho-inf", type=float, default=0.9,
+                    help="spectral radius, both codes (default 0.9)")
+    ap.add_argument("--tol", type=float, default=1e-6,
+                    help="relative Newton tolerance, both codes (default 1e-6)")
+    ap.add_argument("--ancf-tol", type=float, default=None,
+                    help="ancf-rail's Newton tolerance on the update relative to L "
+                         "(default: --tol); lower it to reach Exudyn's accuracy")
+    ap.add_argument("--ref-tol", type=float, default=1e-12,
+                    help="Newton tolerance of the ancf-rail reference run (default 1e-12)")
+    ap.add_argument("--repeat", type=int, default=2,
+                    help="timed repetitions, the best is reported (default 2)")
     xm.add_fast_option(ap)
     args = ap.parse_args(argv)
+    atol = args.tol if args.ancf_tol is None else args.ancf_tol
     exudyn, variant = xm.start(args.exudyn_fast)
     if exudyn is None:
         return 0
     print(f"ancf-rail {ancf.__version__}, exudyn {exudyn.__version__} ({variant})")
-    print(f"Pinned cable under gravity: t_end = {args.t_end} s, dt = {args.dt:g} s "
-          f"({round(args.t_end / args.dt)} steps), generalised-alpha rho_inf = "
-          f"{args.rho_inf}, Newton tol {args.tol:g}")
+    ns = round(args.t_end / args.dt)
+    print(f"t_end = {args.t_end} s, dt = {args.dt:g} s ({ns} steps), generalised-alpha "
+          f"rho_inf = {args.rho_inf}, Newton tol {args.tol:g} (ancf-rail {atol:g}); reference: ancf-rail full "
+          f"Newton, tol {args.ref_tol:g}")
     t0 = time.perf_counter()
-    ancf_run(4, 10 * args.dt, args.dt, args.rho_inf, args.tol)
+    ancf_run("stiff", 4, 10 * args.dt, args.dt, args.rho_inf, args.tol)
     print(f"ancf-rail cold start (first run, 4 elements, 10 steps, incl. numba JIT/cache "
           f"load): {time.perf_counter() - t0:.3f} s")
-    modified = has_modified_newton()
-    ns = round(args.t_end / args.dt)
-    print("Wall time [s] (Newton iterations per step; Jacobian evaluations of the run)")
-    hdr = (f"{'n_el':>5} {'dofs':>5} | {'ancf full':>17} {'exudyn full':>17} {'ratio':>5} | "
-           f"{'ancf modified':>21} {'exudyn modified':>21} {'ratio':>5} | "
-           f"{'tip (x, y) ancf':>20} {'exudyn':>20}")
+    print("Wall time [s] (Newton iterations per step; Jacobian evaluations of the run); "
+          "err = |probe - reference| [m] at t_end")
+    hdr = (f"{'case':>8} {'n_el':>5} | {'ancf modified':>21} {'ancf full':>13} | "
+           f"{'exudyn modified':>21} {'exudyn full':>13} | {'ratio':>5} | "
+           f"{'err ancf':>9} {'err exudyn':>10}")
     print(hdr)
     print("-" * len(hdr))
-    for n in args.sizes:
-        t = dict.fromkeys(("af", "am", "xf", "xm"), np.inf)
-        res_m, its_m, jac_m = None, -1, -1
-        for _ in range(args.repeat):
-            s, tip_a, res_f = ancf_run(n, args.t_end, args.dt, args.rho_inf, args.tol)
-            t["af"] = min(t["af"], s)
-            if modified:
-                s, _, res_m = ancf_run(n, args.t_end, args.dt, args.rho_inf, args.tol,
-                                       newton="modified")
+    for case in args.cases:
+        for n in args.sizes:
+            t = dict.fromkeys(("am", "af", "xm", "xf"), np.inf)
+            for _ in range(args.repeat):
+                s, p_a, res_m = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, atol)
                 t["am"] = min(t["am"], s)
-            s, tip_x, its_m, jac_m = exudyn_run(n, args.t_end, args.dt, args.rho_inf,
-                                                args.tol, True)
-            t["xm"] = min(t["xm"], s)
-            s, _, its_f, _ = exudyn_run(n, args.t_end, args.dt, args.rho_inf, args.tol, False)
-            t["xf"] = min(t["xf"], s)
-        if res_m is not None:
-            jac_a = getattr(res_m, "jacobians", -1)
-            am = f"{t['am']:7.3f} ({res_m.iterations.mean():4.2f}; {jac_a:4d})"
-            ratio_m = f"{t['am'] / t['xm']:5.2f}"
-        else:
-            am, ratio_m = f"{'n/a':>21}", f"{'':>5}"
-        af = f"{t['af']:7.3f} ({res_f.iterations.mean():4.2f})"
-        xf = f"{t['xf']:7.3f} ({its_f / ns:4.2f})"
-        xmod = f"{t['xm']:7.3f} ({its_m / ns:4.2f}; {jac_m:4d})"
-        xs = "failed" if tip_x is None else f"({tip_x[0]:.6f}, {tip_x[1]:.6f})"
-        print(f"{n:5d} {6 * (n + 1):5d} | {af:>17} {xf:>17} {t['af'] / t['xf']:5.2f} | "
-              f"{am:>21} {xmod:>21} {ratio_m} | ({tip_a[0]:.6f}, {tip_a[1]:.6f}) {xs:>20}",
-              flush=True)
-    print("(ratio = ancf-rail / Exudyn wall time; full: a new Jacobian every Newton iteration; "
-          "modified: the iteration matrix is kept while Newton contracts, Exudyn's default)")
+                s, _, res_f = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, atol,
+                                       newton="full")
+                t["af"] = min(t["af"], s)
+                s, p_x, its_m, jac_m = exudyn_run(case, n, args.t_end, args.dt, args.rho_inf,
+                                                  args.tol, True)
+                t["xm"] = min(t["xm"], s)
+                s, p_xf, its_f, _ = exudyn_run(case, n, args.t_end, args.dt, args.rho_inf,
+                                               args.tol, False)
+                t["xf"] = min(t["xf"], s)
+            _, p_ref, _ = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, args.ref_tol,
+                                   newton="full")
+            # Exudyn's faster setting and its accuracy
+            fast_m = t["xm"] <= t["xf"]
+            p_fast = p_x if fast_m else p_xf
+            best = min(t["xm"], t["xf"])
+            err_a = np.linalg.norm(p_a - p_ref)
+            err_x = np.nan if p_fast is None else np.linalg.norm(p_fast - p_ref)
+            am = f"{t['am']:7.3f} ({res_m.iterations.mean():4.2f}; {res_m.jacobians:5d})"
+            af = f"{t['af']:7.3f} ({res_f.iterations.mean():4.2f})"
+            xmod = f"{t['xm']:7.3f} ({its_m / ns:4.2f}; {jac_m:5d})"
+            xf = f"{t['xf']:7.3f} ({its_f / ns:4.2f})"
+            print(f"{case:>8} {n:5d} | {am:>21} {af:>13} | {xmod:>21} {xf:>13} | "
+                  f"{t['am'] / best:5.2f} | {err_a:9.2e} {err_x:10.2e}", flush=True)
+    print("(ratio = ancf-rail default (modified Newton) / the faster of Exudyn's full and "
+          "modified Newton; err of Exudyn at that faster setting)")
     return 0
 
 

@@ -166,8 +166,10 @@ def test_modified_newton_matches_full_newton():
     """Modified Newton (iteration matrix kept across steps) reaches the same states as full
     Newton to a tight tolerance with far fewer Jacobians."""
     model = _pendulum(n=6, E=1e7)
-    full = ancf.solve_dynamic(model, 0.2, 1e-3, rho_inf=0.8, stride=50, tol=1e-12)
+    full = ancf.solve_dynamic(model, 0.2, 1e-3, rho_inf=0.8, stride=50, tol=1e-12, newton="full")
     mod = ancf.solve_dynamic(model, 0.2, 1e-3, rho_inf=0.8, stride=50, tol=1e-12, newton="modified")
+    default = ancf.solve_dynamic(model, 0.2, 1e-3, rho_inf=0.8, stride=50, tol=1e-12)
+    assert default.jacobians == mod.jacobians  # modified Newton is the default
     assert np.abs(mod.q - full.q).max() < 1e-8
     assert full.jacobians == full.iterations.sum()
     assert mod.jacobians < 0.5 * full.jacobians
