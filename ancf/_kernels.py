@@ -522,16 +522,30 @@ def _cable_damping(ce, ve, L, kernel, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
                             for m in range(3):
                                 k[3 * i + c, 3 * j + m] += s * t[c] * t[m]
     if db > 0.0:
+        # explicit 3x3 loops (see _kink_joints); m33 is free after _cable_element
         Ja = m33[0]
         Jb = m33[1]
+        A = m33[2]
+        B = m33[3]
+        Cm = m33[4]
+        v3 = np.empty((8, 3))
+        a = v3[0]
+        b = v3[1]
+        va = v3[2]
+        vb = v3[3]
+        cc = v3[4]
+        kd = v3[5]
+        fa = v3[6]
+        fb = v3[7]
         for p in range(xb.size):
             w = wb[p] * L
             _shape(kernel, xb[p], L, 1, n1)
             _shape(kernel, xb[p], L, 2, n2)
-            a = np.zeros(3)
-            b = np.zeros(3)
-            va = np.zeros(3)
-            vb = np.zeros(3)
+            for c in range(3):
+                a[c] = 0.0
+                b[c] = 0.0
+                va[c] = 0.0
+                vb[c] = 0.0
             for i in range(nf):
                 for c in range(3):
                     a[c] += n1[i] * ce[i, c]
@@ -539,7 +553,9 @@ def _cable_damping(ce, ve, L, kernel, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
                     va[c] += n1[i] * ve[i, c]
                     vb[c] += n2[i] * ve[i, c]
             ss = a[0] * a[0] + a[1] * a[1] + a[2] * a[2]
-            cc = np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+            cc[0] = a[1] * b[2] - a[2] * b[1]
+            cc[1] = a[2] * b[0] - a[0] * b[2]
+            cc[2] = a[0] * b[1] - a[1] * b[0]
             # J_a = -[b]x / s - 2 c a^T / s^2 ; J_b = [a]x / s
             Ja[0, 0] = 0.0
             Ja[0, 1] = b[2] / ss
@@ -562,16 +578,35 @@ def _cable_damping(ce, ve, L, kernel, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
             Jb[2, 0] = -a[1] / ss
             Jb[2, 1] = a[0] / ss
             Jb[2, 2] = 0.0
-            kd = Ja @ va + Jb @ vb  # K_dot
-            fa = Ja.T @ kd
-            fb = Jb.T @ kd
+            for j in range(3):  # K_dot = J_a va + J_b vb
+                s = 0.0
+                for m in range(3):
+                    s += Ja[j, m] * va[m] + Jb[j, m] * vb[m]
+                kd[j] = s
+            for m in range(3):  # J_a^T K_dot, J_b^T K_dot
+                sa = 0.0
+                sb = 0.0
+                for j in range(3):
+                    sa += Ja[j, m] * kd[j]
+                    sb += Jb[j, m] * kd[j]
+                fa[m] = sa
+                fb[m] = sb
             for i in range(nf):
                 for c in range(3):
                     f[3 * i + c] += w * db * (n1[i] * fa[c] + n2[i] * fb[c])
             if cfac != 0.0:
-                A = Ja.T @ Ja
-                B = Ja.T @ Jb
-                Cm = Jb.T @ Jb
+                for c in range(3):  # J_a^T J_a, J_a^T J_b, J_b^T J_b
+                    for m in range(3):
+                        sA = 0.0
+                        sB = 0.0
+                        sC = 0.0
+                        for j in range(3):
+                            sA += Ja[j, c] * Ja[j, m]
+                            sB += Ja[j, c] * Jb[j, m]
+                            sC += Jb[j, c] * Jb[j, m]
+                        A[c, m] = sA
+                        B[c, m] = sB
+                        Cm[c, m] = sC
                 for i in range(nf):
                     for j in range(nf):
                         s = cfac * w * db
@@ -1111,39 +1146,81 @@ def _kink_joints(q, jd, R0, kj, jac, f_out, k_out):
     for ``b`` with ``w``, ``g_b``), ``d2U/da db = -k P_u R0^T P_w / (|a| |b|)``. Writes forces
     ``f_out`` (m, 6) and, when ``jac``, the exact stiffness ``k_out`` (m, 6, 6); returns U.
     """
+    # explicit 3x3 loops (no np.outer / @ on small arrays: their generic implementations
+    # dominated the compile time of this kernel and allocated inside the loop)
     U = 0.0
-    I3 = np.eye(3)
+    u = np.empty(3)
+    w = np.empty(3)
+    e = np.empty(3)
+    ga = np.empty(3)
+    gb = np.empty(3)
+    pga = np.empty(3)
+    pgb = np.empty(3)
+    Pu = np.empty((3, 3))
+    Pw = np.empty((3, 3))
     for j in range(jd.shape[0]):
-        a = np.empty(3)
-        b = np.empty(3)
+        na = 0.0
+        nb_ = 0.0
         for c_ in range(3):
-            a[c_] = q[jd[j, c_]]
-            b[c_] = q[jd[j, 3 + c_]]
-        na = np.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
-        nb_ = np.sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2])
-        u = a / na
-        w = b / nb_
+            na += q[jd[j, c_]] ** 2
+            nb_ += q[jd[j, 3 + c_]] ** 2
+        na = np.sqrt(na)
+        nb_ = np.sqrt(nb_)
+        for c_ in range(3):
+            u[c_] = q[jd[j, c_]] / na
+            w[c_] = q[jd[j, 3 + c_]] / nb_
         R = R0[j]
         k = kj[j]
-        e = w - R @ u
-        U += 0.5 * k * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
-        ga = -k * (R.T @ e)
-        gb = k * e
-        Pu = I3 - np.outer(u, u)
-        Pw = I3 - np.outer(w, w)
-        pga = Pu @ ga
-        pgb = Pw @ gb
+        ee = 0.0
+        for r_ in range(3):
+            s = w[r_]
+            for c_ in range(3):
+                s -= R[r_, c_] * u[c_]
+            e[r_] = s
+            ee += s * s
+        U += 0.5 * k * ee
+        for c_ in range(3):
+            s = 0.0
+            for r_ in range(3):
+                s += R[r_, c_] * e[r_]
+            ga[c_] = -k * s  # -k R0^T e
+            gb[c_] = k * e[c_]
+        for r_ in range(3):
+            for c_ in range(3):
+                dl = 1.0 if r_ == c_ else 0.0
+                Pu[r_, c_] = dl - u[r_] * u[c_]
+                Pw[r_, c_] = dl - w[r_] * w[c_]
+        uga = 0.0
+        wgb = 0.0
+        for r_ in range(3):
+            s1 = 0.0
+            s2 = 0.0
+            for c_ in range(3):
+                s1 += Pu[r_, c_] * ga[c_]
+                s2 += Pw[r_, c_] * gb[c_]
+            pga[r_] = s1
+            pgb[r_] = s2
+            uga += u[r_] * ga[r_]
+            wgb += w[r_] * gb[r_]
         for c_ in range(3):
             f_out[j, c_] = pga[c_] / na
             f_out[j, 3 + c_] = pgb[c_] / nb_
         if jac:
-            Haa = (k * (Pu @ Pu) - (u @ ga) * Pu - np.outer(u, pga) - np.outer(pga, u)) / (na * na)
-            Hbb = (k * (Pw @ Pw) - (w @ gb) * Pw - np.outer(w, pgb) - np.outer(pgb, w)) / (nb_ * nb_)
-            Hab = -k * (Pu @ R.T @ Pw) / (na * nb_)
             for r_ in range(3):
                 for c_ in range(3):
-                    k_out[j, r_, c_] = Haa[r_, c_]
-                    k_out[j, 3 + r_, 3 + c_] = Hbb[r_, c_]
-                    k_out[j, r_, 3 + c_] = Hab[r_, c_]
-                    k_out[j, 3 + c_, r_] = Hab[r_, c_]
+                    puu = 0.0
+                    pww = 0.0
+                    hab = 0.0
+                    for m_ in range(3):
+                        puu += Pu[r_, m_] * Pu[m_, c_]
+                        pww += Pw[r_, m_] * Pw[m_, c_]
+                        for l_ in range(3):
+                            hab += Pu[r_, m_] * R[l_, m_] * Pw[l_, c_]  # (P_u R0^T P_w)
+                    haa = (k * puu - uga * Pu[r_, c_] - u[r_] * pga[c_] - pga[r_] * u[c_]) / (na * na)
+                    hbb = (k * pww - wgb * Pw[r_, c_] - w[r_] * pgb[c_] - pgb[r_] * w[c_]) / (nb_ * nb_)
+                    hab = -k * hab / (na * nb_)
+                    k_out[j, r_, c_] = haa
+                    k_out[j, 3 + r_, 3 + c_] = hbb
+                    k_out[j, r_, 3 + c_] = hab
+                    k_out[j, 3 + c_, r_] = hab
     return U

@@ -155,8 +155,10 @@ def _settings(sparse=True):
     return s
 
 
-def solve_static(model, steps, tol, force_scale, max_iterations=25, sparse=True):
-    """Static solve with ``steps`` equal load steps (linear load factor), full Newton.
+def solve_static(model, steps, tol, force_scale, max_iterations=25, sparse=True,
+                 modified_newton=False):
+    """Static solve with ``steps`` equal load steps (linear load factor), full Newton
+    (Exudyn's default for statics) unless ``modified_newton``.
 
     Parameters
     ----------
@@ -185,7 +187,7 @@ def solve_static(model, steps, tol, force_scale, max_iterations=25, sparse=True)
     st.numberOfLoadSteps = int(steps)
     st.loadStepGeometric = False
     st.adaptiveStep = True
-    st.newton.useModifiedNewton = False
+    st.newton.useModifiedNewton = bool(modified_newton)
     st.newton.relativeTolerance = float(tol)
     st.newton.absoluteTolerance = float(tol * force_scale)
     st.newton.maxIterations = int(max_iterations)

@@ -10,8 +10,9 @@ tip dead load 3 EI / L^2 in -y, clamp (position and slope direction, slope lengt
 8, 32, 128 and 512 elements, the same number of equal load steps and the same relative
 residual tolerance in both codes (default 1e-6: Exudyn's Newton stalls at its round-off
 floor, relative residual ~1e-8 at 128 elements and ~1e-7 at 512, so 1e-6 is the tightest
-tolerance both reach at every size). Full Newton in both, sparse LU in both
-(Exudyn ``EigenSparse``). Wall time of the static solve only (model building excluded),
+tolerance both reach at every size). ancf-rail: full Newton; Exudyn: full and modified
+Newton (``newton.useModifiedNewton``), the faster converged one is compared (named in the
+last column); sparse LU in both (Exudyn ``EigenSparse``). Wall time of the static solve only (model building excluded),
 best of ``--repeat``; the first ancf-rail solve in the process (numba JIT or cache load) is
 reported separately as the cold start.
 
@@ -81,16 +82,27 @@ def time_ancf(n, steps, tol, repeat):
     return best, res
 
 
-def time_exudyn(n, steps, tol, repeat):
+def time_exudyn(n, steps, tol, repeat, modified_newton=False):
     best, model, ok, its = np.inf, None, True, -1
     for _ in range(repeat):
         model = xm.build_cable(n, L1, EA1, EI1, RHO1 * A1, tip_force=(0.0, -P1, 0.0))
         try:
-            t, ok, its = xm.solve_static(model, steps, tol, force_scale=P1)
+            t, ok, its = xm.solve_static(model, steps, tol, force_scale=P1,
+                                         modified_newton=modified_newton)
         except xm.load_exudyn().SolverError:  # Newton failed
             t, ok = np.nan, False
-        best = min(best, t)
-    return best, model, ok, its
+        best = min(best, t if ok else np.inf)
+    return (best if np.isfinite(best) else np.nan), model, ok, its
+
+
+def time_exudyn_best(n, steps, tol, repeat):
+    """Exudyn with full and with modified Newton; the faster converged one (seconds, model,
+    ok, iterations, which)."""
+    full = time_exudyn(n, steps, tol, repeat, False)
+    mod = time_exudyn(n, steps, tol, repeat, True)
+    if mod[2] and mod[0] < full[0]:
+        return mod + ("modified",)
+    return full + ("full",)
 
 
 def part_timing(sizes, steps, tol, repeat):
@@ -104,13 +116,13 @@ def part_timing(sizes, steps, tol, repeat):
     print(f"ancf-rail cold start (first solve, 4 elements, incl. numba JIT/cache load): "
           f"{cold:.3f} s")
     hdr = (f"{'n_el':>5} {'dofs':>6} {'ancf [s]':>10} {'exudyn [s]':>11} {'ratio':>7} "
-           f"{'it ancf':>8} {'it exu':>7} {'ancf |err|':>11} {'exudyn |err|':>12}")
+           f"{'it ancf':>8} {'it exu':>7} {'ancf |err|':>11} {'exudyn |err|':>12} {'exu newton':>9}")
     print(hdr)
     print("-" * len(hdr))
     rows = []
     for n in sizes:
         ta, res = time_ancf(n, steps, tol, repeat)
-        tx, xmodel, ok, its = time_exudyn(n, steps, tol, repeat)
+        tx, xmodel, ok, its, which = time_exudyn_best(n, steps, tol, repeat)
         ua = ancf_tip(res)
         ea = np.hypot(ua[0] - UX1, ua[1] - UY1)
         if ok:
@@ -119,10 +131,10 @@ def part_timing(sizes, steps, tol, repeat):
         else:
             ex = f"{'failed':>12}"
         print(f"{n:5d} {6 * (n + 1):6d} {ta:10.4f} {tx:11.4f} {ta / tx:7.2f} "
-              f"{int(res.iterations.sum()):8d} {its:7d} {ea:11.2e} {ex}", flush=True)
+              f"{int(res.iterations.sum()):8d} {its:7d} {ea:11.2e} {ex} {which:>9}", flush=True)
         rows.append((n, ta, tx))
     print("(|err| = distance of the tip from the converged (ux, uy) = "
-          f"({UX1}, {UY1}); ratio = ancf-rail / Exudyn wall time)")
+          f"({UX1}, {UY1}); ratio = ancf-rail / the faster of Exudyn's full and modified Newton)")
     # same element, same quadrature: the two codes must agree to the solver tolerance
     for n in (4, 16):
         model = ancf_cantilever(n, L1, E1, A1, I1, RHO1, (0.0, -P1, 0.0), rules=EXUDYN_RULES[0])
