@@ -421,7 +421,8 @@ def solve_dynamic(
     stride: int = 1,
     tol: float = 1e-10,
     max_iter: int = 20,
-    newton: str = "full",
+    newton: str = "modified",
+    max_steps: int = 10_000_000,
 ) -> DynamicResult:
     """Time integration with the generalised-alpha method (Chung & Hulbert 1993).
 
@@ -440,7 +441,7 @@ def solve_dynamic(
     alpha x_n``. Second-order accurate; ``rho_inf = 1`` has no numerical dissipation
     (trapezoidal rule with midpoint forces), smaller values damp the high frequencies. The
     initial acceleration is consistent, ``a_0 = M^-1 (F - f(q_0))``. Each step runs Newton
-    iterations with the exact tangent ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
+    iterations with the iteration matrix (kept from an earlier iterate unless ``newton="full"``) ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
     gamma/(beta dt) C)`` (the ``q``-dependence of ``C`` left out) until the update is below
     ``tol * L``. The whole loop, end moments (configuration-dependent, non-symmetric tangent)
     included, runs in one numba kernel with a banded LU with partial pivoting
@@ -464,10 +465,19 @@ def solve_dynamic(
     tol : float
         Newton tolerance on the update, relative to the model's length.
     max_iter : int
-    newton : {"full", "modified"}
-        ``"full"``: exact iteration matrix at every iteration. ``"modified"``: keep the
-        factorised matrix across iterations and steps, refresh it when the iteration contracts
-        slowly (fewer Jacobians, more but cheaper iterations, as Exudyn's default).
+    newton : {"modified", "full"}
+        ``"modified"`` (default): keep the factorised iteration matrix across iterations and
+        steps and refresh it at the next iterate when the iteration contracts slowly: an
+        update ``|du_k|_inf > 0.25 |du_{k-1}|_inf`` (contraction rate above 1/4) or a 7th
+        iteration in a step (fewer Jacobians, more but cheaper iterations; Exudyn's modified
+        Newton with restarts). ``"full"``: the exact iteration matrix at every iteration.
+        Both stop when the update ``|du|_inf <= tol * L``; with a contraction rate ``<= 1/4``
+        the remaining error is at most a third of the last update (docs/mechanics.md relates
+        this to Exudyn's residual-based relative tolerance).
+    max_steps : int
+        Largest number of time steps ``ceil(t_end / dt)`` accepted (default 10 000 000); a run
+        needing more is refused before anything is allocated. Raise it deliberately for long
+        runs (and use ``stride`` to keep the stored states small).
 
     Returns
     -------
@@ -489,6 +499,7 @@ def solve_dynamic(
     stride = _count("stride", stride)
     max_iter = _count("max_iter", max_iter)
     tol = _real("tol", tol)
+    max_steps = _count("max_steps", max_steps)
     if newton not in ("full", "modified"):
         raise ParameterError(f"newton must be 'full' or 'modified', got {_plain(newton)!r}")
     system = as_system(model)
@@ -500,7 +511,12 @@ def solve_dynamic(
     v0 = None if v0 is None else _state("v0", v0, nq)
     red = system.reduction
     # equal steps ending exactly at t_end: n = ceil(t_end / dt), dt = t_end / n (<= the given dt)
-    n_steps = max(1, int(np.ceil(t_end / dt - 1e-9)))
+    steps = np.ceil(t_end / dt - 1e-9)
+    if not steps <= max_steps:
+        raise ParameterError(
+            f"t_end / dt = {float(t_end):g} / {float(dt):g} needs {float(steps):.6g} time steps, "
+            f"more than max_steps = {int(max_steps)}; use a larger dt or raise max_steps")
+    n_steps = max(1, int(steps))
     dt = t_end / n_steps
     am = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0)
     af = rho_inf / (rho_inf + 1.0)
@@ -515,7 +531,7 @@ def solve_dynamic(
         ad = system.factor_solve(Mb.copy(order="F"), -r0)  # consistent initial acceleration
     except np.linalg.LinAlgError as exc:
         raise ParameterError(f"singular mass matrix: {exc}") from None
-    rows = [0] + [k for k in range(1, n_steps + 1) if k % stride == 0 or k == n_steps]
+    rows = np.unique(np.r_[0, np.arange(stride, n_steps + 1, stride), n_steps])
     D = np.empty((len(rows), system.n))
     Vd = np.empty((len(rows), system.n))
     U = np.empty(len(rows))
