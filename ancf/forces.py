@@ -248,10 +248,11 @@ def _coords_of(edofs, q: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 def _full(name: str, q, n: int) -> NDArray[np.float64]:
-    q = np.asarray(q, dtype=float)
-    if q.shape != (n,):
-        raise ParameterError(f"{name} must have shape ({n},), got {q.shape}")
-    return q
+    """``q`` as a finite float64 vector of ``n`` coordinates (the package's type rule; NaN
+    and infinities refused naming the index)."""
+    from ancf._validate import check_state
+
+    return check_state(name, q, n)
 
 
 def _strains_of(model, edofs, q):

@@ -342,3 +342,13 @@ NAMED = [
 @pytest.mark.parametrize("fn, error, match", [c[1:] for c in NAMED], ids=[c[0] for c in NAMED])
 def test_messages_name_the_actual_value(fn, error, match):
     assert_raises(fn, error, match)
+
+
+@pytest.mark.parametrize("fn", ["strain_energy", "elastic_forces"])
+def test_forces_refuse_a_non_finite_state_naming_the_index(fn):
+    model = ancf.Model(ancf.CableMesh.straight(1.0, 2),
+                       ancf.Section.rectangle(0.1, 0.1, E=2e11, nu=0.3, rho=7800.0))
+    q = model.mesh.q.copy()
+    q[4] = np.inf
+    with pytest.raises(ancf.ParameterError, match="index 4"):
+        getattr(ancf.forces, fn)(model, q)
