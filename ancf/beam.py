@@ -52,7 +52,7 @@ from numpy.typing import ArrayLike, NDArray
 from ancf import _beam_kernels, _kernels
 from ancf._generated import beam3243 as _gb
 from ancf.elements import Beam3243
-from ancf.errors import ConvergenceError, MeshError, ParameterError
+from ancf.errors import MeshError, ParameterError
 from ancf.mesh import CableMesh, _as_points, _real_array
 from ancf.system import DeadLoads, EndMoments, System, _build_reduction
 

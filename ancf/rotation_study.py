@@ -13,7 +13,7 @@ Romero 2004, Comput. Mech. 34:121-133). The study and its results: ``docs/rotati
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from ancf._interpolate import interpolate
 from ancf.errors import ParameterError

@@ -22,7 +22,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
-import scipy.sparse as sps
 from numpy.typing import ArrayLike, NDArray
 
 from ancf import _kernels

@@ -457,7 +457,7 @@ def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, 
     _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, rzs, rdzs,
                        rddzs, rkls, nrs, Es, floor, prominence, window, refine_abs, stride,
                        out, counts)
-    y, z, roll, yaw, pitch = pose[0], pose[1], pose[2], pose[3], pose[4]
+    y, z, roll, yaw = pose[0], pose[1], pose[2], pose[3]
     cz, sz = math.cos(yaw), math.sin(yaw)
     cx, sx = math.cos(roll), math.sin(roll)
     # axle direction B[:, 1] of B = Rz Rx Ry (pitch does not move the axle)

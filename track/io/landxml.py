@@ -12,7 +12,6 @@ import dataclasses
 import math
 import os
 import xml.etree.ElementTree as ET
-from typing import Sequence
 
 import numpy as np
 
