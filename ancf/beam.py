@@ -46,7 +46,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sps
 from numpy.typing import ArrayLike, NDArray
 
 from ancf import _beam_kernels, _kernels
@@ -54,7 +53,7 @@ from ancf._generated import beam3243 as _gb
 from ancf.elements import Beam3243
 from ancf.errors import MeshError, ParameterError
 from ancf.mesh import CableMesh, _as_points, _real_array
-from ancf.system import DeadLoads, EndMoments, System, _build_reduction
+from ancf.system import DeadLoads, EndMoments, System
 
 __all__ = ["BeamMesh", "BeamOptions", "BeamSystem", "beam_element_forces"]
 
@@ -574,23 +573,9 @@ class BeamSystem(System):
 
         if not isinstance(model, Model) or not isinstance(model.mesh, BeamMesh):
             raise ParameterError("BeamSystem needs an ancf.Model of a BeamMesh")
-        self.model = model
+        self._set_reduction(model)
         mesh = model.mesh
-        self.mesh = mesh
         self.options = model.beam_options
-        self.reduction = _build_reduction(model)
-        red = self.reduction
-        T = red.T
-        self.indptr = T.indptr.astype(np.int64)
-        self.indices = T.indices.astype(np.int64)
-        self.data = T.data.astype(float)
-        self.q_p = np.ascontiguousarray(red.q_p)
-        self.n = T.shape[1]
-        self.kl = red.kl
-        self.ku = red.ku
-        self.edofs = np.ascontiguousarray(mesh.element_dofs.astype(np.int64))
-        self.lens = np.ascontiguousarray(mesh.element_lengths, dtype=float)
-        self.length = float(max(mesh.x[-1] - mesh.x[0], np.ptp(mesh.r, axis=0).max()))
         self.elastic = _elastic_data(model, self.options)
         self.joints = model.kink_joints
         self.dead = DeadLoads(forces._dead_loads(model))
@@ -603,9 +588,6 @@ class BeamSystem(System):
         self.F_dead_r = self.reduce(self.dead.F)
         self._mass_e = None
         self._mass_band = None
-        TtT = (T.T @ T).tocsr()
-        diag = TtT.diagonal()
-        self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
         self._no_vel = np.zeros(0)
 
     def _args(self):

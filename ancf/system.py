@@ -124,18 +124,13 @@ class System:
     (25, True)
     """
 
-    def __init__(self, model):
-        from ancf import forces
-        from ancf.model import Model
-
-        if not isinstance(model, Model):
-            raise ParameterError(f"System needs an ancf.Model, got {type(model).__name__}")
+    def _set_reduction(self, model) -> None:
+        """The model, its mesh and the reduction ``q = q_p + T d`` as the kernels take them
+        (CSR arrays of ``T``, band widths, element dofs and lengths, the length scale)."""
         self.model = model
         mesh = model.mesh
         self.mesh = mesh
-        el = mesh.element
-        self.reduction = _build_reduction(model)
-        red = self.reduction
+        self.reduction = red = _build_reduction(model)
         T = red.T
         self.indptr = T.indptr.astype(np.int64)
         self.indices = T.indices.astype(np.int64)
@@ -147,6 +142,24 @@ class System:
         self.edofs = np.ascontiguousarray(mesh.element_dofs.astype(np.int64))
         self.lens = np.ascontiguousarray(mesh.element_lengths, dtype=float)
         self.length = float(max(mesh.x[-1] - mesh.x[0], np.ptp(mesh.r, axis=0).max()))
+        # T^T T is diagonal when no row of T couples two columns (the usual case: single
+        # fixed or tied coordinates); project is then a scaled T^T
+        if np.all(np.diff(T.indptr) <= 1):
+            self._diag_normal = np.bincount(T.indices, weights=T.data**2, minlength=self.n)
+        else:
+            TtT = (T.T @ T).tocsr()
+            diag = TtT.diagonal()
+            self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
+
+    def __init__(self, model):
+        from ancf import forces
+        from ancf.model import Model
+
+        if not isinstance(model, Model):
+            raise ParameterError(f"System needs an ancf.Model, got {type(model).__name__}")
+        self._set_reduction(model)
+        mesh = model.mesh
+        el = mesh.element
         sec = model.section
         xb, wb = model.bending_quadrature
         if model.relative_strain:
@@ -172,14 +185,6 @@ class System:
         self.F_dead_r = self.reduce(self.dead.F)
         self._mass_e = None
         self._mass_band = None
-        # T^T T is diagonal when no row of T couples two columns (the usual case: single
-        # fixed or tied coordinates); project is then a scaled T^T
-        if np.all(np.diff(T.indptr) <= 1):
-            self._diag_normal = np.bincount(T.indices, weights=T.data**2, minlength=self.n)
-        else:
-            TtT = (T.T @ T).tocsr()
-            diag = TtT.diagonal()
-            self._diag_normal = diag if abs(TtT - sps.diags(diag)).max() == 0 else None
         self._no_vel = np.zeros(0)
 
     # ------------------------------------------------------------ coordinates
