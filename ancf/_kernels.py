@@ -16,23 +16,50 @@ from ancf._generated import cable5 as _g5
 
 # Leaf kernels called from many kernels get one explicit signature: without it numba compiles
 # one specialisation per literal ``der`` a caller passes (0, 1, 2 and a variable: 4 copies).
+# They evaluate the generated monomial tables (``SHAPE_TABLE``) by Horner's rule: a short loop
+# compiles in about a third of the time of the generated expressions, and agrees with them to
+# rounding (tests/ancf/test_elements.py).
 _SHAPE_SIG = "void(float64, float64, int64, float64[::1])"
-_shape3 = nb.njit(_SHAPE_SIG, **JIT)(_g3.cable3_shape)
-_shape5 = nb.njit(_SHAPE_SIG, **JIT)(_g5.cable5_shape)
+_TABLE3 = np.array(_g3.SHAPE_TABLE)
+_ORDERS3 = np.array(_g3.LENGTH_ORDERS, dtype=np.int64)
+_TABLE5 = np.array(_g5.SHAPE_TABLE)
+_ORDERS5 = np.array(_g5.LENGTH_ORDERS, dtype=np.int64)
 
 
-@nb.njit(**JIT)
-def _locate(x0, xp):
-    """Index of the element whose start ``x0[e] <= xp`` is largest (clipped to 0)."""
-    lo = 0
-    hi = x0.size - 1
-    while lo < hi:
-        mid = (lo + hi + 1) >> 1
-        if x0[mid] <= xp:
-            lo = mid
-        else:
-            hi = mid - 1
-    return lo
+@nb.njit(_SHAPE_SIG, **JIT)
+def _shape3(xi, L, der, out):
+    """Cable3 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``."""
+    if der >= 4:
+        for i in range(4):
+            out[i] = 0.0
+        return
+    inv = 1.0
+    for t in range(der):
+        inv /= L
+    for i in range(4):  # constant trip counts: unrolled, the table entries folded in
+        s = 0.0
+        for j in range(3, -1, -1):
+            s = s * xi + _TABLE3[der, i, j]
+        k = _ORDERS3[i]
+        out[i] = s * inv * (1.0 if k == 0 else (L if k == 1 else L * L))
+
+
+@nb.njit(_SHAPE_SIG, **JIT)
+def _shape5(xi, L, der, out):
+    """Cable5 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``."""
+    if der >= 6:
+        for i in range(6):
+            out[i] = 0.0
+        return
+    inv = 1.0
+    for t in range(der):
+        inv /= L
+    for i in range(6):  # constant trip counts: unrolled, the table entries folded in
+        s = 0.0
+        for j in range(5, -1, -1):
+            s = s * xi + _TABLE5[der, i, j]
+        k = _ORDERS5[i]
+        out[i] = s * inv * (1.0 if k == 0 else (L if k == 1 else L * L))
 
 
 @nb.njit("void(int64, float64, float64, int64, float64[::1])", **JIT)
@@ -46,19 +73,38 @@ def _shape(kernel, xi, length, der, out):
 
 
 @nb.njit(**JIT)
-def _cable_eval(x0, lens, coords, kernel, x, der, out):
-    """Evaluate the ``der``-th derivative of a cable mesh at the parameters ``x``.
+def _cable_eval(x0, lens, coords, kernel, elem, xi, der, out):
+    """Evaluate the ``der``-th derivative of a cable mesh, ``out`` (m, 3).
 
-    ``x0`` (ne,) element start parameters, ``lens`` (ne,) element lengths, ``coords``
-    (ne, nf, 3) element nodal vectors in shape-function order, ``out`` (m, 3).
+    ``lens`` (ne,) element lengths, ``coords`` (ne, nf, 3) element nodal vectors in
+    shape-function order. With ``elem`` (m,) given (``x0`` unused), at the local coordinates
+    ``xi`` of those elements; with ``elem`` empty, at the parameters ``xi`` (m,), each in the
+    element whose start ``x0[e] <= x`` is largest (the element after a joint; ``x0`` (ne,)
+    element start parameters). One kernel for both: each kernel costs its compile time on
+    first use.
     """
     nf = coords.shape[1]
     buf = np.empty(nf)
-    for p in range(x.size):
-        xp = x[p]
-        e = _locate(x0, xp)
-        L = lens[e]
-        _shape(kernel, (xp - x0[e]) / L, L, der, buf)
+    locate = elem.size == 0
+    for p in range(xi.size):
+        if locate:
+            xp = xi[p]
+            lo = 0
+            hi = x0.size - 1
+            while lo < hi:  # bisection for the largest start <= xp (clipped to 0)
+                mid = (lo + hi + 1) >> 1
+                if x0[mid] <= xp:
+                    lo = mid
+                else:
+                    hi = mid - 1
+            e = lo
+            L = lens[e]
+            t = (xp - x0[e]) / L
+        else:
+            e = elem[p]
+            L = lens[e]
+            t = xi[p]
+        _shape(kernel, t, L, der, buf)
         s0 = 0.0
         s1 = 0.0
         s2 = 0.0
@@ -70,21 +116,6 @@ def _cable_eval(x0, lens, coords, kernel, x, der, out):
         out[p, 0] = s0
         out[p, 1] = s1
         out[p, 2] = s2
-
-
-@nb.njit(**JIT)
-def _cable_eval_elem(lens, coords, kernel, elem, xi, der, out):
-    """Evaluate the ``der``-th derivative at local coordinates ``xi`` of given elements."""
-    nf = coords.shape[1]
-    buf = np.empty(nf)
-    for p in range(xi.size):
-        e = elem[p]
-        _shape(kernel, xi[p], lens[e], der, buf)
-        for c in range(3):
-            s = 0.0
-            for i in range(nf):
-                s += buf[i] * coords[e, i, c]
-            out[p, c] = s
 
 
 @nb.njit(**JIT)
@@ -100,7 +131,8 @@ def _bezier_decompose(t, c, k, ns, out):
     nb = 0
     alphas = np.empty(k + 1)
     for i in range(k + 1):
-        out[0, i] = c[i]
+        for d in range(3):
+            out[0, i, d] = c[i, d]
     while b < m:
         i = b
         while b < m and t[b + 1] == t[b]:
@@ -116,13 +148,16 @@ def _bezier_decompose(t, c, k, ns, out):
                 s = mult + j
                 for q in range(k, s - 1, -1):
                     alpha = alphas[q - s]
-                    out[nb, q] = alpha * out[nb, q] + (1.0 - alpha) * out[nb, q - 1]
+                    for d in range(3):
+                        out[nb, q, d] = alpha * out[nb, q, d] + (1.0 - alpha) * out[nb, q - 1, d]
                 if b < m and nb + 1 < ns:
-                    out[nb + 1, save] = out[nb, k]
+                    for d in range(3):
+                        out[nb + 1, save, d] = out[nb, k, d]
         nb += 1
         if b < m and nb < ns:
             for q in range(k - mult, k + 1):
-                out[nb, q] = c[b - k + q]
+                for d in range(3):
+                    out[nb, q, d] = c[b - k + q, d]
             a = b
             b += 1
 
@@ -634,12 +669,15 @@ def _cable_tables(kernel, lorders, xa, xb):
     buf = np.empty(nf)
     for p in range(xa.size):
         _shape(kernel, xa[p], 1.0, 1, buf)
-        Ta1[p] = buf
+        for i in range(nf):
+            Ta1[p, i] = buf[i]
     for p in range(xb.size):
         _shape(kernel, xb[p], 1.0, 1, buf)
-        Tb1[p] = buf
+        for i in range(nf):
+            Tb1[p, i] = buf[i]
         _shape(kernel, xb[p], 1.0, 2, buf)
-        Tb2[p] = buf
+        for i in range(nf):
+            Tb2[p, i] = buf[i]
     sc = np.empty((3, nf))
     for i in range(nf):
         sc[2, i] = lorders[i]
@@ -664,77 +702,6 @@ def _cable_elastic(coords, lens, kernel, lorders, xa, Ga, diag, xb, wb, EA, EI, 
         u_out[e] = _cable_element(coords[e], lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI,
                                   eps0[e], kap0[e], jac, f_out[e], kk,
                                   n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
-
-
-@nb.njit(**JIT)
-def _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag, xb, wb,
-                  EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out,
-                  vd, da, db, cfac):
-    """Fused Newton step data in the free coordinates of ``q = q_p + T d``.
-
-    Writes ``q_out`` (n_dofs,), the reduced elastic force ``r_out = T^T f(q)`` (n_free,) and,
-    when ``jac``, adds ``T^T K(q) T`` to ``ab_out`` (LAPACK band storage, see
-    :func:`_reduce_banded`); returns the strain energy. No element arrays are stored. With
-    damping coefficients ``da``, ``db`` > 0 and free velocities ``vd``, the damping force
-    ``C(q) v`` is added to ``r_out`` and ``cfac * T^T C T`` to ``ab_out``.
-    """
-    damped = (da > 0.0 or db > 0.0) and vd.size > 0
-    qd = np.zeros(q_p.size if damped else 0)
-    if damped:
-        for i in range(q_p.size):
-            s = 0.0
-            for p in range(indptr[i], indptr[i + 1]):
-                s += data[p] * vd[indices[p]]
-            qd[i] = s
-    ve = np.empty((edofs.shape[1] // 3, 3))
-    for i in range(q_p.size):
-        s = q_p[i]
-        for p in range(indptr[i], indptr[i + 1]):
-            s += data[p] * d[indices[p]]
-        q_out[i] = s
-    for j in range(r_out.size):
-        r_out[j] = 0.0
-    ne = edofs.shape[0]
-    nd = edofs.shape[1]
-    nf = nd // 3
-    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
-    ce = np.empty((nf, 3))
-    fe = np.empty(nd)
-    ke = np.empty((nd, nd))
-    off = kl + ku
-    energy = 0.0
-    for e in range(ne):
-        for i in range(nf):
-            for c in range(3):
-                ce[i, c] = q_out[edofs[e, 3 * i + c]]
-        energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
-                                 kap0[e], jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
-        if damped:
-            for i in range(nf):
-                for c in range(3):
-                    ve[i, c] = qd[edofs[e, 3 * i + c]]
-            _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
-                           cfac if jac else 0.0, fe, ke, n1, n2, m33)
-        for i in range(nd):
-            g = edofs[e, i]
-            for p in range(indptr[g], indptr[g + 1]):
-                r_out[indices[p]] += data[p] * fe[i]
-        if jac:
-            for i in range(nd):
-                gi = edofs[e, i]
-                for j in range(nd):
-                    v = ke[i, j]
-                    if v == 0.0:
-                        continue
-                    gj = edofs[e, j]
-                    for p in range(indptr[gi], indptr[gi + 1]):
-                        ri = indices[p]
-                        vi = data[p] * v
-                        for s in range(indptr[gj], indptr[gj + 1]):
-                            rj = indices[s]
-                            ab_out[off + ri - rj, rj] += vi * data[s]
-    return energy
 
 
 @nb.njit(**JIT)
@@ -909,8 +876,9 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     when ``jac``, its band tangent ``T^T (K + cfac C - lam dQ/dq) T`` written into ``ab_out``
     (zeroed here); returns the strain energy (elements and kink joints).
 
-    The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_system`,
-    with strain-rate damping ``da``, ``db`` at free velocities ``vd``), the rigid kink joints
+    The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_element`
+    per element, with strain-rate damping :func:`_cable_damping` ``da``, ``db`` at free
+    velocities ``vd``; ``vd is None`` prunes it), the rigid kink joints
     ``jd``, ``jR0``, ``jk`` (:func:`_kink_joints`), the end moments on the slope dofs ``md``
     (m, 3) with moments ``mM`` (m, 3) (:func:`_end_moments`) and the reduced dead loads
     ``F_r`` (n_free,), all scaled by the load factor ``lam`` except the elastic forces.
@@ -919,24 +887,92 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
         for j in range(ab_out.shape[1]):
             for i in range(ab_out.shape[0]):
                 ab_out[i, j] = 0.0
-    U = _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
-                      xb, wb, EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out, vd, da, db, cfac)
-    nj = jd.shape[0]
-    if nj > 0:
+    # ---- the elastic cable, fused: q = q_p + T d, then element by element T^T f_e and
+    # T^T K_e T straight into the band (no element arrays stored). One function rather than
+    # a call: numba re-optimises and re-emits a callee's code in every caller it is linked
+    # into, so each level of calls above the element kernel costs its compile time again.
+    # ``vd is None`` (the static path) is pruned before typing: the damping kernel is then
+    # neither compiled nor linked into the caller
+    damped = False
+    qd = np.zeros(0)
+    if vd is not None:
+        damped = (da > 0.0 or db > 0.0) and vd.size > 0
+        if damped:
+            qd = np.zeros(q_p.size)
+            for i in range(q_p.size):
+                s = 0.0
+                for p in range(indptr[i], indptr[i + 1]):
+                    s += data[p] * vd[indices[p]]
+                qd[i] = s
+    ve = np.empty((edofs.shape[1] // 3, 3))
+    for i in range(q_p.size):
+        s = q_p[i]
+        for p in range(indptr[i], indptr[i + 1]):
+            s += data[p] * d[indices[p]]
+        q_out[i] = s
+    for j in range(r_out.size):
+        r_out[j] = 0.0
+    ne = edofs.shape[0]
+    nd = edofs.shape[1]
+    nf = nd // 3
+    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
+    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
+    ce = np.empty((nf, 3))
+    fe = np.empty(nd)
+    ke = np.empty((nd, nd))
+    off = kl + ku
+    energy = 0.0
+    for e in range(ne):
+        for i in range(nf):
+            for c in range(3):
+                ce[i, c] = q_out[edofs[e, 3 * i + c]]
+        energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
+                                 kap0[e], jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
+        if vd is not None:
+            if damped:
+                for i in range(nf):
+                    for c in range(3):
+                        ve[i, c] = qd[edofs[e, 3 * i + c]]
+                _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
+                               cfac if jac else 0.0, fe, ke, n1, n2, m33)
+        for i in range(nd):
+            g = edofs[e, i]
+            for p in range(indptr[g], indptr[g + 1]):
+                r_out[indices[p]] += data[p] * fe[i]
+        if jac:
+            for i in range(nd):
+                gi = edofs[e, i]
+                for j in range(nd):
+                    v = ke[i, j]
+                    if v == 0.0:
+                        continue
+                    gj = edofs[e, j]
+                    for p in range(indptr[gi], indptr[gi + 1]):
+                        ri = indices[p]
+                        vi = data[p] * v
+                        for s in range(indptr[gj], indptr[gj + 1]):
+                            rj = indices[s]
+                            ab_out[off + ri - rj, rj] += vi * data[s]
+    U = energy
+    # ``jd is None`` (no kink joints) and ``md is None`` (no end moments) prune those
+    # contributions before typing, as ``vd is None`` prunes the damping
+    if jd is not None:
+        nj = jd.shape[0]
         fj = np.empty((nj, 6))
         kj = np.empty((nj, 6, 6))
         U += _kink_joints(q_out, jd, jR0, jk, jac, fj, kj)
         _reduce_vector(fj, jd, indptr, indices, data, r_out)
         if jac:
             _reduce_banded(kj, jd, indptr, indices, data, kl, ku, ab_out)
-    nm = md.shape[0]
-    if nm > 0 and lam != 0.0:
-        fm = np.empty((nm, 3))
-        km = np.empty((nm, 3, 3))
-        _end_moments(q_out, md, mM, lam, jac, fm, km)
-        _reduce_vector(fm, md, indptr, indices, data, r_out)
-        if jac:
-            _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
+    if md is not None:
+        if lam != 0.0:
+            nm = md.shape[0]
+            fm = np.empty((nm, 3))
+            km = np.empty((nm, 3, 3))
+            _end_moments(q_out, md, mM, lam, jac, fm, km)
+            _reduce_vector(fm, md, indptr, indices, data, r_out)
+            if jac:
+                _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
     if lam != 0.0:
         for i in range(r_out.size):
             r_out[i] -= lam * F_r[i]
@@ -970,7 +1006,7 @@ def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lord
     for it in range(max_iter + 1):
         _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
                      diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, with_jac, kl, ku,
-                     q, r, ab, d[:0], 0.0, 0.0, 0.0)
+                     q, r, ab, None, 0.0, 0.0, 0.0)
         res = 0.0
         for i in range(n):
             res += r[i] * r[i]
@@ -1001,7 +1037,7 @@ def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lord
             # the update (the error estimate of quadratic convergence) is at round-off level
             _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
                          diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, no_jac, kl,
-                         ku, q, r, ab, d[:0], 0.0, 0.0, 0.0)
+                         ku, q, r, ab, None, 0.0, 0.0, 0.0)
             res = 0.0
             for i in range(n):
                 res += r[i] * r[i]

@@ -70,6 +70,8 @@ _MIN_LENGTH_ABS = 1e-60
 #: largest magnitude of a node parameter or nodal vector component: products of two of them
 #: (the strain ``r_x . r_x``, squared distances) stay finite floats.
 _MAX_ABS = 1e150
+#: the empty element list of :func:`ancf._kernels._cable_eval`: locate each parameter
+_NO_ELEMENTS = np.zeros(0, dtype=np.int64)
 
 
 def _check_output(out: NDArray[np.float64], x: NDArray[np.float64], der: int, what: str = "x") -> None:
@@ -453,7 +455,8 @@ class CableMesh:
         _check_der(der)
         flat, shape = self._params(x)
         out = np.empty((flat.size, 3))
-        _kernels._cable_eval(self._x0, self._lens, self._coords, self._element.kernel, flat, der, out)
+        _kernels._cable_eval(self._x0, self._lens, self._coords, self._element.kernel,
+                             _NO_ELEMENTS, flat, der, out)
         _check_output(out, flat, der)
         return out.reshape(shape + (3,))
 
@@ -489,7 +492,7 @@ class CableMesh:
             i = int(np.flatnonzero(bad)[0])
             raise MeshError(f"local coordinates xi must lie in [0, 1], got {float(xi[i])!r} (index {i})")
         out = np.empty((xi.size, 3))
-        _kernels._cable_eval_elem(self._lens, self._coords, self._element.kernel, e, xi, der, out)
+        _kernels._cable_eval(self._x0, self._lens, self._coords, self._element.kernel, e, xi, der, out)
         _check_output(out, xi, der, "xi")
         return out.reshape(shape + (3,))
 

@@ -217,7 +217,8 @@ class System:
         e, j, m = self.elastic, self.joints, self.moments
         return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens, e.kernel,
                 e.lorders, e.xa, e.Ga, e.diagonal, e.xb, e.wb, e.EA, e.EI, e.eps0, e.kap0,
-                j.dofs, j.rotations, j.stiffness, m.dofs, m.moments, self.F_dead_r)
+                j.dofs if len(j) else None, j.rotations, j.stiffness,
+                m.dofs if len(m) else None, m.moments, self.F_dead_r)
 
     def evaluate(self, d: ArrayLike, lam: float = 1.0, jac: bool = True, v: ArrayLike | None = None,
                  cfac: float = 0.0):
@@ -253,7 +254,8 @@ class System:
         # that is both C- and F-contiguous as C, which would compile a second kernel
         ab = self.band() if jac else np.zeros((2, 2), order="F")
         e = self.elastic
-        vd = self._no_vel if v is None else np.ascontiguousarray(v, dtype=float)
+        # no velocities: None, so that the kernel prunes the damping (see _cable_system)
+        vd = None if v is None else np.ascontiguousarray(v, dtype=float)
         U = _kernels._system_eval(np.ascontiguousarray(d), float(lam), *self._args(), bool(jac),
                                   self.kl, self.ku, q, r, ab, vd, e.damping_axial,
                                   e.damping_bending, float(cfac))

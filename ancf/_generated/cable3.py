@@ -2,10 +2,53 @@
 
 generator: ancf._symbolic.hermite (python -m ancf._symbolic)
 sympy: 1.14.0
-derivation sha256: 3f75fb16abff7a7777d5ccbcea7c3b811e7dfd0117d2628299627c6cec45d835
+derivation sha256: 64703562ec0fb823737dbc40f46bac09ccb44d31dce5b37b60ed97b40b0ce998
 """
 
 N_FUNCTIONS = 4
+
+#: length order k_i of function i: N_i(xi; L) = L**k_i N_i(xi; 1)
+LENGTH_ORDERS = (0, 1, 0, 1)
+#: SHAPE_TABLE[der][i][j]: coefficient of xi**j of the der-th xi-derivative of N_i at
+#: L = 1; the der-th x-derivative is L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j
+SHAPE_TABLE = (
+    (
+        (1.0, 0.0, -3.0, 2.0),
+        (0.0, 1.0, -2.0, 1.0),
+        (0.0, 0.0, 3.0, -2.0),
+        (0.0, 0.0, -1.0, 1.0),
+    ),
+    (
+        (0.0, -6.0, 6.0, 0.0),
+        (1.0, -4.0, 3.0, 0.0),
+        (0.0, 6.0, -6.0, 0.0),
+        (0.0, -2.0, 3.0, 0.0),
+    ),
+    (
+        (-6.0, 12.0, 0.0, 0.0),
+        (-4.0, 6.0, 0.0, 0.0),
+        (6.0, -12.0, 0.0, 0.0),
+        (-2.0, 6.0, 0.0, 0.0),
+    ),
+    (
+        (12.0, 0.0, 0.0, 0.0),
+        (6.0, 0.0, 0.0, 0.0),
+        (-12.0, 0.0, 0.0, 0.0),
+        (6.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+)
 
 
 def cable3_shape(xi, L, der, out):

@@ -69,6 +69,30 @@ def element_module(name: str, m: int) -> tuple[str, str]:
     lines = []
     lines.append(f"N_FUNCTIONS = {n}")
     lines.append("")
+    # length orders and monomial tables: a short loop that numba compiles in a fraction of the
+    # time of the expressions below (ancf._kernels uses them; the expressions serve Python)
+    orders = []
+    for i, b in enumerate(basis):
+        k = i % m
+        if sp.simplify(b / L**k).has(L):
+            raise ValueError(f"shape function {i} is not L**{k} times a function of xi")
+        orders.append(k)
+    lines.append("#: length order k_i of function i: N_i(xi; L) = L**k_i N_i(xi; 1)")
+    lines.append(f"LENGTH_ORDERS = {tuple(orders)}")
+    lines.append("#: SHAPE_TABLE[der][i][j]: coefficient of xi**j of the der-th xi-derivative of N_i at")
+    lines.append("#: L = 1; the der-th x-derivative is L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j")
+    lines.append("SHAPE_TABLE = (")
+    for der in range(MAX_DER + 1):
+        lines.append("    (")
+        for i, b in enumerate(basis):
+            unit = sp.expand(sp.diff(b, xi, der).subs(L, 1))
+            coeffs = sp.Poly(unit, xi).all_coeffs()[::-1] if unit != 0 else []
+            coeffs = [sp.Rational(c) for c in coeffs] + [sp.Integer(0)] * (n - len(coeffs))
+            exprs.append(sp.Tuple(*coeffs))
+            lines.append("        (" + ", ".join(repr(float(c)) for c in coeffs) + "),")
+        lines.append("    ),")
+    lines.append(")")
+    lines.append("")
     lines.append("")
     lines.append(f"def {name}_shape(xi, L, der, out):")
     lines.append(
