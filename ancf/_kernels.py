@@ -871,10 +871,12 @@ def _end_moments(q, mdofs, moments, lam, jac, f_out, k_out):
 @nb.njit(**JIT)
 def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
                  xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, jac, kl, ku,
-                 q_out, r_out, ab_out, vd, da, db, cfac):
+                 q_out, r_out, ab_out, vd, da, db, cfac,
+                 max_iter, tol_abs, step_abs, stall_abs, hist, info):
     """Reduced residual ``T^T (f_int(q) + C(q) v - lam F - lam Q(q))`` at ``q = q_p + T d`` and,
     when ``jac``, its band tangent ``T^T (K + cfac C - lam dQ/dq) T`` written into ``ab_out``
-    (zeroed here); returns the strain energy (elements and kink joints).
+    (zeroed here); returns the strain energy (elements and kink joints). With ``max_iter`` > 0,
+    Newton iterations on that residual instead (``ancf.solve_static``).
 
     The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_element`
     per element, with strain-rate damping :func:`_cable_damping` ``da``, ``db`` at free
@@ -882,173 +884,169 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     ``jd``, ``jR0``, ``jk`` (:func:`_kink_joints`), the end moments on the slope dofs ``md``
     (m, 3) with moments ``mM`` (m, 3) (:func:`_end_moments`) and the reduced dead loads
     ``F_r`` (n_free,), all scaled by the load factor ``lam`` except the elastic forces.
-    """
-    if jac:
-        for j in range(ab_out.shape[1]):
-            for i in range(ab_out.shape[0]):
-                ab_out[i, j] = 0.0
-    # ---- the elastic cable, fused: q = q_p + T d, then element by element T^T f_e and
-    # T^T K_e T straight into the band (no element arrays stored). One function rather than
-    # a call: numba re-optimises and re-emits a callee's code in every caller it is linked
-    # into, so each level of calls above the element kernel costs its compile time again.
-    # ``vd is None`` (the static path) is pruned before typing: the damping kernel is then
-    # neither compiled nor linked into the caller
-    damped = False
-    qd = np.zeros(0)
-    if vd is not None:
-        damped = (da > 0.0 or db > 0.0) and vd.size > 0
-        if damped:
-            qd = np.zeros(q_p.size)
-            for i in range(q_p.size):
-                s = 0.0
-                for p in range(indptr[i], indptr[i + 1]):
-                    s += data[p] * vd[indices[p]]
-                qd[i] = s
-    ve = np.empty((edofs.shape[1] // 3, 3))
-    for i in range(q_p.size):
-        s = q_p[i]
-        for p in range(indptr[i], indptr[i + 1]):
-            s += data[p] * d[indices[p]]
-        q_out[i] = s
-    for j in range(r_out.size):
-        r_out[j] = 0.0
-    ne = edofs.shape[0]
-    nd = edofs.shape[1]
-    nf = nd // 3
-    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
-    ce = np.empty((nf, 3))
-    fe = np.empty(nd)
-    ke = np.empty((nd, nd))
-    off = kl + ku
-    energy = 0.0
-    for e in range(ne):
-        for i in range(nf):
-            for c in range(3):
-                ce[i, c] = q_out[edofs[e, 3 * i + c]]
-        energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
-                                 kap0[e], jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
-        if vd is not None:
-            if damped:
-                for i in range(nf):
-                    for c in range(3):
-                        ve[i, c] = qd[edofs[e, 3 * i + c]]
-                _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
-                               cfac if jac else 0.0, fe, ke, n1, n2, m33)
-        for i in range(nd):
-            g = edofs[e, i]
-            for p in range(indptr[g], indptr[g + 1]):
-                r_out[indices[p]] += data[p] * fe[i]
-        if jac:
-            for i in range(nd):
-                gi = edofs[e, i]
-                for j in range(nd):
-                    v = ke[i, j]
-                    if v == 0.0:
-                        continue
-                    gj = edofs[e, j]
-                    for p in range(indptr[gi], indptr[gi + 1]):
-                        ri = indices[p]
-                        vi = data[p] * v
-                        for s in range(indptr[gj], indptr[gj + 1]):
-                            rj = indices[s]
-                            ab_out[off + ri - rj, rj] += vi * data[s]
-    U = energy
-    # ``jd is None`` (no kink joints) and ``md is None`` (no end moments) prune those
-    # contributions before typing, as ``vd is None`` prunes the damping
-    if jd is not None:
-        nj = jd.shape[0]
-        fj = np.empty((nj, 6))
-        kj = np.empty((nj, 6, 6))
-        U += _kink_joints(q_out, jd, jR0, jk, jac, fj, kj)
-        _reduce_vector(fj, jd, indptr, indices, data, r_out)
-        if jac:
-            _reduce_banded(kj, jd, indptr, indices, data, kl, ku, ab_out)
-    if md is not None:
-        if lam != 0.0:
-            nm = md.shape[0]
-            fm = np.empty((nm, 3))
-            km = np.empty((nm, 3, 3))
-            _end_moments(q_out, md, mM, lam, jac, fm, km)
-            _reduce_vector(fm, md, indptr, indices, data, r_out)
-            if jac:
-                _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
-    if lam != 0.0:
-        for i in range(r_out.size):
-            r_out[i] -= lam * F_r[i]
-    return U
 
+    Newton (``max_iter`` > 0, ``jac`` true): ``d`` (n_free,) is the start and becomes the last
+    iterate; ``r_out`` and ``ab_out`` are work arrays. Converged when ``|r| <= tol_abs``
+    (``info[0]`` = 1), when an update is at most ``step_abs`` (2, the round-off floor of stiff
+    axial terms) or when the residual stalled (no halving in two iterations) with an update at
+    most ``stall_abs`` (3); 0 is a failure (no convergence in ``max_iter``, divergence, a
+    singular tangent or a non-finite value). The residual norms go to ``hist`` (max_iter + 2,),
+    their number to ``info[1]``.
 
-@nb.njit(**JIT)
-def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                   diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, kl, ku,
-                   tol_abs, step_abs, stall_abs, max_iter, hist):
-    """Newton iterations on the static residual at load factor ``lam`` (``ancf.solve_static``).
-
-    ``d`` (n_free,) is the start and becomes the last iterate. Converged when ``|r| <=
-    tol_abs`` (status 1), when an update is at most ``step_abs`` (status 2, the round-off floor
-    of stiff axial terms) or when the residual stalled (no halving in two iterations) with an
-    update at most ``stall_abs`` (status 3); status 0 is a failure (no convergence in
-    ``max_iter``, divergence, a singular tangent or a non-finite value). The residual norms go
-    to ``hist`` (max_iter + 2,); returns ``(status, number of norms)``.
+    One function for evaluation and iteration, with the cable's element loop written out here
+    rather than called: numba re-optimises and re-emits a callee's code in every caller it is
+    linked into, so each level of calls above the element kernel costs its compile time again.
     """
     n = d.size
-    q = np.empty(q_p.size)
-    r = np.empty(n)
-    ab = np.zeros((n, 2 * kl + ku + 1)).T  # Fortran order: band columns contiguous
-    ipiv = np.empty(n, dtype=np.int64)
-    dd = np.empty(n)
+    newton = max_iter > 0
+    ipiv = np.empty(n if newton else 0, dtype=np.int64)
+    dd = np.empty(n if newton else 0)
+    use_jac = jac
+    closing = False  # the last, residual-only evaluation after a round-off-level update
+    small = False
     nh = 0
-    # run-time flags, not the literals True/False: a literal argument makes numba compile one
-    # more specialisation of the whole _system_eval call tree per literal value
-    with_jac = max_iter >= 0
-    no_jac = max_iter < 0
-    for it in range(max_iter + 1):
-        _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                     diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, with_jac, kl, ku,
-                     q, r, ab, None, 0.0, 0.0, 0.0)
+    status = 0
+    it = 0
+    U = 0.0
+    while True:
+        if use_jac:
+            for j in range(ab_out.shape[1]):
+                for i in range(ab_out.shape[0]):
+                    ab_out[i, j] = 0.0
+        # ---- the elastic cable, fused: q = q_p + T d, then element by element T^T f_e and
+        # T^T K_e T straight into the band (no element arrays stored).
+        # ``vd is None`` (the static path) is pruned before typing: the damping kernel is then
+        # neither compiled nor linked into the caller
+        damped = False
+        qd = np.zeros(0)
+        if vd is not None:
+            damped = (da > 0.0 or db > 0.0) and vd.size > 0
+            if damped:
+                qd = np.zeros(q_p.size)
+                for i in range(q_p.size):
+                    s = 0.0
+                    for p in range(indptr[i], indptr[i + 1]):
+                        s += data[p] * vd[indices[p]]
+                    qd[i] = s
+        ve = np.empty((edofs.shape[1] // 3, 3))
+        for i in range(q_p.size):
+            s = q_p[i]
+            for p in range(indptr[i], indptr[i + 1]):
+                s += data[p] * d[indices[p]]
+            q_out[i] = s
+        for j in range(r_out.size):
+            r_out[j] = 0.0
+        ne = edofs.shape[0]
+        nd = edofs.shape[1]
+        nf = nd // 3
+        n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
+        tabs, sc = _cable_tables(kernel, lorders, xa, xb)
+        ce = np.empty((nf, 3))
+        fe = np.empty(nd)
+        ke = np.empty((nd, nd))
+        off = kl + ku
+        energy = 0.0
+        for e in range(ne):
+            for i in range(nf):
+                for c in range(3):
+                    ce[i, c] = q_out[edofs[e, 3 * i + c]]
+            energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
+                                     kap0[e], use_jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
+            if vd is not None:
+                if damped:
+                    for i in range(nf):
+                        for c in range(3):
+                            ve[i, c] = qd[edofs[e, 3 * i + c]]
+                    _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
+                                   cfac if use_jac else 0.0, fe, ke, n1, n2, m33)
+            for i in range(nd):
+                g = edofs[e, i]
+                for p in range(indptr[g], indptr[g + 1]):
+                    r_out[indices[p]] += data[p] * fe[i]
+            if use_jac:
+                for i in range(nd):
+                    gi = edofs[e, i]
+                    for j in range(nd):
+                        v = ke[i, j]
+                        if v == 0.0:
+                            continue
+                        gj = edofs[e, j]
+                        for p in range(indptr[gi], indptr[gi + 1]):
+                            ri = indices[p]
+                            vi = data[p] * v
+                            for s in range(indptr[gj], indptr[gj + 1]):
+                                rj = indices[s]
+                                ab_out[off + ri - rj, rj] += vi * data[s]
+        U = energy
+        # ``jd is None`` (no kink joints) and ``md is None`` (no end moments) prune those
+        # contributions before typing, as ``vd is None`` prunes the damping
+        if jd is not None:
+            nj = jd.shape[0]
+            fj = np.empty((nj, 6))
+            kj = np.empty((nj, 6, 6))
+            U += _kink_joints(q_out, jd, jR0, jk, use_jac, fj, kj)
+            _reduce_vector(fj, jd, indptr, indices, data, r_out)
+            if use_jac:
+                _reduce_banded(kj, jd, indptr, indices, data, kl, ku, ab_out)
+        if md is not None:
+            if lam != 0.0:
+                nm = md.shape[0]
+                fm = np.empty((nm, 3))
+                km = np.empty((nm, 3, 3))
+                _end_moments(q_out, md, mM, lam, use_jac, fm, km)
+                _reduce_vector(fm, md, indptr, indices, data, r_out)
+                if use_jac:
+                    _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
+        if lam != 0.0:
+            for i in range(r_out.size):
+                r_out[i] -= lam * F_r[i]
+        if not newton:
+            break
+        # ---- Newton: check the residual, then solve and update
         res = 0.0
         for i in range(n):
-            res += r[i] * r[i]
+            res += r_out[i] * r_out[i]
         res = np.sqrt(res)
         hist[nh] = res
         nh += 1
+        if closing:
+            # the update (the error estimate of quadratic convergence) was at round-off level
+            status = 1 if res <= tol_abs else (2 if small else 3)
+            break
         if not np.isfinite(res):
-            return 0, nh
+            break
         if res <= tol_abs:
-            return 1, nh
+            status = 1
+            break
         if it == max_iter:
             break
-        if _band_lu(ab, kl, ku, ipiv) != 0:
-            return 0, nh
+        if _band_lu(ab_out, kl, ku, ipiv) != 0:
+            break
         for i in range(n):
-            dd[i] = -r[i]
-        _band_lu_solve(ab, kl, ku, ipiv, dd)
+            dd[i] = -r_out[i]
+        _band_lu_solve(ab_out, kl, ku, ipiv, dd)
         step = 0.0
+        finite = True
         for i in range(n):
             if not np.isfinite(dd[i]):
-                return 0, nh
+                finite = False
             step = max(step, abs(dd[i]))
+        if not finite:
+            break
         for i in range(n):
             d[i] += dd[i]
         stalled = nh >= 3 and hist[nh - 1] > 0.5 * hist[nh - 2] and hist[nh - 2] > 0.5 * hist[nh - 3]
         small = step <= step_abs
         if small or (stalled and step <= stall_abs):
-            # the update (the error estimate of quadratic convergence) is at round-off level
-            _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                         diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, no_jac, kl,
-                         ku, q, r, ab, None, 0.0, 0.0, 0.0)
-            res = 0.0
-            for i in range(n):
-                res += r[i] * r[i]
-            hist[nh] = np.sqrt(res)
-            nh += 1
-            if hist[nh - 1] <= tol_abs:
-                return 1, nh
-            return (2 if small else 3), nh
-        if it > 3 and res > 1e6 * hist[0]:
+            closing = True
+            use_jac = not jac  # false, as a run-time flag (a literal would specialise)
+        elif it > 3 and res > 1e6 * hist[0]:
             break
-    return 0, nh
+        it += 1
+    if newton:
+        info[0] = status
+        info[1] = nh
+    return U
 
 
 @nb.njit(**JIT)
@@ -1093,7 +1091,9 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     have_lu = False
     row = 1
     njac = 0
-    no_jac = n_steps < 0  # a run-time flag, not a literal (see _static_newton)
+    no_jac = n_steps < 0  # a run-time flag, not a literal (see _system_eval)
+    nohist = np.empty(0)  # _system_eval evaluates only (no Newton history, no status)
+    noinfo = np.zeros(2, dtype=np.int64)
     for step in range(n_steps):
         for i in range(n):
             d_pred[i] = d[i] + dt * v[i] + dt * dt * (0.5 - beta) * a[i]
@@ -1111,7 +1111,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             refresh = (not modified) or (not have_lu)
             _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa,
                          Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, refresh,
-                         kl, ku, q, r, ab, v_mid, da, db, cfac)
+                         kl, ku, q, r, ab, v_mid, da, db, cfac, 0, 0.0, 0.0, 0.0, nohist, noinfo)
             # res = M acc + r ; S = c_m M + (1 - af) K
             for i in range(n):
                 res[i] = r[i]
@@ -1164,7 +1164,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
                                       lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0,
                                       jk, md, mM, F_r, no_jac, kl, ku, q, r, ab, v_mid[:0], 0.0,
-                                      0.0, 0.0)
+                                      0.0, 0.0, 0, 0.0, 0.0, 0.0, nohist, noinfo)
             row += 1
     jac_out[0] = njac
     return 0

@@ -138,19 +138,23 @@ _HOW = {1: "residual", 2: "update", 3: "round-off floor"}
 
 
 def _newton(system: System, d, lam, tol, step_tol, max_iter, scale):
-    """Newton iterations at load factor ``lam`` (:func:`ancf._kernels._static_newton`);
+    """Newton iterations at load factor ``lam`` (:func:`ancf._kernels._system_eval`);
     returns (ok, d, residual history, how) with ``how`` the acceptance ("residual",
     "update", "round-off floor"; None on failure)."""
     if not getattr(system, "fused", True):  # a beam system iterates itself (ancf.beam)
         return system.newton(d, lam, tol, step_tol, max_iter, scale)
     hist = np.empty(max_iter + 2)
+    info = np.zeros(2, dtype=np.int64)
     dn = np.array(d, dtype=float)
     try:
-        status, nh = _kernels._static_newton(
-            dn, float(lam), *system._args(), system.kl, system.ku, tol * scale,
-            step_tol * system.length, TOL.newton_stall * system.length, int(max_iter), hist)
+        _kernels._system_eval(
+            dn, float(lam), *system._args(), True, system.kl, system.ku,
+            np.empty(system.q_p.size), np.empty(system.n), system.band(), None, 0.0, 0.0, 0.0,
+            int(max_iter), tol * scale, step_tol * system.length,
+            TOL.newton_stall * system.length, hist, info)
     except ZeroDivisionError:  # a slope collapsed to zero length: reject the step
         return False, d, [float("inf")], None
+    status, nh = int(info[0]), int(info[1])
     h = [float(v) for v in hist[:nh]]
     if status == 0:
         return False, d, h, None

@@ -28,6 +28,11 @@ from ancf.errors import ParameterError
 __all__ = ["System", "ElasticCable", "KinkJoints", "DeadLoads", "EndMoments"]
 
 
+#: the Newton outputs of :func:`ancf._kernels._system_eval` when it only evaluates
+_NO_HISTORY = np.empty(0)
+_NO_INFO = np.zeros(2, dtype=np.int64)
+
+
 # ------------------------------------------------------------------ force contributions
 @dataclass(frozen=True)
 class ElasticCable:
@@ -258,7 +263,8 @@ class System:
         vd = None if v is None else np.ascontiguousarray(v, dtype=float)
         U = _kernels._system_eval(np.ascontiguousarray(d), float(lam), *self._args(), bool(jac),
                                   self.kl, self.ku, q, r, ab, vd, e.damping_axial,
-                                  e.damping_bending, float(cfac))
+                                  e.damping_bending, float(cfac), 0, 0.0, 0.0, 0.0,
+                                  _NO_HISTORY, _NO_INFO)
         return r, (ab if jac else None), float(U), q
 
     def residual(self, d: ArrayLike, lam: float = 1.0) -> NDArray[np.float64]:
