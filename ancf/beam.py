@@ -106,6 +106,14 @@ class BeamMesh(CableMesh):
         Nodal position, axial slope and cross-section gradients. The reference volume is
         ``r(x) + y r_y(x) + z r_z(x)``; for a stress-free straight or curved beam give unit,
         orthonormal ``r_y``, ``r_z`` normal to ``r_x``.
+    continuity : (n - 2,) int, optional
+        The centreline's continuity order at each interior node, as recorded by whoever built
+        the mesh (2 where ``r_xx`` is continuous, 1 where only the slope is), as
+        :attr:`ancf.CableMesh.continuity`; ``None``: not known (detected numerically where
+        needed). The cross-section fields are linear in each element, C0 at every node.
+    c1_nodes : (k,) int, optional
+        Interior nodes where the modelled centreline is only C1 (its curvature jumps):
+        ``Model(c2=True)`` never imposes C2 there (:attr:`ancf.CableMesh.c1_nodes`).
 
     Notes
     -----
@@ -119,7 +127,8 @@ class BeamMesh(CableMesh):
     [[0.0, 1.0, 0.0]]
     """
 
-    def __init__(self, x: ArrayLike, r: ArrayLike, r_x: ArrayLike, r_y: ArrayLike, r_z: ArrayLike):
+    def __init__(self, x: ArrayLike, r: ArrayLike, r_x: ArrayLike, r_y: ArrayLike, r_z: ArrayLike,
+                 *, continuity: ArrayLike | None = None, c1_nodes: ArrayLike | None = None):
         x = _real_array("x", x)
         if x.ndim != 1 or x.size < 2 or not np.isfinite(x).all():
             raise MeshError(f"x must be a finite 1-D array of at least 2 node parameters, got {x!r}")
@@ -144,8 +153,8 @@ class BeamMesh(CableMesh):
         self._x0 = np.ascontiguousarray(x[:-1])
         self._lens = np.ascontiguousarray(dx)
         self._coords = self._element_coords()
-        self._continuity = None
-        self._c1_nodes = np.zeros(0, dtype=np.int64)
+        self._continuity, self._c1_nodes = self._check_record(continuity, c1_nodes)
+        self._length = None
 
     @classmethod
     def straight(
@@ -177,7 +186,8 @@ class BeamMesh(CableMesh):
         x = np.linspace(0.0, float(length), int(n_elements) + 1)
         T = np.tile(t, (x.size, 1))
         ey, ez = section_frame(T, up)
-        return cls(x, o + x[:, None] * t, T, ey, ez)
+        # a straight centreline is smooth everywhere: C2 (as smooth as a cubic knot can be)
+        return cls(x, o + x[:, None] * t, T, ey, ez, continuity=np.full(x.size - 2, 2, dtype=np.int64))
 
     @classmethod
     def from_curve(cls, curve, up: ArrayLike = (0.0, 0.0, 1.0), x: ArrayLike | None = None) -> BeamMesh:
@@ -197,28 +207,50 @@ class BeamMesh(CableMesh):
         Notes
         -----
         ``r_y``, ``r_z`` are unit vectors and ``r_x`` is the curve's own derivative, so the
-        reference is stress-free whatever the parametrisation.
+        reference is stress-free whatever the parametrisation. The centreline's continuity
+        record (:attr:`continuity`, :attr:`c1_nodes`) is carried over from a ``Cable3`` mesh,
+        and from a B-spline of degree <= 3 whose knots are all nodes (the centreline is then
+        the spline exactly; ``C^(k - m)`` at a knot of multiplicity ``m``). A curve with a C0
+        kink (a joint of the cable mesh, a knot of multiplicity ``k``) is refused: a
+        ``Beam3243`` mesh has no joints.
         """
+        cont = c1 = None
         if isinstance(curve, CableMesh):
             if isinstance(curve, BeamMesh):
                 return curve
             if curve.joints.size:
-                raise MeshError("a beam along a cable mesh with C0 joints is not supported")
+                i = int(curve.joints[0])
+                raise MeshError(f"a beam along a cable mesh with C0 joints is not supported (joint at "
+                                f"x = {float(curve.x[i])}): a Beam3243 mesh has no joints")
             xs, r, rx = curve.x, curve.r, curve.r_x
+            if curve.element.vector_names == ("r", "r_x"):  # the same cubic Hermite centreline
+                cont, c1 = curve.continuity, curve.c1_nodes
         elif hasattr(curve, "derivative") and callable(curve):
+            t = np.asarray(curve.t, dtype=float)
+            k = int(curve.k)
             if x is None:
-                t = np.asarray(curve.t, dtype=float)
-                k = int(curve.k)
                 x = np.unique(t[k : t.size - k])
             xs = _real_array("x", x)
             r = np.asarray(curve(xs), dtype=float)
             rx = np.asarray(curve.derivative()(xs), dtype=float)
             if r.shape != (xs.size, 3):
                 raise MeshError(f"the curve must be 3D, got values of shape {r.shape}")
+            knots, mult = np.unique(t[k + 1 : t.size - k - 1], return_counts=True)
+            if k <= 3 and np.isin(knots, xs).all() and xs.size > 2:
+                inner = xs[1:-1]
+                hit = np.isin(inner, knots)
+                order = np.full(inner.size, 2, dtype=np.int64)  # not a knot: smooth there
+                order[hit] = np.minimum(k - mult[np.searchsorted(knots, inner[hit])], 2)
+                if (order < 1).any():
+                    i = int(np.flatnonzero(order < 1)[0]) + 1
+                    raise MeshError(f"the B-spline has a kink (C{int(order[i - 1])}) at x = {float(xs[i])}: "
+                                    "a Beam3243 mesh has no joints")
+                cont = order
+                c1 = np.flatnonzero(cont == 1) + 1
         else:
             raise MeshError(f"curve must be a CableMesh or a scipy BSpline, got {type(curve).__name__}")
         ey, ez = section_frame(rx, up)
-        return cls(xs, r, rx, ey, ez)
+        return cls(xs, r, rx, ey, ez, continuity=cont, c1_nodes=c1)
 
     # ------------------------------------------------------------------ data
     def _vectors(self) -> list[NDArray[np.float64]]:
@@ -240,11 +272,14 @@ class BeamMesh(CableMesh):
         if q.shape != (self.n_dofs,):
             raise MeshError(f"q must have shape ({self.n_dofs},), got {q.shape}")
         v = q.reshape(self.n_nodes, 4, 3)
-        return BeamMesh(self._x, v[:, 0], v[:, 1], v[:, 2], v[:, 3])
+        return BeamMesh(self._x, v[:, 0], v[:, 1], v[:, 2], v[:, 3],
+                        continuity=self._continuity, c1_nodes=self._c1_nodes)
 
     def centreline(self) -> CableMesh:
-        """The centreline as a cubic cable mesh (same nodes, ``r`` and ``r_x``)."""
-        return CableMesh(self._x, self._r, self._r_x)
+        """The centreline as a cubic cable mesh (same nodes, ``r`` and ``r_x``, and the
+        mesh's continuity record)."""
+        return CableMesh(self._x, self._r, self._r_x, continuity=self._continuity,
+                         c1_nodes=self._c1_nodes)
 
     def __repr__(self) -> str:
         return f"BeamMesh(Beam3243, {self.n_elements} elements, x in [{self._x[0]:g}, {self._x[-1]:g}])"
@@ -290,15 +325,25 @@ class BeamMesh(CableMesh):
         return self.evaluate(self._x0[e] + xi * self._lens[e], der)
 
     def to_bspline(self) -> dict:
-        """Exact B-splines of the beam's fields: ``{"r": cubic centreline (ancf.to_bspline of
-        :meth:`centreline`), "r_y": ..., "r_z": ...}``, the section fields as degree-1
-        B-splines with the nodes as knots (``scipy.interpolate.BSpline``, same parameter).
+        """Exact B-splines of the beam's fields, with the mesh's parameter ``x``.
+
+        Returns
+        -------
+        dict
+            ``"r"``: the centreline, cubic (:func:`ancf.to_bspline` of :meth:`centreline`):
+            interior knots at the nodes with multiplicity ``3 - c``, ``c`` the centreline's
+            recorded continuity (:attr:`continuity`; simple knots where it is C2, as after
+            ``Model(c2=True)``, double at :attr:`c1_nodes`). ``"r_y"``, ``"r_z"``: the
+            cross-section vector fields, degree 1 with a simple knot at every interior node
+            (they are linear in each element and C0 at the nodes), control points the nodal
+            vectors. All ``scipy.interpolate.BSpline`` with ``c`` of shape ``(n_ctrl, 3)``;
+            evaluating a spline and the mesh at the same ``x`` gives the same vector.
 
         Examples
         --------
         >>> b = BeamMesh.straight(1.0, 2).to_bspline()
-        >>> b["r_z"](0.3).round(12).tolist(), b["r"].k
-        ([0.0, 0.0, 1.0], 3)
+        >>> b["r_z"](0.3).round(12).tolist(), b["r"].k, b["r"].t.tolist()
+        ([0.0, 0.0, 1.0], 3, [0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0])
         """
         from scipy.interpolate import BSpline
 

@@ -313,6 +313,8 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
     Parameters
     ----------
     mesh : CableMesh
+        A cable mesh, or a :class:`ancf.BeamMesh` (then its centreline;
+        :meth:`ancf.BeamMesh.to_bspline` gives the cross-section fields too).
     rel : float, optional
         Only where the continuity is not recorded (a mesh built from raw arrays; see
         :attr:`CableMesh.continuity`) or no longer holds: relative tolerance on derivative
@@ -344,6 +346,8 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
     """
     if not isinstance(mesh, CableMesh):
         raise BSplineError(f"expected a CableMesh, got {type(mesh).__name__}")
+    if mesh.element.section_vectors:  # a beam: its curve is the centreline
+        mesh = mesh.centreline()
     check_size(f"a spline of a mesh of {mesh.n_nodes} nodes", 2 * mesh.n_nodes + 8, "max_nodes")
     p = mesh.order
     mult = knot_multiplicities(mesh, rel, reduce)
@@ -555,6 +559,15 @@ def _chains(mesh: CableMesh) -> list[tuple[int, int]]:
     return [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:])]
 
 
+def _c2_centreline(element) -> bool:
+    """Whether C2 is imposed on the element's centreline by linear constraints (q = B d): a
+    cubic Hermite centreline ``r``, ``r_x`` whose own continuity is C1 (``Cable3``; the
+    centreline of ``Beam3243``, whose cross-section vectors follow as further nodal vectors)."""
+    return bool(element.c2_reducible or (
+        element.section_vectors and element.degree == 3 and element.continuity == 1
+        and tuple(element.vector_names[:2]) == ("r", "r_x")))
+
+
 def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_matrix:
     """Linear constraints ``C q = 0`` that make a cubic mesh C2 at every interior node.
 
@@ -563,10 +576,19 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
     components of ``r_i - r_{i+1}`` (the two nodes of a joint share their position, slopes
     stay free: C0). The mesh's recorded C1 nodes (:attr:`CableMesh.c1_nodes`) and the nodes
     at the parameters ``c1_at`` (where the modelled curve is only C1) get no row. For ``Cable5`` meshes only the joint rows remain (C2 by construction).
+    For a :class:`ancf.BeamMesh` the rows are those of its centreline (the same ``r_xx``
+    jumps, over the ``r``, ``r_x`` dofs of its 12-dof nodes); the cross-section vectors get no
+    row (they are linear in each element: C0, see :func:`c2_basis`).
 
     Returns
     -------
     scipy.sparse.csr_matrix, shape (n_constraints, n_dofs)
+
+    Examples
+    --------
+    >>> import ancf
+    >>> ancf.c2_constraints(ancf.BeamMesh.straight(3.0, 3)).shape  # 2 interior nodes x 3
+    (6, 48)
     """
     check_mesh("mesh", mesh)
     nd = mesh.n_dofs
@@ -574,7 +596,7 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
     rows, cols, vals = [], [], []
     nrow = 0
     el = mesh.element
-    if el.c2_reducible:
+    if _c2_centreline(el):
         dofs = mesh.element_dofs
         lens = mesh.element_lengths
         en = mesh.element_nodes
@@ -629,13 +651,19 @@ def c2_basis(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_matrix:
     ``c1_at`` the knot is double (C1 there, 3 more coordinates each). For ``Cable5`` the basis
     only merges the positions of joint nodes.
 
+    For a :class:`ancf.BeamMesh` the centreline ``r``, ``r_x`` is the C2 cubic B-spline as
+    above and the cross-section vectors ``r_y``, ``r_z`` keep their nodal values as free
+    coordinates (6 per node; the columns are ordered along the beam so that the reduced
+    tangent stays banded). They are linear in each element, so C0 is all they can have at a
+    node without being one straight field over the whole chain (``docs/beam.md``).
+
     Returns
     -------
     scipy.sparse.csr_matrix, shape (n_dofs, n_free)
     """
     check_mesh("mesh", mesh)
     k = mesh.dofs_per_node
-    if not mesh.element.c2_reducible:
+    if not _c2_centreline(mesh.element):
         keep = np.ones(mesh.n_dofs, dtype=bool)
         rows = np.arange(mesh.n_dofs)
         for i in mesh.joints:  # position of node i+1 := position of node i
@@ -646,9 +674,11 @@ def c2_basis(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_matrix:
         return sps.csr_matrix((np.ones(mesh.n_dofs), (rows, cols)), shape=(mesh.n_dofs, int(keep.sum())))
     offset = 0
     row_idx, col_idx, vals = [], [], []
+    keys = []  # a node position per control point, to order the columns along the mesh
     c1 = np.union1d(mesh.c1_nodes, _c1_nodes(mesh.x, c1_at))
     for a, b in _chains(mesh):
-        V, D, _ = _spline_node_maps(mesh.x[a:b], c1[(c1 > a) & (c1 < b - 1)] - a)
+        dbl = c1[(c1 > a) & (c1 < b - 1)] - a
+        V, D, t = _spline_node_maps(mesh.x[a:b], dbl)
         nc = V.shape[1]
         for vec, M in ((0, V), (1, D)):
             M = M.tocoo()
@@ -656,10 +686,31 @@ def c2_basis(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_matrix:
                 row_idx.append((a + M.row) * k + 3 * vec + c)
                 col_idx.append((offset + M.col) * 3 + c)
                 vals.append(M.data)
+        # Greville abscissa of each control point, as a fractional node index
+        grev = np.lib.stride_tricks.sliding_window_view(t[1:-1], 3)[:nc].mean(axis=1)
+        pos = a + np.interp(grev, mesh.x[a:b], np.arange(b - a, dtype=float))
+        keys.append(pos if not keys else pos[1:])
         offset += nc - 1  # last control point shared with the next chain
-    n_free = 3 * (offset + 1)
+    n_cp = offset + 1
+    n_free = 3 * n_cp
+    key = np.repeat(np.concatenate(keys), 3)
+    sec = mesh.element.section_vectors
+    if sec:  # cross-section vectors of a beam: their own coordinates (C0, linear per element)
+        first = 3 * mesh.element.vector_index(sec[0])
+        nodes = np.arange(mesh.n_nodes)
+        sdofs = (nodes[:, None] * k + first + np.arange(3 * len(sec))[None, :]).ravel()
+        row_idx.append(sdofs)
+        col_idx.append(n_free + np.arange(sdofs.size))
+        vals.append(np.ones(sdofs.size))
+        key = np.concatenate([key, np.repeat(nodes.astype(float), 3 * len(sec))])
+        n_free += sdofs.size
+        # columns ordered along the mesh, so that T^T K T stays banded
+        perm = np.empty(n_free, dtype=np.int64)
+        perm[np.argsort(key, kind="stable")] = np.arange(n_free)
+    else:  # a cable: the control points in order
+        perm = np.arange(n_free)
     B = sps.csr_matrix(
-        (np.concatenate(vals), (np.concatenate(row_idx), np.concatenate(col_idx))),
+        (np.concatenate(vals), (np.concatenate(row_idx), perm[np.concatenate(col_idx)])),
         shape=(mesh.n_dofs, n_free),
     )
     B.sum_duplicates()

@@ -291,7 +291,10 @@ class Model:
         Keep a ``Cable3`` mesh C2 under load by eliminating coordinates through ``q = B d`` with
         ``B = ancf.c2_basis(mesh)`` (cubic B-spline control points). The mesh should itself be
         C2 (e.g. from ``ancf.fit(..., c2=True)``); otherwise ``model.mesh`` is its projection
-        onto that space (see ``mesh``).
+        onto that space (see ``mesh``). For a :class:`ancf.BeamMesh` the centreline is kept C2
+        the same way and the cross-section vectors keep their own coordinates
+        (:func:`ancf.c2_basis`). Nodes the mesh records as C1 only
+        (:attr:`~ancf.CableMesh.c1_nodes`) and joints are never smoothed.
     axial_quadrature, bending_quadrature : (str, int), optional
         ``("gauss" | "lobatto" | "assumed", n_points)`` for the axial and the bending term
         (``"assumed"``: the strain interpolated through ``n`` Lobatto points and integrated
@@ -395,10 +398,12 @@ class Model:
         if bending_quadrature is not None:
             bending_quadrature = _quadrature_rule("bending_quadrature", bending_quadrature,
                                                   ("gauss", "lobatto"))
-        if c2 and not mesh.element.c2_reducible:
+        from ancf.bspline import _c2_centreline
+
+        if c2 and not _c2_centreline(mesh.element):
             raise ParameterError(
-                f"c2=True applies to Cable3 meshes ({mesh.element.name} is C{mesh.element.continuity} "
-                "by construction)"
+                f"c2=True applies to Cable3 and BeamMesh meshes ({mesh.element.name} is "
+                f"C{mesh.element.continuity} by construction)"
             )
         self.section = section
         self.relative_strain = bool(relative_strain)
@@ -431,12 +436,13 @@ class Model:
         from ancf import forces
 
         el = mesh.element
-        default_a = ("spline", 2) if c2 else el.axial_quadrature
+        # the C2 spline rule belongs to the cable's axial strain (a beam has its own rules)
+        default_a = ("spline", 2) if c2 and el.c2_reducible else el.axial_quadrature
         default_b = el.bending_quadrature
         self._axial_rule = tuple(axial_quadrature or default_a)
         self._bending_rule = tuple(bending_quadrature or default_b)
         spline = self._axial_rule[0] == "spline"
-        if spline and (not c2 or self._axial_rule != ("spline", 2)):
+        if spline and (not c2 or not el.c2_reducible or self._axial_rule != ("spline", 2)):
             raise ParameterError(
                 f"axial_quadrature {_plain(self._axial_rule)!r}: the spline rule is ('spline', 2) (exact on "
                 "the C1 quadratic splines of a C2 cubic) and needs c2=True"
