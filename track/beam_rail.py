@@ -5,18 +5,19 @@ from the beam's **own** cross-section gradients: the tangent ``T = r_x / |r_x|``
 centreline and the lateral axis ``r_y`` orthonormalised against it
 (:func:`track.rails.zero_yaw_frame`), so a rail that bends and twists under load carries its
 profile with it (for the contact layer). Stations map to the beam's parameter as for
-:class:`track.rails.AncfRailSweep`.
+:class:`track.rails.AncfRailSweep`; the reference beam comes from
+:meth:`track.rails.RailCurve.to_ancf` with ``element="beam"`` (section vectors = the rail's
+profile frame at the nodes). Convergence and the twist check: ``docs/beam.md``.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 import ancf
 from track.errors import GeometryError
-from track.rails import (AncfRailSweep, Parameter, RailCurve, SweepSample, _sweep_der, _unit,
-                         zero_yaw_frame)
+from track.rails import AncfRailSweep, Parameter, RailCurve, Tear
 
 __all__ = ["BeamRailSweep"]
 
@@ -29,7 +30,15 @@ class BeamRailSweep(AncfRailSweep):
     mesh : ancf.BeamMesh
         Parameter as :meth:`RailCurve.to_ancf` (the rail's arc length by default).
     rail : RailCurve
+        The exact rail the beam stands for (station map, breakpoints).
     parameter : {"arc_length", "station"}
+
+    Notes
+    -----
+    The lateral axis is the beam's ``r_y(x(u))``, linear in each element, so the profile
+    frame is C0 at the nodes: :attr:`breakpoint_continuity` is at most 1 at interior
+    breakpoints (the frame one order less smooth than the rail point), and the frame of
+    the reference beam converges to the exact profile frame as ``h^2``.
 
     Examples
     --------
@@ -50,43 +59,30 @@ class BeamRailSweep(AncfRailSweep):
 
     @classmethod
     def from_rail(cls, rail: RailCurve, element_length: float, c2: bool = False,
-                  parameter: Parameter = "arc_length", tear="raise") -> BeamRailSweep:
-        """A stress-free beam along ``rail.to_ancf(element_length, 3, c2, ...)`` with the
-        track frame's up axis at the nodes as the section's up direction (cant included)."""
-        cable = rail.to_ancf(element_length, 3, c2, parameter, tear)
-        x = cable.x
-        uu = x if parameter == "station" else rail.station(np.clip(x, 0.0, rail.length))
-        up = rail._frame_derivatives(np.asarray(uu, dtype=float), 0)[0][:, :, 2]
-        return cls(ancf.BeamMesh.from_curve(cable, up=up), rail, parameter)
+                  parameter: Parameter = "arc_length", tear: Tear = "raise") -> BeamRailSweep:
+        """The sweep along the stress-free beam
+        ``rail.to_ancf(element_length, 3, c2, parameter, tear, element="beam")``."""
+        return cls(rail.to_ancf(element_length, 3, c2, parameter, tear, element="beam"), rail,
+                   parameter)
 
-    def _nodes(self) -> tuple[NDArray, NDArray]:
-        """Node parameters; the centreline is C1 at the nodes (2 at the ends)."""
-        x = np.asarray(self.mesh.x, dtype=float)
-        cont = np.full(x.size, 1, dtype=np.int64)
-        cont[[0, -1]] = 2
-        return x, cont
+    @property
+    def breakpoint_continuity(self) -> NDArray[np.int64]:
+        """(n,) int: as :attr:`AncfRailSweep.breakpoint_continuity`, at most 1 at interior
+        breakpoints (the beam's section field, hence the frame, is C0 at its nodes)."""
+        c = super().breakpoint_continuity
+        c[1:-1] = np.minimum(c[1:-1], 1)
+        return c
 
-    def sweep(self, u: ArrayLike, der: int = 2) -> SweepSample:
-        """The sweep at stations ``u``: ``r = c(x(u))`` and its station derivatives as
-        :meth:`AncfRailSweep.sweep`; frame from ``T`` and the beam's ``r_y(x(u))``
-        (``j_u = r_y' x'``, ``j_uu = r_y'' x'^2 + r_y' x''``) by ``zero_yaw_frame``."""
-        der = _sweep_der(der)
-        uu, shape = self.rail._stations(u)
-        _, xs = self._map(uu, der)
+    def lateral_axis(self, u: NDArray, x: tuple[NDArray, ...], track: dict) -> tuple[NDArray, ...]:
+        r"""The beam's section gradient :math:`j = r_y(x(u))` and its station derivatives
+        :math:`j_u = r_y' x'`, :math:`j_{uu} = r_y' x''` (``r_y`` is linear in each element,
+        :math:`r_y'' = 0`); ``track`` is not used. Shapes as
+        :meth:`AncfRailSweep.lateral_axis`."""
         mesh = self.mesh
-        c = [mesh.evaluate(xs[0], k) for k in range(der + 2)]
-        g = [mesh.evaluate_gradient(xs[0], "y", k) for k in range(min(der, 1) + 1)]
-        That = _unit(tuple(c[1:]))
-        r, T, j = [c[0]], [That[0]], [g[0]]
-        if der >= 1:
-            x1 = xs[1][:, None]
-            r.append(c[1] * x1)
-            T.append(That[1] * x1)
-            j.append(g[1] * x1)
-        if der >= 2:
-            x2 = xs[2][:, None]
-            r.append(c[2] * x1**2 + c[1] * x2)
-            T.append(That[2] * x1**2 + That[1] * x2)
-            j.append(g[1] * x2)  # r_y is linear in each element: r_y'' = 0
-        P = zero_yaw_frame(tuple(T), tuple(j))
-        return SweepSample.from_flat(shape, tuple(r), P)
+        j = [mesh.evaluate_gradient(x[0], "y")]
+        if len(x) > 1:
+            g1 = mesh.evaluate_gradient(x[0], "y", 1)
+            j.append(g1 * x[1][:, None])
+            if len(x) > 2:
+                j.append(g1 * x[2][:, None])
+        return tuple(j)

@@ -41,6 +41,7 @@ __all__ = ["RailCurve", "RailPair", "RailSweep", "SweepSample", "AncfRailSweep",
 Side = Literal["left", "right"]
 Parameter = Literal["arc_length", "station"]
 Tear = Literal["raise", "close"]
+ElementKind = Literal["cable", "beam"]
 
 _GL = np.polynomial.legendre.leggauss(12)
 
@@ -893,8 +894,9 @@ class RailCurve:
 
     # ------------------------------------------------------------------ ANCF, B-spline
     def to_ancf(self, element_length: float, order: int = 3, c2: bool = True,
-                parameter: Parameter = "arc_length", tear: Tear = "raise") -> ancf.CableMesh:
-        """ANCF cable mesh interpolating the rail (see the module notes on continuity).
+                parameter: Parameter = "arc_length", tear: Tear = "raise",
+                element: ElementKind = "cable") -> ancf.CableMesh:
+        """ANCF cable (or beam) mesh interpolating the rail (see the module notes on continuity).
 
         Parameters
         ----------
@@ -914,6 +916,17 @@ class RailCurve:
             gap; ``"close"`` meshes it as a C0 joint whose two nodes both sit at the midpoint
             of the gap, so the mesh deviates from the rail by up to half the gap next to the
             joint and its position error stops converging at that level.
+        element : {"cable", "beam"}
+            ``"cable"`` (default): the cable mesh. ``"beam"``: a fully parameterised
+            :class:`ancf.BeamMesh` (``Beam3243``, ``order=3`` only) whose centreline is that
+            cubic cable mesh and whose cross-section vectors at each node are the rail's
+            profile frame there: ``r_y = j_p``, the track frame's lateral axis :math:`j` (with
+            cant) orthonormalised against the mesh's unit tangent ``T``, and ``r_z = k_p = T
+            \times j_p`` (:func:`zero_yaw_frame`; unit vectors, so the reference is
+            stress-free). A beam mesh has no joints: a rail with kinks or tears (a linear
+            cant ramp's ends, a grade kink) raises :class:`~track.errors.ContinuityError`;
+            smooth cant laws (``"bloss"``, ``"cosine"``) give C1 breakpoints, which the beam
+            records as C1 nodes.
 
         Returns
         -------
@@ -921,13 +934,27 @@ class RailCurve:
             Built by :func:`ancf.interpolate`, so it records its continuity
             (:attr:`ancf.CableMesh.continuity`, :attr:`~ancf.CableMesh.c1_nodes`): C0 at kinks
             and tears, C1 at the rail's C1 breakpoints, C2 elsewhere (``c2=True`` or
-            ``order=5``).
+            ``order=5``). With ``element="beam"`` an :class:`ancf.BeamMesh` with the same
+            nodes and record.
 
         Raises
         ------
         ContinuityError
-            The rail is torn and ``tear="raise"``.
+            The rail is torn and ``tear="raise"``; with ``element="beam"``, the rail has a
+            kink or tear.
+
+        Examples
+        --------
+        >>> from track.alignment import Alignment, Arc
+        >>> rail = RailPair(Alignment([Arc(40.0, 1 / 200.0)])).left
+        >>> beam = rail.to_ancf(10.0, element="beam")
+        >>> bool(np.abs(beam.r_y[2] - rail.profile_frame(rail.station(beam.x[2]))[:, 1]).max() < 1e-12)
+        True
         """
+        if element not in ("cable", "beam"):
+            raise TrackError(f"element {_plain(element)}: expected 'cable' or 'beam'")
+        if element == "beam":
+            return self._beam_mesh(element_length, order, c2, parameter, tear)
         if order not in (3, 5):
             raise GeometryError(f"order {_plain(order)}: expected 3 or 5")
         if tear not in ("raise", "close"):
@@ -972,6 +999,31 @@ class RailCurve:
         cont = self.joint_continuity(parameter)
         c1 = xj[1:-1][cont[1:-1] == 1]
         return ancf.interpolate(x, *vals, c2=c2, c1_at=c1 if c1.size else None)
+
+    def _beam_mesh(self, element_length: float, order: int, c2: bool, parameter: Parameter,
+                   tear: Tear) -> ancf.BeamMesh:
+        """:meth:`to_ancf` with ``element="beam"``: the cubic cable mesh with the rail's
+        profile frames (zero yaw against the mesh's own tangent) as section vectors."""
+        if order != 3:
+            raise GeometryError(f"order {_plain(order)}: a beam mesh (Beam3243) has a cubic "
+                                "centreline, expected order=3")
+        cable = self.to_ancf(element_length, 3, c2, parameter, tear)
+        x = cable.x
+        if cable.joints.size:
+            xj = x[cable.joints]
+            uj = xj if parameter == "station" else self.station(np.clip(xj, 0.0, self.length))
+            raise ContinuityError(
+                f"the {self.side} rail has kinks or tears at station(s) "
+                f"{', '.join(repr(float(u)) for u in uj)} m: a beam mesh (Beam3243) has no "
+                "joints; give smooth cant laws (e.g. law='bloss' or 'cosine') and vertical "
+                "curves at grade changes, or use element='cable'"
+            )
+        uu = x if parameter == "station" else self.station(np.clip(x, 0.0, self.length))
+        j = self.alignment.frame(np.clip(uu, 0.0, self.alignment.length))[:, :, 1]
+        T = cable.r_x / _norm(cable.r_x)[:, None]
+        P = zero_yaw_frame((T,), (j,))[0]
+        return ancf.BeamMesh(x, cable.r, cable.r_x, P[:, :, 1], P[:, :, 2],
+                             continuity=cable.continuity, c1_nodes=cable.c1_nodes)
 
     def _one_sided(self, xj: NDArray, step: NDArray, der: int, parameter: Parameter
                    ) -> NDArray[np.float64]:
@@ -1081,10 +1133,13 @@ class RailPair:
         return np.arctan2(_norm(np.cross(tl, tr)), _dot(tl, tr))
 
     def to_ancf(self, element_length: float, order: int = 3, c2: bool = True,
-                parameter: Parameter = "arc_length", tear: Tear = "raise"
-                ) -> dict[str, ancf.CableMesh]:
-        """ANCF meshes ``{"left": ..., "right": ...}`` (:meth:`RailCurve.to_ancf`)."""
-        return {r.side: r.to_ancf(element_length, order, c2, parameter, tear) for r in self}
+                parameter: Parameter = "arc_length", tear: Tear = "raise",
+                element: ElementKind = "cable") -> dict[str, ancf.CableMesh]:
+        """ANCF meshes ``{"left": ..., "right": ...}`` (:meth:`RailCurve.to_ancf`; with
+        ``element="beam"`` :class:`ancf.BeamMesh` meshes whose cross-section frames are the rails'
+        profile frames)."""
+        return {r.side: r.to_ancf(element_length, order, c2, parameter, tear, element)
+                for r in self}
 
     def to_bspline(self, element_length: float, order: int = 3, c2: bool = True,
                    parameter: Parameter = "arc_length", tear: Tear = "raise"
@@ -1223,9 +1278,34 @@ class _CurveSweep:
             x2 = xs[2][:, None]
             r.append(c[2] * x1**2 + c[1] * x2)
             T.append(That[2] * x1**2 + That[1] * x2)
-        j = tuple(kin[f"A{k}" if k else "A"][:, :, 1] for k in range(der + 1))
-        P = zero_yaw_frame(tuple(T), j)
+        j = self.lateral_axis(uu, tuple(xs), kin)
+        P = zero_yaw_frame(tuple(T), tuple(j))
         return SweepSample.from_flat(shape, tuple(r), P)
+
+    def lateral_axis(self, u: NDArray, x: tuple[NDArray, ...], track: dict
+                     ) -> tuple[NDArray, ...]:
+        r"""The lateral axis :math:`j` that :meth:`sweep` orthonormalises against the tangent,
+        with its station derivatives: the track frame's :math:`j(u)` (a subclass for a rail
+        that carries its own section, e.g. :class:`track.beam_rail.BeamRailSweep`, overrides
+        this).
+
+        Parameters
+        ----------
+        u : (m,) float
+            Validated stations in m.
+        x : tuple of (m,) float
+            The curve parameter :math:`x(u)` and its first ``d`` station derivatives
+            (``d = len(x) - 1``, the requested sweep order).
+        track : dict
+            The track frame ``"A"`` and its station derivatives ``"A1"``, ``"A2"`` up to
+            order ``d``, each (m, 3, 3).
+
+        Returns
+        -------
+        tuple of (m, 3) float
+            :math:`j`, :math:`j_u`, :math:`j_{uu}` up to order ``d``.
+        """
+        return tuple(track[f"A{k}" if k else "A"][:, :, 1] for k in range(len(x)))
 
     def position(self, u: ArrayLike, der: int = 0) -> NDArray[np.float64]:
         """Rail point (``der=0``) or its station derivatives, shape ``u.shape + (3,)``."""
