@@ -629,3 +629,94 @@ def test_ancf_rail_records_its_continuity_and_the_bspline_has_the_real_knots():
     m5 = rail.to_ancf(8.0, order=5)
     assert_allclose(m5.x[m5.joints], xj, atol=0)
     assert sorted(set(m5.continuity.tolist())) == [1, 2]
+
+
+# ----------------------------------------------------------------------------- beam rails
+def _smooth_cant_pair():
+    """Line - clothoid with a Bloss cant ramp - arc, on a grade: C1 breakpoints, no kinks."""
+    al = Alignment([Line(20.0), Spiral(60.0, 0.0, 1 / 300.0, law="bloss"), Arc(40.0, 1 / 300.0)],
+                   vertical=[Grade(120.0, 0.01)],
+                   cant=[Cant(20.0, 0.0, 0.0, 0.0, 0.0),
+                         Cant.superelevation(60.0, 0.0, 0.15, "right", law="bloss"),
+                         Cant.superelevation(40.0, 0.15, 0.15, "right")],
+                   start=(1000.0, 2000.0, 50.0))
+    return RailPair(al)
+
+
+def test_to_ancf_beam_b_splines_evaluate_like_the_mesh():
+    pair = _smooth_cant_pair()
+    meshes = pair.to_ancf(4.0, element="beam")
+    for side, mesh in meshes.items():
+        assert isinstance(mesh, ancf.BeamMesh)
+        rail = pair.rail(side)
+        cable = rail.to_ancf(4.0)
+        assert_allclose(mesh.x, cable.x, atol=0)
+        assert_allclose(mesh.r, cable.r, atol=0)
+        assert_allclose(mesh.r_x, cable.r_x, atol=0)
+        # the recorded C1 breakpoints (20 and 80 m) are double knots of the centreline
+        c1x = rail.arc_length(np.array([20.0, 80.0]))
+        assert_allclose(mesh.x[mesh.c1_nodes], c1x, atol=1e-9)
+        sp = mesh.to_bspline()
+        inner, counts = np.unique(sp["r"].t[4:-4], return_counts=True)
+        assert_allclose(inner, mesh.x[1:-1], atol=0)
+        assert (counts == 2).sum() == 2 and (counts[np.isin(inner, mesh.x[mesh.c1_nodes])] == 2).all()
+        x = np.linspace(0.0, mesh.x[-1], 977)
+        scale = np.abs(mesh.r).max()
+        assert_allclose(sp["r"](x), mesh.evaluate(x), atol=1e-12 * scale, rtol=0)
+        assert_allclose(sp["r"](x, 1), mesh.evaluate(x, 1), atol=1e-10, rtol=0)
+        for k in ("y", "z"):
+            assert_allclose(sp[f"r_{k}"](x), mesh.evaluate_gradient(x, k), atol=1e-13, rtol=0)
+        # ancf.to_bspline of the beam is its centreline, equal to the cable rail's spline
+        assert_allclose(ancf.to_bspline(mesh).c, ancf.to_bspline(cable).c, atol=1e-12 * scale)
+
+
+def test_to_ancf_beam_section_frame_is_the_profile_frame():
+    """Without c2 the nodal slopes are the rail's exact ones, so the section vectors at the
+    nodes are the exact profile frame's j_p, k_p (track frame with cant, pitched)."""
+    pair = _smooth_cant_pair()
+    for rail in pair:
+        for parameter in ("arc_length", "station"):
+            mesh = rail.to_ancf(5.0, c2=False, parameter=parameter, element="beam")
+            u = mesh.x if parameter == "station" else rail.station(mesh.x)
+            P = rail.profile_frame(u)
+            assert_allclose(mesh.r_y, P[:, :, 1], atol=1e-12)
+            assert_allclose(mesh.r_z, P[:, :, 2], atol=1e-12)
+            assert_allclose(np.cross(mesh.r_y, mesh.r_z), mesh.r_x / np.linalg.norm(mesh.r_x, axis=1)[:, None],
+                            atol=1e-12)
+
+
+def test_to_ancf_element_keyword_and_refusals():
+    pair = _smooth_cant_pair()
+    rail = pair.left
+    cable = rail.to_ancf(5.0)
+    assert not isinstance(cable, ancf.BeamMesh)
+    assert_allclose(rail.to_ancf(5.0, element="cable").q, cable.q, atol=0)
+    with pytest.raises(TrackError, match="element 'shell'"):
+        rail.to_ancf(5.0, element="shell")
+    with pytest.raises(GeometryError, match="order 5"):
+        rail.to_ancf(5.0, order=5, element="beam")
+    kinked = RailPair(Alignment([Line(20.0), Spiral(40.0, 0.0, 1 / 300.0), Arc(20.0, 1 / 300.0)],
+                                cant=[Cant(20.0, 0.0, 0.0, 0.0, 0.0),
+                                      Cant.superelevation(40.0, 0.0, 0.1, "right"),
+                                      Cant.superelevation(20.0, 0.1, 0.1, "right")]))
+    with pytest.raises(ContinuityError, match=r"station\(s\) 20.0, 60.0"):
+        kinked.to_ancf(5.0, element="beam")
+
+
+def test_rail_surface_over_a_beam_rail_converges_to_the_exact_surface():
+    from track.beam_rail import BeamRailSweep
+    from track.profiles import RailProfile
+    from track.surface import RailSurface
+
+    pair = _smooth_cant_pair()
+    rail = pair.right
+    prof = RailProfile.uic60()
+    exact = RailSurface(rail, prof)
+    u = np.repeat(np.linspace(1.0, 119.0, 61), 3)
+    s = np.tile(np.array([0.2, 0.5, 0.8]) * prof.length, 61)
+    hs, err = [4.0, 2.0, 1.0], []
+    for h in hs:
+        surf = RailSurface(BeamRailSweep.from_rail(rail, h, c2=True), prof)
+        err.append(np.abs(surf.point(u, s) - exact.point(u, s)).max())
+    assert np.polyfit(np.log(hs), np.log(err), 1)[0] > 1.8
+    assert err[-1] < 1e-5

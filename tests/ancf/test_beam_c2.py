@@ -1,0 +1,240 @@
+"""Curvature continuity for Beam3243 meshes: Model(c2=True), the continuity record, B-splines.
+
+References: the r_xx constraints of a cubic ANCF mesh and their B-spline basis (Lan & Shabana
+2010; Piegl & Tiller, The NURBS Book, 2.5: multiplicity p - c at a C^c knot); beam theory for
+the cantilever (Timoshenko & Gere, Mechanics of Materials, tip load P L^3 / 3EI plus the shear
+term P L / kGA) and the clamped-free bending frequency (beta_1 L = 1.87510407).
+"""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+from scipy.interpolate import BSpline
+
+import ancf
+from ancf.beam import BeamMesh
+from ancf.elements import Beam3243
+from ancf.errors import MeshError
+
+SEC = ancf.Section.rectangle(0.1, 0.2, E=2.1e11, nu=0.3, rho=7850)
+
+
+def _line_arc(R=20.0, a=10.0):
+    """Line of length ``a`` along x, then an arc of radius ``R`` turning left, rising
+    linearly in z: C1 at ``x = a`` (the curvature jumps from 0 to ~1/R)."""
+    def c(x, nu=0):
+        x = np.asarray(x, dtype=float)
+        s = np.maximum(x - a, 0.0)
+        th = s / R
+        line = x <= a
+        out = np.empty(x.shape + (3,))
+        if nu == 0:
+            out[:, 0] = np.where(line, x, a + R * np.sin(th))
+            out[:, 1] = np.where(line, 0.0, R * (1 - np.cos(th)))
+            out[:, 2] = 0.01 * x
+        elif nu == 1:
+            out[:, 0] = np.where(line, 1.0, np.cos(th))
+            out[:, 1] = np.where(line, 0.0, np.sin(th))
+            out[:, 2] = 0.01
+        else:
+            out[:, 0] = np.where(line, 0.0, -np.sin(th) / R)
+            out[:, 1] = np.where(line, 0.0, np.cos(th) / R)
+            out[:, 2] = 0.0
+        return out
+    return c
+
+
+def _beam(h=2.5, c2=True, record=True):
+    x = np.linspace(0.0, 30.0, int(round(30.0 / h)) + 1)
+    cable = ancf.fit(_line_arc(), x, c2=c2, c1_at=[10.0])
+    beam = BeamMesh.from_curve(cable, up=(0.0, 0.0, 1.0))
+    if not record:
+        beam = BeamMesh(beam.x, beam.r, beam.r_x, beam.r_y, beam.r_z)
+    return beam
+
+
+def _rxx_jumps(mesh):
+    """|r_xx(end of element e) - r_xx(start of e + 1)| at every interior node, from the
+    element's own shape functions (independent of the constraint matrices)."""
+    c = mesh.q[mesh.element_dofs].reshape(mesh.n_elements, 8, 3)
+    L = mesh.element_lengths
+    end = np.array([Beam3243.shape_functions([1.0], Le, 2)[0] for Le in L[:-1]])
+    start = np.array([Beam3243.shape_functions([0.0], Le, 2)[0] for Le in L[1:]])
+    return np.linalg.norm(np.einsum("ek,ekc->ec", end, c[:-1]) - np.einsum("ek,ekc->ec", start, c[1:]),
+                          axis=1)
+
+
+def test_record_is_carried_from_the_cable_and_kept_by_with_q():
+    beam = _beam()
+    i = int(np.flatnonzero(beam.x == 10.0)[0])
+    assert beam.c1_nodes.tolist() == [i]
+    assert beam.continuity.tolist() == [1 if n == i else 2 for n in range(1, beam.n_nodes - 1)]
+    moved = beam.with_q(beam.q * 1.01)
+    assert moved.c1_nodes.tolist() == [i]
+    assert moved.continuity.tolist() == beam.continuity.tolist()
+    assert beam.centreline().c1_nodes.tolist() == [i]
+
+
+def test_c2_model_leaves_a_c2_input_in_place_and_keeps_the_recorded_break():
+    beam = _beam()
+    model = ancf.Model(beam, SEC, c2=True)
+    # the input is C2 in each chain: nothing moves (< 1e-10 m), positions, slopes, sections
+    assert np.abs(model.mesh.q - beam.q).max() < 1e-10
+    jumps = _rxx_jumps(beam)
+    i = beam.c1_nodes[0]
+    assert jumps[i - 1] == pytest.approx(1 / 20.0, rel=0.05)  # the line-arc curvature jump
+    # the same coordinates without the record: the projection smooths across the break
+    blind = ancf.Model(_beam(record=False), SEC, c2=True)
+    assert np.abs(blind.mesh.r - beam.r).max() > 1e-3
+
+
+def test_c2_projection_is_the_least_squares_c2_mesh():
+    """A C1 (plain cubic) input is replaced by its projection: C2 at every node except the
+    recorded one, and no other C2 mesh is closer (the normal equations hold)."""
+    beam = _beam(c2=False)
+    assert _rxx_jumps(beam)[np.arange(beam.n_nodes - 2) != beam.c1_nodes[0] - 1].max() > 1e-6
+    model = ancf.Model(beam, SEC, c2=True)
+    j = _rxx_jumps(model.mesh)
+    keep = np.arange(j.size) == beam.c1_nodes[0] - 1
+    assert j[~keep].max() < 1e-12 * np.abs(beam.r).max()
+    assert j[keep][0] > 1e-2
+    B = model.c2_basis
+    assert np.abs(B.T @ (model.mesh.q - beam.q)).max() < 1e-9 * np.abs(beam.q).max()
+    assert_allclose(model.mesh.r_y, beam.r_y, atol=0)  # the section vectors are free
+
+
+def test_c2_basis_and_constraints_of_a_beam():
+    beam = _beam()
+    n = beam.n_elements
+    B = ancf.c2_basis(beam)
+    C = ancf.c2_constraints(beam)
+    # 3 (n + 3) centreline coordinates, 3 more for the double knot, 6 per node of section
+    assert B.shape == (beam.n_dofs, 3 * (n + 3) + 3 + 6 * beam.n_nodes)
+    assert C.shape == (3 * (beam.n_nodes - 3), beam.n_dofs)
+    assert np.abs((C @ B).toarray()).max() < 1e-12
+    rank = np.linalg.matrix_rank(B.toarray())
+    assert rank == B.shape[1]
+    assert rank == beam.n_dofs - C.shape[0]  # B spans exactly the null space of C
+
+
+def test_loaded_c2_beam_stays_c2_except_at_the_recorded_node():
+    beam = _beam()
+    i = beam.c1_nodes[0]
+    model = ancf.Model(beam, SEC, c2=True).clamp(0).point_force(-1, (0.0, 2e2, -3e2))
+    model.end_moment(-1, 1e3 * beam.r_x[-1] / np.linalg.norm(beam.r_x[-1]))
+    res = ancf.solve_static(model, steps=2)
+    assert np.abs(res.mesh.r[-1] - beam.r[-1]).max() > 1e-3  # it did deform
+    j = _rxx_jumps(res.mesh)
+    other = np.arange(j.size) != i - 1
+    assert j[other].max() < 1e-11
+    assert j[i - 1] > 0.2 * _rxx_jumps(beam)[i - 1]  # not smoothed: the curvature still jumps
+    assert res.mesh.c1_nodes.tolist() == [i]
+
+
+def _loaded_tip(h, c2):
+    beam = _beam(h)
+    m = ancf.Model(beam, SEC, c2=c2).clamp(0).point_force(-1, (0.0, 2e2, -3e2))
+    m.end_moment(-1, 1e3 * beam.r_x[-1] / np.linalg.norm(beam.r_x[-1]))
+    return ancf.solve_static(m, steps=2).mesh.r[-1]
+
+
+def test_c2_curved_beam_converges_to_the_free_beam_solution():
+    """The C2 beam (line-arc with its recorded C1 node, bending both ways plus torsion)
+    converges under refinement to the unconstrained beam's fine-mesh solution."""
+    ref = _loaded_tip(0.3125, False)
+    hs = [2.5, 1.25, 0.625]
+    err = [np.linalg.norm(_loaded_tip(h, True) - ref) for h in hs]
+    order = np.polyfit(np.log(hs), np.log(err), 1)[0]
+    assert order > 2.0
+    assert err[-1] < 2e-3
+
+
+def test_c2_cantilever_converges_to_timoshenko_as_the_free_beam():
+    """Tip load (linear range): the C2 beam converges to Timoshenko's tip deflection at the
+    rate of the unconstrained beam (h^2, the element's own), with nearly the same error."""
+    L, P = 2.0, 10.0
+    sec = ancf.Section.rectangle(0.05, 0.05, E=2.1e11, nu=0.3, rho=7850)
+    ref = P * L**3 / (3 * sec.E * sec.I_y) + P * L / (sec.k_z * sec.G * sec.A)
+    hs, err, err_free = [], [], []
+    for ne in (8, 16, 32):
+        w = []
+        for c2 in (True, False):
+            m = ancf.Model(BeamMesh.straight(L, ne), sec, c2=c2).clamp(0).point_force(-1, (0.0, 0.0, -P))
+            w.append(-ancf.solve_static(m, steps=1).mesh.r[-1, 2])
+        hs.append(L / ne)
+        err.append(abs(w[0] / ref - 1))
+        err_free.append(abs(w[1] / ref - 1))
+    order = np.polyfit(np.log(hs), np.log(err), 1)[0]
+    assert order > 1.9
+    assert err[-1] < 3e-4
+    assert np.all(np.array(err) < 1.2 * np.array(err_free))
+
+
+def test_c2_eigen_and_dynamics():
+    L = 2.0
+    sec = ancf.Section.rectangle(0.04, 0.04, E=2.1e11, nu=0.3, rho=7850)
+    m = ancf.Model(BeamMesh.straight(L, 12), sec, c2=True).clamp(0)
+    om, _ = ancf.eigen(m, 2)
+    ref = 1.87510407**2 * np.sqrt(sec.E * sec.I_y / (sec.rho * sec.A * L**4))
+    assert om[0] == pytest.approx(ref, rel=5e-3)  # the two bending directions (square section)
+    assert om[1] == pytest.approx(ref, rel=5e-3)
+    m.point_force(-1, (0.0, 0.0, -200.0))
+    out = ancf.solve_dynamic(m, 2e-3, 2e-4)
+    C = ancf.c2_constraints(m.mesh)
+    assert np.abs(C @ out.q.T).max() < 1e-10
+    assert np.abs(out.q[-1] - m.mesh.q).max() > 1e-7
+
+
+def test_to_bspline_exact_with_the_recorded_knots():
+    beam = _beam()
+    res = ancf.solve_static(ancf.Model(beam, SEC, c2=True).clamp(0).point_force(-1, (0.0, 0.0, -5e4)),
+                            steps=1)
+    xs = np.linspace(0.0, 30.0, 601)
+    for mesh in (beam, res.mesh):
+        sp = mesh.to_bspline()
+        r = sp["r"]
+        # knots: simple at C2 nodes, double at the C1 node (n + 3 + 1 control points)
+        inner, counts = np.unique(r.t[4:-4], return_counts=True)
+        assert_allclose(inner, mesh.x[1:-1], atol=0)
+        assert counts.tolist() == [2 if n == mesh.c1_nodes[0] else 1 for n in range(1, mesh.n_nodes - 1)]
+        assert r.c.shape == (mesh.n_elements + 4, 3)
+        for key, field, ders in (("r", mesh.evaluate, (0, 1, 2)),
+                                 ("r_y", lambda x, d: mesh.evaluate_gradient(x, "y", d), (0, 1)),
+                                 ("r_z", lambda x, d: mesh.evaluate_gradient(x, "z", d), (0, 1))):
+            s = sp[key]
+            # an independent scipy BSpline on the same data, and the mesh's own evaluation
+            ref = BSpline(np.asarray(s.t), np.asarray(s.c), s.k)
+            for d in ders:
+                inside = xs[(xs % 2.5) != 0] if d else xs  # derivatives: inside elements
+                assert_allclose(s(inside, d), field(inside, d), atol=1e-12 * max(1.0, 30.0 ** (1 - d)))
+                assert_allclose(ref(inside, d), s(inside, d), atol=1e-13)
+        assert sp["r_y"].k == 1 and np.unique(sp["r_y"].t[2:-2]).size == mesh.n_nodes - 2
+    assert ancf.to_bspline(beam).c.shape == beam.to_bspline()["r"].c.shape
+
+
+def test_from_bspline_curve_records_its_knots():
+    t = np.array([0, 0, 0, 0, 1, 2, 2, 3, 4, 4, 4, 4], dtype=float)
+    c = np.array([[0, 0, 0], [1, 0, 0], [2, 0.3, 0], [3, 1, 0.1], [4, 1.2, 0.3], [5, 1.1, 0.4],
+                  [6, 1.5, 0.4], [7, 2, 0.5]], dtype=float)
+    spl = BSpline(t, c, 3)
+    beam = BeamMesh.from_curve(spl)
+    assert beam.x.tolist() == [0, 1, 2, 3, 4]
+    assert beam.continuity.tolist() == [2, 1, 2]
+    assert beam.c1_nodes.tolist() == [2]
+    xs = np.linspace(0, 4, 81)
+    assert_allclose(beam.evaluate(xs), spl(xs), atol=1e-13)
+    assert_allclose(beam.to_bspline()["r"](xs), spl(xs), atol=1e-13)
+    kink = BSpline(np.array([0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2], dtype=float), c[:7], 3)
+    with pytest.raises(MeshError, match="kink"):
+        BeamMesh.from_curve(kink)
+
+
+def test_bad_records_and_options():
+    beam = _beam()
+    with pytest.raises(MeshError, match="continuity"):
+        BeamMesh(beam.x, beam.r, beam.r_x, beam.r_y, beam.r_z, continuity=[2, 2])
+    with pytest.raises(MeshError, match="c1_nodes"):
+        BeamMesh(beam.x, beam.r, beam.r_x, beam.r_y, beam.r_z, c1_nodes=[0])
+    q5 = ancf.CableMesh.straight(1.0, 2, order=5)
+    with pytest.raises(ancf.errors.ParameterError, match="c2=True"):
+        ancf.Model(q5, SEC, c2=True)
