@@ -119,9 +119,9 @@ def test_bent_and_twisted_rail_frame_follows_the_beam(c2):
     F0, F1 = sw0.sweep(x, 0).frame, sw.sweep(x, 0).frame
     twist = np.arctan2(np.einsum("ij,ij->i", F1[:, :, 1], F0[:, :, 2]),
                        np.einsum("ij,ij->i", F1[:, :, 1], F0[:, :, 1]))
-    assert_allclose(twist, Mt * x / (sec.G * sec.J), rtol=2e-3)
+    assert_allclose(twist, Mt * x / (sec.G * sec.J), rtol=1e-5)
     slope = np.einsum("ij,ij->i", F1[:, :, 0], F0[:, :, 1])
     EI = sec.E * sec.I_z
-    assert_allclose(slope, F * x * (2 * L - x) / (2 * EI), rtol=5e-3)
+    assert_allclose(slope, F * x * (2 * L - x) / (2 * EI), rtol=2e-3)
     w = (sw.sweep(L, 0).position - sw0.sweep(L, 0).position) @ ey0
     assert w == pytest.approx(F * L**3 / (3 * EI) + F * L / (sec.k_y * sec.G * sec.A), rel=2e-3)
