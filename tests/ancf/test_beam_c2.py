@@ -8,6 +8,8 @@ term P L / kGA) and the clamped-free bending frequency (beta_1 L = 1.87510407).
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 from scipy.interpolate import BSpline
 
@@ -45,7 +47,7 @@ def _line_arc(R=20.0, a=10.0):
 
 
 def _beam(h=2.5, c2=True, record=True):
-    x = np.linspace(0.0, 30.0, int(round(30.0 / h)) + 1)
+    x = np.linspace(0.0, 30.0, round(30.0 / h) + 1)
     cable = ancf.fit(_line_arc(), x, c2=c2, c1_at=[10.0])
     beam = BeamMesh.from_curve(cable, up=(0.0, 0.0, 1.0))
     if not record:
@@ -199,8 +201,8 @@ def test_to_bspline_exact_with_the_recorded_knots():
         assert counts.tolist() == [2 if n == mesh.c1_nodes[0] else 1 for n in range(1, mesh.n_nodes - 1)]
         assert r.c.shape == (mesh.n_elements + 4, 3)
         for key, field, ders in (("r", mesh.evaluate, (0, 1, 2)),
-                                 ("r_y", lambda x, d: mesh.evaluate_gradient(x, "y", d), (0, 1)),
-                                 ("r_z", lambda x, d: mesh.evaluate_gradient(x, "z", d), (0, 1))):
+                                 ("r_y", lambda x, d, m=mesh: m.evaluate_gradient(x, "y", d), (0, 1)),
+                                 ("r_z", lambda x, d, m=mesh: m.evaluate_gradient(x, "z", d), (0, 1))):
             s = sp[key]
             # an independent scipy BSpline on the same data, and the mesh's own evaluation
             ref = BSpline(np.asarray(s.t), np.asarray(s.c), s.k)
@@ -238,3 +240,27 @@ def test_bad_records_and_options():
     q5 = ancf.CableMesh.straight(1.0, 2, order=5)
     with pytest.raises(ancf.errors.ParameterError, match="c2=True"):
         ancf.Model(q5, SEC, c2=True)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(3, 9), st.integers(0, 10_000), st.booleans())
+def test_random_c2_spline_beam_round_trip(n_knots, seed, double):
+    """A random cubic B-spline (simple knots, optionally one double knot) as a beam: the record
+    matches its knots, Model(c2=True) leaves it in place and to_bspline gives the spline back."""
+    rng = np.random.default_rng(seed)
+    inner = np.sort(rng.uniform(0.5, 9.5, n_knots))
+    inner = inner[np.concatenate([[True], np.diff(inner) > 0.3])]
+    dbl = inner[rng.integers(inner.size)] if double else None
+    knots = np.sort(np.concatenate([inner, [dbl] if double else []]))
+    t = np.concatenate([[0.0] * 4, knots, [10.0] * 4])
+    nc = t.size - 4
+    c = np.c_[np.linspace(0.0, 10.0, nc), rng.normal(0, 0.5, (nc, 2))]
+    spl = BSpline(t, c, 3)
+    beam = BeamMesh.from_curve(spl)
+    expect = [1 if double and xn == dbl else 2 for xn in beam.x[1:-1]]
+    assert beam.continuity.tolist() == expect
+    model = ancf.Model(beam, SEC, c2=True)
+    assert np.abs(model.mesh.q - beam.q).max() < 1e-10
+    back = beam.to_bspline()["r"]
+    assert_allclose(back.t, t, atol=1e-12)
+    assert_allclose(back.c, c, atol=1e-10)
