@@ -264,3 +264,15 @@ def test_random_c2_spline_beam_round_trip(n_knots, seed, double):
     back = beam.to_bspline()["r"]
     assert_allclose(back.t, t, atol=1e-12)
     assert_allclose(back.c, c, atol=1e-10)
+
+
+def test_to_bspline_of_a_loaded_unconstrained_beam_has_the_c1_knots_it_needs():
+    """Without c2 the loaded centreline is only C1 at the nodes (its r_xx jumps): the record
+    is not trusted over the coordinates, every knot is double and the spline is exact."""
+    beam = _beam()
+    res = ancf.solve_static(ancf.Model(beam, SEC).clamp(0).point_force(-1, (0.0, 0.0, -5e4)), steps=1)
+    assert _rxx_jumps(res.mesh).min() > 1e-6
+    r = res.mesh.to_bspline()["r"]
+    assert (np.unique(r.t[4:-4], return_counts=True)[1] == 2).all()
+    x = np.linspace(0.0, 30.0, 601)
+    assert_allclose(r(x), res.mesh.evaluate(x), atol=1e-12 * 30.0, rtol=0)
