@@ -49,6 +49,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ancf import _beam_kernels, _kernels
+from ancf._config import TOL
 from ancf._generated import beam3243 as _gb
 from ancf.elements import Beam3243
 from ancf.errors import MeshError, ParameterError
@@ -101,14 +102,16 @@ class BeamMesh(CableMesh):
     Parameters
     ----------
     x : (n,) float
-        Reference parameters of the nodes, strictly increasing (no joints).
+        Reference parameters of the nodes, non-decreasing; a parameter given twice is a
+        **joint** (a kink): two nodes with one position and their own ``r_x``, ``r_y``,
+        ``r_z``, held together rigidly by ``ancf.Model`` (``joints`` there).
     r, r_x, r_y, r_z : (n, 3) float
         Nodal position, axial slope and cross-section gradients. The reference volume is
         ``r(x) + y r_y(x) + z r_z(x)``; for a stress-free straight or curved beam give unit,
         orthonormal ``r_y``, ``r_z`` normal to ``r_x``.
-    continuity : (n - 2,) int, optional
-        The centreline's continuity order at each interior node, as recorded by whoever built
-        the mesh (2 where ``r_xx`` is continuous, 1 where only the slope is), as
+    continuity : (n_elements - 1,) int, optional
+        The centreline's continuity order at each breakpoint, as recorded by whoever built
+        the mesh (2 where ``r_xx`` is continuous, 1 where only the slope is, 0 at a joint), as
         :attr:`ancf.CableMesh.continuity`; ``None``: not known (detected numerically where
         needed). The cross-section fields are linear in each element, C0 at every node.
     c1_nodes : (k,) int, optional
@@ -133,12 +136,22 @@ class BeamMesh(CableMesh):
         if x.ndim != 1 or x.size < 2 or not np.isfinite(x).all():
             raise MeshError(f"x must be a finite 1-D array of at least 2 node parameters, got {x!r}")
         dx = np.diff(x)
-        if (dx <= 0).any():
-            i = int(np.argmax(dx <= 0))
+        if (dx < 0).any():
+            i = int(np.argmax(dx < 0))
             raise MeshError(
-                f"beam node parameters must be strictly increasing: x[{i + 1}] = {float(x[i + 1])} "
-                f"<= x[{i}] = {float(x[i])}"
+                f"beam node parameters must be non-decreasing: x[{i + 1}] = {float(x[i + 1])} "
+                f"< x[{i}] = {float(x[i])}"
             )
+        joint = dx == 0
+        if joint[0] or joint[-1]:
+            i = 0 if joint[0] else x.size - 1
+            raise MeshError(f"beam node parameters must be strictly increasing at the ends: "
+                            f"x = {float(x[i])} is repeated there (a joint needs elements on both "
+                            "sides)")
+        if (joint[1:] & joint[:-1]).any():
+            i = int(np.argmax(joint[1:] & joint[:-1]))
+            raise MeshError(f"node parameter x = {float(x[i + 1])} is given three times; a joint "
+                            "joins two nodes")
         n = x.size
         self._element = Beam3243
         self._r = _as_points("r", r, n)
@@ -146,12 +159,20 @@ class BeamMesh(CableMesh):
         self._r_y = _as_points("r_y", r_y, n)
         self._r_z = _as_points("r_z", r_z, n)
         self._r_xx = None
+        scale = max(float(np.ptp(self._r, axis=0).max()), float(x[-1] - x[0]))
+        tol = TOL.joint_rel * scale + TOL.joint_abs
+        for i in np.flatnonzero(joint):
+            gap = float(np.linalg.norm(self._r[i + 1] - self._r[i]))
+            if gap > tol:
+                raise MeshError(f"joint at x = {float(x[i])} (nodes {i}, {i + 1}) has two different "
+                                f"positions (gap {gap:.3g} m > {tol:.3g} m)")
         self._x = x.copy()
         for a in (self._x, self._r, self._r_x, self._r_y, self._r_z):
             a.setflags(write=False)
-        self._elem_nodes = np.stack([np.arange(n - 1), np.arange(1, n)], axis=1)
-        self._x0 = np.ascontiguousarray(x[:-1])
-        self._lens = np.ascontiguousarray(dx)
+        starts = np.flatnonzero(~joint)
+        self._elem_nodes = np.stack([starts, starts + 1], axis=1)
+        self._x0 = np.ascontiguousarray(x[starts])
+        self._lens = np.ascontiguousarray(dx[starts])
         self._coords = self._element_coords()
         self._continuity, self._c1_nodes = self._check_record(continuity, c1_nodes)
         self._length = None
@@ -196,36 +217,38 @@ class BeamMesh(CableMesh):
         Parameters
         ----------
         curve : CableMesh or scipy.interpolate.BSpline
-            An ANCF cable mesh (its nodes and slopes are used, joints are refused) or a
-            3D B-spline ``c(x)`` (then ``x`` gives the nodes).
+            An ANCF cable mesh (its nodes and slopes are used; a joint becomes a beam joint
+            with a section frame on each side) or a 3D B-spline ``c(x)``.
         up : (3,) or (n, 3) float
             Up direction (one, or one per node, e.g. a track frame's up axis under cant);
             ``r_z`` is ``up`` made normal to the tangent, ``r_y = r_z x t``.
         x : (n,) float, optional
-            Node parameters for a B-spline (default: its distinct interior knots and ends).
+            Node parameters for a B-spline. Default: its distinct knots, through the exact
+            :func:`ancf.from_bspline` for degree <= 3 (a joint at each kink).
 
         Notes
         -----
         ``r_y``, ``r_z`` are unit vectors and ``r_x`` is the curve's own derivative, so the
         reference is stress-free whatever the parametrisation. The centreline's continuity
         record (:attr:`continuity`, :attr:`c1_nodes`) is carried over from a ``Cable3`` mesh,
-        and from a B-spline of degree <= 3 whose knots are all nodes (the centreline is then
-        the spline exactly; ``C^(k - m)`` at a knot of multiplicity ``m``). A curve with a C0
-        kink (a joint of the cable mesh, a knot of multiplicity ``k``) is refused: a
-        ``Beam3243`` mesh has no joints.
+        and from a B-spline of degree <= 3 (``C^(k - m)`` at a knot of multiplicity ``m``);
+        with ``x`` given, only when the knots are among the nodes (the centreline is then the
+        spline exactly) and the spline has no kink there.
         """
         cont = c1 = None
+        is_spline = not isinstance(curve, CableMesh) and hasattr(curve, "derivative") and callable(curve)
+        if is_spline and x is None and int(getattr(curve, "k", 99)) <= 3:
+            from ancf.bspline import from_bspline
+
+            curve = from_bspline(curve, order=3)  # exact, joints at kinks, the record
+            is_spline = False
         if isinstance(curve, CableMesh):
             if isinstance(curve, BeamMesh):
                 return curve
-            if curve.joints.size:
-                i = int(curve.joints[0])
-                raise MeshError(f"a beam along a cable mesh with C0 joints is not supported (joint at "
-                                f"x = {float(curve.x[i])}): a Beam3243 mesh has no joints")
             xs, r, rx = curve.x, curve.r, curve.r_x
             if curve.element.vector_names == ("r", "r_x"):  # the same cubic Hermite centreline
                 cont, c1 = curve.continuity, curve.c1_nodes
-        elif hasattr(curve, "derivative") and callable(curve):
+        elif is_spline:
             t = np.asarray(curve.t, dtype=float)
             k = int(curve.k)
             if x is None:
@@ -236,16 +259,15 @@ class BeamMesh(CableMesh):
             if r.shape != (xs.size, 3):
                 raise MeshError(f"the curve must be 3D, got values of shape {r.shape}")
             knots, mult = np.unique(t[k + 1 : t.size - k - 1], return_counts=True)
+            kinks = knots[mult >= k]
+            if kinks.size:
+                raise MeshError(f"the B-spline has a kink at x = {float(kinks[0])}: give x=None "
+                                "(a beam joint there, through ancf.from_bspline)")
             if k <= 3 and np.isin(knots, xs).all() and xs.size > 2:
                 inner = xs[1:-1]
                 hit = np.isin(inner, knots)
-                order = np.full(inner.size, 2, dtype=np.int64)  # not a knot: smooth there
-                order[hit] = np.minimum(k - mult[np.searchsorted(knots, inner[hit])], 2)
-                if (order < 1).any():
-                    i = int(np.flatnonzero(order < 1)[0]) + 1
-                    raise MeshError(f"the B-spline has a kink (C{int(order[i - 1])}) at x = {float(xs[i])}: "
-                                    "a Beam3243 mesh has no joints")
-                cont = order
+                cont = np.full(inner.size, 2, dtype=np.int64)  # not a knot: smooth there
+                cont[hit] = np.minimum(k - mult[np.searchsorted(knots, inner[hit])], 2)
                 c1 = np.flatnonzero(cont == 1) + 1
         else:
             raise MeshError(f"curve must be a CableMesh or a scipy BSpline, got {type(curve).__name__}")
@@ -314,15 +336,10 @@ class BeamMesh(CableMesh):
             self.evaluate_gradient(x, "z")
 
     def evaluate_element(self, elem, xi, der: int = 0):
-        """Centreline inside elements ``elem`` at local ``xi`` in ``[0, 1]``."""
-        e = np.asarray(elem)
-        if e.dtype.kind not in "iu" or ((e < 0) | (e >= self.n_elements)).any():
-            raise MeshError(f"element indices must be integers in 0..{self.n_elements - 1}")
-        xi = _real_array("xi", xi)
-        if not np.isfinite(xi).all() or (xi < 0).any() or (xi > 1).any():
-            raise MeshError("local coordinates xi must lie in [0, 1]")
-        e, xi = np.broadcast_arrays(e, xi)
-        return self.evaluate(self._x0[e] + xi * self._lens[e], der)
+        """Centreline inside elements ``elem`` at local ``xi`` in ``[0, 1]`` (each element's
+        own polynomial, also at its ends: the one-sided values at nodes and joints), as
+        :meth:`ancf.CableMesh.evaluate_element` of :meth:`centreline`."""
+        return self.centreline().evaluate_element(elem, xi, der)
 
     def to_bspline(self) -> dict:
         """Exact B-splines of the beam's fields, with the mesh's parameter ``x``.

@@ -347,6 +347,11 @@ class Model:
           frame) coordinate, which this element does not have. A cusp (``theta0 = pi``) is
           refused.
 
+        For a :class:`ancf.BeamMesh`, ``"rigid"`` ties all three gradients linearly,
+        ``[r_x, r_y, r_z]_right = [r_x, r_y, r_z]_left C`` with ``C`` from the reference:
+        exact, objective for any rigid motion and transmitting torsion, at kinks and collinear
+        joints alike (no penalty).
+
         ``"hinge"``: positions only, no moment is transmitted (a spherical hinge), so a
         cantilever with a hinge is a mechanism and ``eigen`` shows two extra zero modes per
         free hinge.
@@ -503,6 +508,9 @@ class Model:
         """Linear slope ties ``b - (|b0| / |a0|) a = 0`` of the collinear joints; direction
         penalties (:func:`ancf._kernels._kink_joints`) at the kinks."""
         mesh = self.mesh
+        if mesh.element.section_vectors:
+            self._beam_joint_rows()
+            return
         sl = mesh.element.vector_index("r_x")
         kd, kt, kk = [], [], []
         lens = mesh.element_lengths
@@ -537,6 +545,31 @@ class Model:
             from ancf.system import KinkJoints
 
             self._kinks = KinkJoints(np.array(kd, dtype=np.int64), np.array(kt), np.array(kk))
+
+    def _beam_joint_rows(self):
+        """Rigid joints of a beam mesh: with ``G = [r_x, r_y, r_z]`` (3 x 3, the nodal
+        gradients as columns) of the two nodes of a joint, ``G_right = G_left C`` with the
+        reference ``C = G_left0^-1 G_right0``: 9 linear rows per joint, exact in the
+        reference and for every rigid motion (``Q G_left0 C = Q G_right0``), so the kink
+        transmits forces and moments about every axis, torsion included (the positions are
+        tied by :meth:`base_basis`)."""
+        mesh = self.mesh
+        el = mesh.element
+        vecs = [el.vector_index(v) for v in ("r_x",) + tuple(el.section_vectors)]
+        for i in np.asarray(mesh.joints, dtype=int).tolist():
+            GL = np.stack([mesh.q[i * mesh.dofs_per_node + 3 * v: i * mesh.dofs_per_node + 3 * v + 3]
+                           for v in vecs], axis=1)
+            GR = np.stack([mesh.q[(i + 1) * mesh.dofs_per_node + 3 * v:
+                                  (i + 1) * mesh.dofs_per_node + 3 * v + 3] for v in vecs], axis=1)
+            sv = np.linalg.svd(GL, compute_uv=False)
+            if sv[-1] <= 1e-10 * sv[0]:
+                raise ParameterError(f"joint at x = {float(mesh.x[i]):.12g}: the reference gradients "
+                                     "r_x, r_y, r_z of its first node are not independent")
+            C = np.linalg.solve(GL, GR)
+            for m, vm in enumerate(vecs):
+                for c in range(3):
+                    dofs = np.array([self._dof(i + 1, vm, c)] + [self._dof(i, vl, c) for vl in vecs])
+                    self._rows.append((dofs, np.concatenate([[1.0], -C[:, m]]), 0.0))
 
     def _c2_projection(self, mesh: CableMesh) -> CableMesh:
         """The least-squares projection ``B (B^T B)^-1 B^T q`` of the mesh onto the C2 space

@@ -923,10 +923,9 @@ class RailCurve:
             profile frame there: ``r_y = j_p``, the track frame's lateral axis :math:`j` (with
             cant) orthonormalised against the mesh's unit tangent ``T``, and ``r_z = k_p = T
             \times j_p`` (:func:`zero_yaw_frame`; unit vectors, so the reference is
-            stress-free). A beam mesh has no joints: a rail with kinks or tears (a linear
-            cant ramp's ends, a grade kink) raises :class:`~track.errors.ContinuityError`;
-            smooth cant laws (``"bloss"``, ``"cosine"``) give C1 breakpoints, which the beam
-            records as C1 nodes.
+            stress-free). At a kink (a linear cant ramp's end, a grade kink under cant) the
+            two joint nodes carry the one-sided tangents and frames; ``ancf.Model`` holds
+            them together rigidly (``[r_x, r_y, r_z]`` tied linearly, torsion included).
 
         Returns
         -------
@@ -940,8 +939,7 @@ class RailCurve:
         Raises
         ------
         ContinuityError
-            The rail is torn and ``tear="raise"``; with ``element="beam"``, the rail has a
-            kink or tear.
+            The rail is torn and ``tear="raise"``.
 
         Examples
         --------
@@ -1009,15 +1007,6 @@ class RailCurve:
                                 "centreline, expected order=3")
         cable = self.to_ancf(element_length, 3, c2, parameter, tear)
         x = cable.x
-        if cable.joints.size:
-            xj = x[cable.joints]
-            uj = xj if parameter == "station" else self.station(np.clip(xj, 0.0, self.length))
-            raise ContinuityError(
-                f"the {self.side} rail has kinks or tears at station(s) "
-                f"{', '.join(repr(float(u)) for u in uj)} m: a beam mesh (Beam3243) has no "
-                "joints; give smooth cant laws (e.g. law='bloss' or 'cosine') and vertical "
-                "curves at grade changes, or use element='cable'"
-            )
         uu = x if parameter == "station" else self.station(np.clip(x, 0.0, self.length))
         j = self.alignment.frame(np.clip(uu, 0.0, self.alignment.length))[:, :, 1]
         T = cable.r_x / _norm(cable.r_x)[:, None]

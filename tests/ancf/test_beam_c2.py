@@ -226,9 +226,15 @@ def test_from_bspline_curve_records_its_knots():
     xs = np.linspace(0, 4, 81)
     assert_allclose(beam.evaluate(xs), spl(xs), atol=1e-13)
     assert_allclose(beam.to_bspline()["r"](xs), spl(xs), atol=1e-13)
+    # a triple knot is a kink: a beam joint there (through ancf.from_bspline), exact
     kink = BSpline(np.array([0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2], dtype=float), c[:7], 3)
-    with pytest.raises(MeshError, match="kink"):
-        BeamMesh.from_curve(kink)
+    kb = BeamMesh.from_curve(kink)
+    assert kb.x.tolist() == [0, 1, 1, 2] and kb.joints.tolist() == [1]
+    assert kb.continuity.tolist() == [0]
+    xs = np.array([0.0, 0.3, 0.99, 1.01, 1.7, 2.0])
+    assert_allclose(kb.evaluate(xs), kink(xs), atol=1e-13)
+    with pytest.raises(MeshError, match="kink"):  # sampled at given nodes: no joint possible
+        BeamMesh.from_curve(kink, x=[0.0, 1.0, 2.0])
 
 
 def test_bad_records_and_options():
@@ -276,3 +282,58 @@ def test_to_bspline_of_a_loaded_unconstrained_beam_has_the_c1_knots_it_needs():
     assert (np.unique(r.t[4:-4], return_counts=True)[1] == 2).all()
     x = np.linspace(0.0, 30.0, 601)
     assert_allclose(r(x), res.mesh.evaluate(x), atol=1e-12 * 30.0, rtol=0)
+
+
+# ----------------------------------------------------------------------------- joints (kinks)
+def _l_frame(a=2.0, b=1.5, ne=16):
+    """An L-frame: arm 1 along x (length a), arm 2 along y (length b), a joint at the corner."""
+    x1, x2 = np.linspace(0.0, a, ne + 1), np.linspace(a, a + b, ne + 1)
+    x = np.concatenate([x1, x2])
+    r = np.concatenate([np.c_[x1, 0 * x1, 0 * x1], np.c_[a + 0 * x2, x2 - a, 0 * x2]])
+    rx = np.concatenate([np.tile([1.0, 0.0, 0.0], (ne + 1, 1)), np.tile([0.0, 1.0, 0.0], (ne + 1, 1))])
+    return BeamMesh.from_curve(ancf.CableMesh(x, r, rx))
+
+
+def test_rigid_beam_joint_carries_bending_into_torsion():
+    """Out-of-plane tip force on a clamped L-frame (linear frame theory, e.g. Timoshenko &
+    Gere): w = F b^3 / 3EI + F a^3 / 3EI + F a b^2 / GJ + F (a + b) / kGA; the corner turns
+    arm 2's bending moment into arm 1's torque, which a cable's kink cannot carry."""
+    a, b = 2.0, 1.5
+    sec = ancf.Section.rectangle(0.05, 0.08, E=2.1e11, nu=0.3, rho=7850)
+    beam = _l_frame(a, b)
+    assert beam.joints.tolist() == [16]
+    F = 100.0
+    res = ancf.solve_static(ancf.Model(beam, sec).clamp(0).point_force(-1, (0.0, 0.0, -F)), steps=1)
+    w = beam.r[-1, 2] - res.mesh.r[-1, 2]
+    EI = sec.E * sec.I_y
+    ref = F * b**3 / (3 * EI) + F * a**3 / (3 * EI) + F * a * b**2 / (sec.G * sec.J) \
+        + F * (a + b) / (sec.k_z * sec.G * sec.A)
+    assert w == pytest.approx(ref, rel=2e-4)
+    torsion = F * a * b**2 / (sec.G * sec.J)
+    assert torsion > 0.3 * ref  # the torsion part is large: a hinge-like corner would fail
+
+
+def test_rigid_beam_joint_is_objective():
+    """The joint rows hold for every rigid motion of the kinked reference, and such a motion
+    stores no energy (a rotation out of the kink's plane included)."""
+    from scipy.spatial.transform import Rotation
+
+    from ancf.beam import beam_element_forces
+
+    sec = ancf.Section.rectangle(0.05, 0.08, E=2.1e11, nu=0.3, rho=7850)
+    beam = _l_frame(ne=4)
+    model = ancf.Model(beam, sec)
+    Q = Rotation.from_rotvec([0.9, -0.4, 0.3]).as_matrix()
+    v = beam.q.reshape(-1, 4, 3)
+    vr = v @ Q.T
+    vr[:, 0] += (1.0, -2.0, 0.5)
+    q = vr.ravel()
+    res = [abs(c @ q[d] - g) for d, c, g in model.constraints]
+    assert len(res) == 9 and max(res) < 1e-13
+    _, _, u = beam_element_forces(model, q, False)
+    assert abs(u).max() < 1e-12 * sec.E * sec.A
+    # a deformed state that breaks the corner's angle violates them
+    bent = beam.q.copy()
+    j = (int(beam.joints[0]) + 1) * 12
+    bent[j + 3 : j + 6] = (0.1, 1.0, 0.0)  # r_x right of the joint turned
+    assert max(abs(c @ bent[d] - g) for d, c, g in model.constraints) > 0.05

@@ -695,12 +695,37 @@ def test_to_ancf_element_keyword_and_refusals():
         rail.to_ancf(5.0, element="shell")
     with pytest.raises(GeometryError, match="order 5"):
         rail.to_ancf(5.0, order=5, element="beam")
+
+
+def test_to_ancf_beam_at_kinks_has_joints_with_the_one_sided_profile_frames():
+    """The ends of a linear cant ramp are kinks of the rails: the beam has a joint there
+    whose two nodes carry the exact one-sided tangents and profile frames."""
     kinked = RailPair(Alignment([Line(20.0), Spiral(40.0, 0.0, 1 / 300.0), Arc(20.0, 1 / 300.0)],
                                 cant=[Cant(20.0, 0.0, 0.0, 0.0, 0.0),
                                       Cant.superelevation(40.0, 0.0, 0.1, "right"),
                                       Cant.superelevation(20.0, 0.1, 0.1, "right")]))
-    with pytest.raises(ContinuityError, match=r"station\(s\) 20.0, 60.0"):
-        kinked.to_ancf(5.0, element="beam")
+    for rail in kinked:
+        mesh = rail.to_ancf(5.0, c2=False, element="beam")
+        assert_allclose(rail.station(mesh.x[mesh.joints]), [20.0, 60.0], atol=1e-9)
+        assert mesh.continuity[mesh.continuity == 0].size == 2
+        for i in mesh.joints:
+            u = float(rail.station(mesh.x[i]))
+            for node, side in ((i, -1.0), (i + 1, 1.0)):
+                P = rail.profile_frame(u + side * 1e-7)  # the one-sided exact frame
+                assert_allclose(mesh.r_y[node], P[:, 1], atol=1e-6)
+                assert_allclose(mesh.r_z[node], P[:, 2], atol=1e-6)
+            # a real kink of the frame (here of the tangent and up axis: the rail's rise
+            # rate jumps), not round-off
+            assert np.linalg.norm(mesh.r_z[i + 1] - mesh.r_z[i]) > 1e-5
+        # the rigid joints carry the rail across the kinks: clamped at both ends under a small
+        # gravity it sags as the clamped-clamped beam q x^2 (L - x)^2 / (24 EI) (straight-beam
+        # theory; the rail's plan curvature, (40 / 300)^2, explains the remaining ~1 %)
+        sec = ancf.Section.rectangle(0.07, 0.15, E=2.1e11, nu=0.3, rho=7850)
+        g = 9.81e-4
+        res = ancf.solve_static(ancf.Model(mesh, sec).clamp(0).clamp(-1).gravity(g), steps=1)
+        L = mesh.x[-1]
+        ref = sec.rho * sec.A * g * mesh.x**2 * (L - mesh.x) ** 2 / (24 * sec.E * sec.I_y)
+        assert np.abs(res.mesh.r[:, 2] - mesh.r[:, 2] + ref).max() < 2e-2 * ref.max()
 
 
 def test_rail_surface_over_a_beam_rail_converges_to_the_exact_surface():
