@@ -310,7 +310,7 @@ def test_rigid_beam_joint_carries_bending_into_torsion():
         + F * (a + b) / (sec.k_z * sec.G * sec.A)
     assert w == pytest.approx(ref, rel=2e-4)
     torsion = F * a * b**2 / (sec.G * sec.J)
-    assert torsion > 0.3 * ref  # the torsion part is large: a hinge-like corner would fail
+    assert torsion > 0.7 * ref  # the torsion part dominates: a corner without torsion would fail
 
 
 def test_rigid_beam_joint_is_objective():

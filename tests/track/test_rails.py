@@ -726,6 +726,9 @@ def test_to_ancf_beam_at_kinks_has_joints_with_the_one_sided_profile_frames():
         L = mesh.x[-1]
         ref = sec.rho * sec.A * g * mesh.x**2 * (L - mesh.x) ** 2 / (24 * sec.E * sec.I_y)
         assert np.abs(res.mesh.r[:, 2] - mesh.r[:, 2] + ref).max() < 2e-2 * ref.max()
+        # the c2 beam of the rail: a C2 model leaves it in place (chains end at the joints)
+        c2 = rail.to_ancf(5.0, element="beam")
+        assert np.abs(ancf.Model(c2, sec, c2=True).mesh.q - c2.q).max() < 1e-10
 
 
 def test_rail_surface_over_a_beam_rail_converges_to_the_exact_surface():
@@ -745,3 +748,31 @@ def test_rail_surface_over_a_beam_rail_converges_to_the_exact_surface():
         err.append(np.abs(surf.point(u, s) - exact.point(u, s)).max())
     assert np.polyfit(np.log(hs), np.log(err), 1)[0] > 1.8
     assert err[-1] < 1e-5
+
+
+def test_beam_rails_of_the_default_track():
+    """The built-in default track (linear cant ramps: four kinks per rail, two C1
+    breakpoints): beam rails with joints whose profile frames, surfaces and B-splines follow
+    the exact rail."""
+    from track.beam_rail import BeamRailSweep
+    from track.profiles import RailProfile
+    from track.scenarios import default_alignment
+    from track.surface import RailSurface
+
+    pair = RailPair(default_alignment())
+    prof = RailProfile.uic60()
+    u = np.linspace(1.0, 579.0, 800)
+    s = np.full(u.size, 0.03)
+    for rail in pair:
+        mesh = rail.to_ancf(10.0, element="beam")
+        assert mesh.joints.size == 4 and mesh.c1_nodes.size == 2
+        sw = BeamRailSweep(mesh, rail)
+        assert np.abs(sw.sweep(u, 0).frame - rail.profile_frame(u)).max() < 5e-6
+        surf, exact = RailSurface(sw, prof), RailSurface(rail, prof)
+        assert np.abs(surf.point(u, s) - exact.point(u, s)).max() < 5e-6
+        sp = mesh.to_bspline()
+        x = np.linspace(0.0, mesh.x[-1], 3001)
+        assert np.abs(sp["r"](x) - mesh.evaluate(x)).max() < 1e-12 * np.abs(mesh.r).max()
+        assert np.abs(sp["r_z"](x) - mesh.evaluate_gradient(x, "z")).max() < 1e-14
+        inner, counts = np.unique(sp["r"].t[4:-4], return_counts=True)
+        assert (counts == 3).sum() == 4 and (counts == 2).sum() == 2
