@@ -10,7 +10,10 @@ frame pitched about :math:`j` until its first axis is the rail's unit tangent (z
 :class:`RailSweep` is the public protocol a rail surface needs (rail point and profile frame
 with two station derivatives per station); :class:`RailCurve` (exact), :class:`AncfRailSweep`
 (a rail as an ANCF cable mesh) and :class:`BSplineRailSweep` (a rail as a B-spline) implement
-it.  :meth:`RailCurve.to_ancf` meshes a rail, never smoother than the rail at its breakpoints.
+it (and :class:`track.beam_rail.BeamRailSweep`, a rail as an ANCF beam, whose profile frame
+comes from the beam's own section vectors through the :meth:`AncfRailSweep.lateral_axis`
+hook).  :meth:`RailCurve.to_ancf` meshes a rail, never smoother than the rail at its
+breakpoints, as cables or (``element="beam"``) as beams carrying the rail's profile frames.
 
 References: Rathod & Shabana, ASME J. Comput. Nonlinear Dyn. 1(3) 264-268, 2006 (Euler-angle
 rail geometry); Marquis, Zaazaa, Sinokrot & Shabana, ASME J. Comput. Nonlinear Dyn. 5(1), 2010
