@@ -3,14 +3,15 @@
 Runs, each in a fresh Python process from the repository root:
 
 - ``geometry``: ``import ancf`` and the README's geometry tour (its first python block);
+- ``static``: ``import ancf`` and the README's mechanics tour up to its first static solve
+  (the second python block without the eigen analysis);
 - ``mechanics``: ``import ancf`` and the README's mechanics tour (the first static solve and
   an eigen solve, its second python block);
 - ``job``: the main job, ``python -m contact.cli run --quiet`` on the built-in default track;
 - ``suite`` (only with ``--suite``): ``python -m pytest -q``.
 
-The cases share one new, initially empty ``NUMBA_CACHE_DIR``: each runs once (cold: it compiles
-what the cases before it did not) and once more (warm). Interpreter start-up and imports are
-included. Run by hand: ``python benchmarks/bench_cold_start.py [--cases geometry job]``.
+Each case gets its own new, empty ``NUMBA_CACHE_DIR`` and runs once (cold: it compiles all it
+needs) and once more (warm). Interpreter start-up and imports are included. Run by hand: ``python benchmarks/bench_cold_start.py [--cases geometry job]``.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -25,17 +27,23 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-TARGETS = {"geometry": 5.0, "mechanics": 10.0, "job": 60.0}
+TARGETS = {"geometry": 5.0, "static": 10.0, "mechanics": 10.0, "job": 60.0}
 
 
-def _tour_script(block: int) -> str:
+def _tour_script(block: int, stop: str | None = None) -> str:
     blocks = re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), re.S)
-    return "import ancf\n" + blocks[block]
+    text = blocks[block]
+    if stop is not None:  # up to the first line containing ``stop``
+        text = text[: text.index(stop)]
+        text = text[: text.rindex("\n") + 1]
+    return "import ancf\n" + text
 
 
 def _command(case: str, out: Path) -> list[str]:
     if case == "geometry":
         return [sys.executable, "-c", _tour_script(0)]
+    if case == "static":
+        return [sys.executable, "-c", _tour_script(1, stop="ancf.eigen")]
     if case == "mechanics":
         return [sys.executable, "-c", _tour_script(1)]
     if case == "job":
@@ -43,26 +51,33 @@ def _command(case: str, out: Path) -> list[str]:
     return [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider"]
 
 
-def _timed(cmd: list[str], env: dict, cwd: Path) -> float:
+def _cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def _timed(cmd: list[str], env: dict, cwd: Path) -> tuple[float, float]:
+    """Wall time and CPU time (s) of one run of ``cmd``."""
+    c0 = _cpu()
     t0 = time.perf_counter()
     res = subprocess.run(cmd, env=env, cwd=cwd, stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE, text=True)
     dt = time.perf_counter() - t0
     if res.returncode != 0:
         raise SystemExit(f"{cmd[:3]} failed ({res.returncode}):\n{res.stderr[-2000:]}")
-    return dt
+    return dt, _cpu() - c0
 
 
-def main(cases: list[str]) -> dict[str, tuple[float, float]]:
-    """Cold and warm wall time (s) of each case."""
-    out: dict[str, tuple[float, float]] = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba"),
-                   PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""),
-                   MPLBACKEND="Agg")
-        work = Path(tmp) / "work"
-        work.mkdir()
-        for case in cases:
+def main(cases: list[str]) -> dict[str, tuple[tuple[float, float], tuple[float, float]]]:
+    """Cold and warm (wall, CPU) times (s) of each case."""
+    out: dict = {}
+    for case in cases:
+        with tempfile.TemporaryDirectory() as tmp:
+            env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba"),
+                       PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""),
+                       MPLBACKEND="Agg")
+            work = Path(tmp) / "work"
+            work.mkdir()
             cmd = _command(case, work / "out")
             cwd = ROOT if case == "suite" else work
             out[case] = (_timed(cmd, env, cwd), _timed(cmd, env, cwd))
@@ -71,15 +86,15 @@ def main(cases: list[str]) -> dict[str, tuple[float, float]]:
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--cases", nargs="+", choices=("geometry", "mechanics", "job"),
-                    default=["geometry", "mechanics", "job"],
-                    help="cases to time (default: geometry mechanics job)")
+    ap.add_argument("--cases", nargs="+", choices=("geometry", "static", "mechanics", "job"),
+                    default=["geometry", "static", "mechanics", "job"],
+                    help="cases to time (default: geometry static mechanics job)")
     ap.add_argument("--suite", action="store_true",
                     help="also time the test suite cold and warm (several minutes; default off)")
     args = ap.parse_args()
     cases = list(args.cases) + (["suite"] if args.suite else [])
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
-    for case, (cold, warm) in main(cases).items():
+    for case, ((cold, cold_cpu), (warm, warm_cpu)) in main(cases).items():
         target = f"  (target cold <= {TARGETS[case]:g} s)" if case in TARGETS else ""
-        print(f"{case:>10}: cold {cold:7.1f} s   warm {warm:6.1f} s   "
-              f"ratio {cold / warm:5.1f}{target}")
+        print(f"{case:>10}: cold {cold:7.1f} s (CPU {cold_cpu:5.1f} s)   warm {warm:6.1f} s "
+              f"(CPU {warm_cpu:5.1f} s)   ratio {cold / warm:5.1f}{target}")
