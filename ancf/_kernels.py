@@ -16,9 +16,9 @@ from ancf._generated import cable5 as _g5
 
 # Leaf kernels called from many kernels get one explicit signature: without it numba compiles
 # one specialisation per literal ``der`` a caller passes (0, 1, 2 and a variable: 4 copies).
-# They evaluate the generated monomial tables (``SHAPE_TABLE``) by Horner's rule: a short loop
-# compiles in about a third of the time of the generated expressions, and agrees with them to
-# rounding (tests/ancf/test_elements.py).
+# They evaluate the generated monomial tables (``SHAPE_TABLE``, ``LENGTH_ORDERS``): a short
+# loop over the functions compiles in a quarter of the time of the generated expressions and
+# agrees with them to rounding (tests/ancf/test_elements.py).
 _SHAPE_SIG = "void(float64, float64, int64, float64[::1])"
 _TABLE3 = np.array(_g3.SHAPE_TABLE)
 _ORDERS3 = np.array(_g3.LENGTH_ORDERS, dtype=np.int64)
@@ -28,7 +28,8 @@ _ORDERS5 = np.array(_g5.LENGTH_ORDERS, dtype=np.int64)
 
 @nb.njit(_SHAPE_SIG, **JIT)
 def _shape3(xi, L, der, out):
-    """Cable3 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``."""
+    """Cable3 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``:
+    ``L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j``."""
     if der >= 4:
         for i in range(4):
             out[i] = 0.0
@@ -36,17 +37,18 @@ def _shape3(xi, L, der, out):
     inv = 1.0
     for t in range(der):
         inv /= L
-    for i in range(4):  # constant trip counts: unrolled, the table entries folded in
-        s = 0.0
-        for j in range(3, -1, -1):
-            s = s * xi + _TABLE3[der, i, j]
+    x2 = xi * xi
+    x3 = x2 * xi
+    for i in range(4):
         k = _ORDERS3[i]
-        out[i] = s * inv * (1.0 if k == 0 else (L if k == 1 else L * L))
+        out[i] = ((_TABLE3[der, i, 0] + xi * _TABLE3[der, i, 1] + x2 * _TABLE3[der, i, 2]
+                   + x3 * _TABLE3[der, i, 3]) * inv * (1.0 if k == 0 else L))
 
 
 @nb.njit(_SHAPE_SIG, **JIT)
 def _shape5(xi, L, der, out):
-    """Cable5 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``."""
+    """Cable5 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``:
+    ``L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j``."""
     if der >= 6:
         for i in range(6):
             out[i] = 0.0
@@ -54,12 +56,15 @@ def _shape5(xi, L, der, out):
     inv = 1.0
     for t in range(der):
         inv /= L
-    for i in range(6):  # constant trip counts: unrolled, the table entries folded in
-        s = 0.0
-        for j in range(5, -1, -1):
-            s = s * xi + _TABLE5[der, i, j]
+    x2 = xi * xi
+    x3 = x2 * xi
+    x4 = x2 * x2
+    x5 = x4 * xi
+    for i in range(6):
         k = _ORDERS5[i]
-        out[i] = s * inv * (1.0 if k == 0 else (L if k == 1 else L * L))
+        out[i] = ((_TABLE5[der, i, 0] + xi * _TABLE5[der, i, 1] + x2 * _TABLE5[der, i, 2]
+                   + x3 * _TABLE5[der, i, 3] + x4 * _TABLE5[der, i, 4] + x5 * _TABLE5[der, i, 5])
+                  * inv * (1.0 if k == 0 else (L if k == 1 else L * L)))
 
 
 @nb.njit("void(int64, float64, float64, int64, float64[::1])", **JIT)
