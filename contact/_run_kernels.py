@@ -72,6 +72,10 @@ _GOLD = 0.5 * (3.0 - math.sqrt(5.0))
 PARABOLA_START = 2e-5
 #: lift (m) of a wheelset whose start pose gives a wheel no gap minimum (flange inside)
 RAISE = 0.04
+#: largest height change (m) of a wheel in one step of the rigid contact iteration
+STEP_MAX = 2e-3
+#: height steps (m) above which the minima are searched again rather than tracked
+TRACK_MAX = 1e-4
 
 
 @numba.jit(**JIT)
@@ -268,9 +272,56 @@ def _track_minima(w, r0, e, M, o, r, count, half, refine_abs, out):
 
 
 @numba.jit(**JIT)
+def _cols(w, r0, e, M, o, r, count, step, out, col, parent):
+    """Col of each gap minimum: the highest gap on the way to the nearest lower minimum.
+
+    Rows ``out[:count]`` are sorted by increasing gap; ``col[0] = inf`` (the lowest minimum);
+    for ``k >= 1`` the gap is sampled every ``step`` (m) of the wheel coordinate between minimum
+    ``k`` and each lower minimum ``j < k``, its largest sample refined by a parabola through
+    its neighbours, and ``col[k]`` is the smallest such maximum over ``j`` (the topographic
+    col), ``parent[k]`` that ``j`` (``-1`` for the lowest and empty rows).  Continuous in the
+    placement where the minima are."""
+    col[0] = np.inf
+    parent[0] = -1
+    for k in range(1, count):
+        best = np.inf
+        parent[k] = 0
+        yk = out[k, C_YW]
+        for j in range(k):
+            yj = out[j, C_YW]
+            a = min(yk, yj)
+            b = max(yk, yj)
+            m = max(2, int(math.ceil((b - a) / step)))
+            h = (b - a) / m
+            gmax = -np.inf
+            imax = 0
+            for i in range(1, m):
+                gi = _gap(a + h * i, w, r0, e, M, o, r, out[0], False)
+                if gi > gmax:
+                    gmax = gi
+                    imax = i
+            if imax > 0 and np.isfinite(gmax):
+                gl = _gap(a + h * (imax - 1), w, r0, e, M, o, r, out[0], False)
+                gr = _gap(a + h * (imax + 1), w, r0, e, M, o, r, out[0], False)
+                den = gl - 2.0 * gmax + gr
+                if den < 0.0 and np.isfinite(den):
+                    t = 0.5 * (gl - gr) / den
+                    gmax = gmax - 0.25 * (gl - gr) * t
+            if imax == 0:
+                gmax = max(out[j, C_GAP], out[k, C_GAP])
+            if gmax < best:
+                best = gmax
+                parent[k] = j
+        col[k] = max(best, out[k, C_GAP])
+    for k in range(count, col.shape[0]):
+        col[k] = np.inf
+        parent[k] = -1
+
+
+@numba.jit(**JIT)
 def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y, yaw, ns,
-                    prominence, window, refine_abs, gap_abs, max_iter, z, roll, rows, counts,
-                    iters):
+                    prominence, window, refine_abs, gap_abs, max_iter, rescan, col_step, z,
+                    roll, rows, counts, iters, cols, parents):
     """Rigid contact of a wheelset at ``n`` stations.
 
     ``wL``, ``wR``, ``rL_tab``, ``rR_tab``: uniform profile tables ``(x0 (1,), h (1,), f, df,
@@ -279,11 +330,20 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
     points, ``y[i]`` lateral shift, ``yaw[i]``; ``z[i]``, ``roll[i]`` the start values,
     overwritten with the solution (a station starts from the previous one's solution).  The
     wheel heights ``v = z +- e sin(roll)`` are lowered by each wheel's smallest gap until both
-    gaps are below ``gap_abs`` (as :func:`contact.equilibrium.rigid_contact`).
+    gaps are below ``gap_abs`` (as :func:`contact.equilibrium.rigid_contact`), by Broyden's
+    method on the two gaps (rank-one updates of the 2 x 2 Jacobian from the identity, steps
+    of at most ``STEP_MAX``).
+
+    ``rescan``: each station starts from its own ``z[i]``, ``roll[i]`` (the result of a station
+    then depends on no other station) and, once converged, both wheels are scanned again at
+    the final pose and the iteration continues while that finds a lower minimum than the
+    tracked ones.
 
     Outputs: ``rows (n, 2, max_contacts, N_COLS)`` the contact rows of each wheel (0 left,
     1 right) in the rail's local frame, ``counts (n, 2)``, ``iters (n,)`` (``-1``: a wheel
-    without contact, ``max_iter + 1``: not converged).
+    without contact, ``max_iter + 1``: not converged), ``cols (n, 2, max_contacts)`` the col of
+    each minimum at the final pose (:func:`_cols`, sampled every ``col_step``) and
+    ``parents`` the lower minimum each col leads to.
     """
     n = A.shape[0]
     rbar = 0.5 * (r0L + r0R)
@@ -291,10 +351,15 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
     o = np.empty(3)
     g = np.empty(ns)
     ys = np.empty(ns)
-    zi = z[0]
-    ri = roll[0]
+    z0 = z[0]
+    roll0 = roll[0]
+    zi = z0
+    ri = roll0
     span_local = 2.0 * (wL[1][0] * (wL[2].shape[0] - 1)) / (ns - 1)
     for i in range(n):
+        if rescan:  # independent stations: each from its own start values
+            zi = z[i]
+            ri = roll[i]
         vl = zi + e * math.sin(ri)
         vr = zi - e * math.sin(ri)
         it = 0
@@ -303,16 +368,21 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
         pvr = vr
         pgl = 0.0
         pgr = 0.0
+        scan = True
+        J00 = 1.0
+        J01 = 0.0
+        J10 = 0.0
+        J11 = 1.0
         while True:
             _placement(A[i], R[i], FL[i], rL[i], 1.0, yaw[i], ri, y[i], rbar + zi, M, o)
-            if it == 0:
+            if scan:
                 cl = _wheel_minima(wL, r0L, e, M, o, rL_tab, ns, prominence, window,
                                    refine_abs, rows[i, 0], g, ys)
             else:
                 cl = _track_minima(wL, r0L, e, M, o, rL_tab, counts[i, 0], span_local,
                                    refine_abs, rows[i, 0])
             _placement(A[i], R[i], FR[i], rR[i], -1.0, yaw[i], ri, y[i], rbar + zi, M, o)
-            if it == 0:
+            if scan:
                 cr = _wheel_minima(wR, r0R, e, M, o, rR_tab, ns, prominence, window,
                                    refine_abs, rows[i, 1], g, ys)
             else:
@@ -333,25 +403,49 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
             gl = rows[i, 0, 0, C_GAP]
             gr = rows[i, 1, 0, C_GAP]
             if abs(gl) < gap_abs and abs(gr) < gap_abs:
+                if rescan and not scan:
+                    scan = True  # converged on tracked minima: check with a full scan
+                    continue
                 break
+            scan = False
             it += 1
             if it > max_iter:
                 break
-            # each wheel's height by a secant step on its gap (a plain step, slope 1, first):
-            # at a flange contact the roll couples the wheels and the slope falls below 1
-            sl = 1.0
-            sr = 1.0
+            # both wheels' heights by Broyden's method on the two gaps (Jacobian estimate
+            # from the identity: each wheel's gap follows its own height; at a flange contact
+            # the roll couples the wheels, which the rank-one updates pick up)
             if it > 1:
-                if vl != pvl:
-                    sl = min(max((gl - pgl) / (vl - pvl), 0.2), 5.0)
-                if vr != pvr:
-                    sr = min(max((gr - pgr) / (vr - pvr), 0.2), 5.0)
+                dvl = vl - pvl
+                dvr = vr - pvr
+                dd = dvl * dvl + dvr * dvr
+                if dd > 0.0:
+                    rl_ = (gl - pgl) - (J00 * dvl + J01 * dvr)
+                    rr_ = (gr - pgr) - (J10 * dvl + J11 * dvr)
+                    J00 += rl_ * dvl / dd
+                    J01 += rl_ * dvr / dd
+                    J10 += rr_ * dvl / dd
+                    J11 += rr_ * dvr / dd
+            det = J00 * J11 - J01 * J10
+            if not (J00 > 0.05 and J11 > 0.05 and det > 1e-3 * J00 * J11):
+                J00 = 1.0
+                J01 = 0.0
+                J10 = 0.0
+                J11 = 1.0
+                det = 1.0
+            stl = (J11 * gl - J01 * gr) / det
+            str_ = (-J10 * gl + J00 * gr) / det
+            big = max(abs(stl), abs(str_))
+            if big > STEP_MAX:
+                stl *= STEP_MAX / big
+                str_ *= STEP_MAX / big
+            # a large step may carry a tracked minimum off its bracket: scan again
+            scan = big > TRACK_MAX
             pvl = vl
             pvr = vr
             pgl = gl
             pgr = gr
-            vl -= gl / sl
-            vr -= gr / sr
+            vl -= stl
+            vr -= str_
             zi = 0.5 * (vl + vr)
             s = (vl - vr) / (2.0 * e)
             if s > 1.0:
@@ -362,6 +456,13 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
         z[i] = zi
         roll[i] = ri
         iters[i] = it
-        if it < 0:
-            zi = z[0]
-            ri = roll[0]
+        if it >= 0:
+            _placement(A[i], R[i], FL[i], rL[i], 1.0, yaw[i], ri, y[i], rbar + zi, M, o)
+            _cols(wL, r0L, e, M, o, rL_tab, counts[i, 0], col_step, rows[i, 0], cols[i, 0],
+                  parents[i, 0])
+            _placement(A[i], R[i], FR[i], rR[i], -1.0, yaw[i], ri, y[i], rbar + zi, M, o)
+            _cols(wR, r0R, e, M, o, rR_tab, counts[i, 1], col_step, rows[i, 1], cols[i, 1],
+                  parents[i, 1])
+        if it < 0 or it > max_iter:  # the next station starts afresh
+            zi = z0
+            ri = roll0

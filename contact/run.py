@@ -25,14 +25,19 @@ Modes
 -----
 ``kinematic``
     lateral shift and yaw prescribed per station (numbers, arrays or callables of ``u``).
-``quasistatic``
+``quasistatic`` (also spelt ``quasi-static``)
     lateral shift and yaw solved per station (steady curving, Elkins & Gostling, "A general
-    quasi-static curving theory for railway vehicles", VSD 6, 1977): the lateral wheel-rail
-    forces balance the cant-deficiency force :math:`m\,(V^2 \kappa\cos\phi + g \sin\phi)` of
-    the mass the wheelset (bogie) carries, and the yaw moment of the wheel-rail forces
-    balances the steering moment of a primary yaw stiffness (single wheelset) or vanishes
-    about the bogie centre (rigid bogie).  The derivatives of shift and yaw along the track
-    are neglected (steady state at each station).
+    quasi-static curving theory for railway vehicles", VSD 6, 1977; Wickens, *Fundamentals of
+    Rail Vehicle Dynamics*, 2003): the lateral wheel-rail forces balance the cant-deficiency
+    force :math:`m\,(V^2 \kappa\cos\phi - g \sin\phi)` of the mass the wheelset (bogie)
+    carries, and the yaw moment of the wheel-rail forces balances the steering moment of a
+    primary yaw stiffness (single wheelset) or vanishes about the bogie centre (rigid bogie,
+    wheelsets at ``+-a``).  The derivatives of shift and yaw along the track are neglected
+    (steady state at each station).  Solved by nested, safeguarded bracketing (the lateral
+    balance in the shift, inside the yaw balance in the yaw) that needs no derivatives and
+    copes with the stiff, piecewise-smooth forces of flange contact; where the balance falls
+    on a jump of the contact forces (the rigid contact point leaving the flange root for the
+    flange) the station is the two-point contact that balances the forces.
 
 See ``docs/runs.md`` for the model, its assumptions and measured results.
 """
@@ -70,12 +75,25 @@ GRAVITY = 9.80665
 MAX_CONTACTS = 3
 #: lateral scan step of the batched contact search (m); minima closer than twice merge
 SCAN_STEP = 2e-3
+#: scan step of the quasi-static mode (m): fine enough that a shallow second tread or flange
+#: minimum is not missed between iterations
+SCAN_STEP_QUASISTATIC = 2.5e-4
+#: two gap minima of the batched search are distinct contacts if the gap rises between them by
+#: more than this (m); a minimum's load counts only its depth below the col (``_share_load``),
+#: so a newly separated minimum starts unloaded and a small value keeps the loads continuous
+PROMINENCE = 1e-9
+#: sampling step of the col between two gap minima (m), refined by a parabola
+COL_STEP = 1e-4
 #: golden-section refinement width of a gap minimum (m)
 REFINE_ABS = 1e-9
 #: gap tolerance of the rigid contact iteration (m)
 GAP_ABS = 1e-10
 #: pitch rate iteration: stop when the creepage changes by less than this
 PITCH_ABS = 1e-9
+#: pitch rate iteration: most steps, and the largest relative change of a step before the
+#: rolling moment changes sign
+PITCH_ITERATIONS = 60
+PITCH_STEP = 0.02
 #: station step of the central differences of the track frame (m)
 FRAME_STEP = 1e-3
 
@@ -248,16 +266,21 @@ class RunResult:
         ``wheelset``, ``relative_pitch``, ``{left,right}_{Fx,Fy,Fz,Mz}_{exact,shared}``,
         ``longitudinal_angle_{exact,shared}``, normal forces, Y/Q, creepages, poses, ...).
     contacts : dict[str, dict[str, ndarray]]
-        Per geometry: arrays ``(stations, wheelsets, 2 wheels, MAX_CONTACTS, ...)`` of the
-        contact points (``position``, ``normal``, ``frame``, ``N``, ``a``, ``b``, ``xi``,
+        Per geometry: arrays ``(stations, wheelsets, 2 wheels, slots, ...)`` of the contact
+        points (``MAX_CONTACTS`` slots; in quasi-static mode a multiple of it where a station
+        combines contact states, whose loads and forces are then weighted) (``position``, ``normal``, ``frame``, ``N``, ``a``, ``b``, ``xi``,
         ``eta``, ``phi``, ``Fx``, ``Fy``, ``Mz``; ``N = 0`` where a slot is empty).
     settings : dict
         The run's parameters.
+    solver : dict
+        Quasi-static mode, per geometry: ``evaluations`` (contact evaluations per station,
+        ``(stations,)`` int) and ``residual`` (relative, ``(stations,)``).
     """
 
     table: dict[str, NDArray]
     contacts: dict[str, dict[str, NDArray]] = field(default_factory=dict)
     settings: dict = field(default_factory=dict)
+    solver: dict = field(default_factory=dict)
 
     def __len__(self) -> int:
         return int(next(iter(self.table.values())).shape[0])
@@ -362,6 +385,9 @@ class _Setup:
     loads: NDArray  # (n, W, 2) vertical wheel loads
     F_req: NDArray  # (n, W) required lateral force (along j) on each wheelset
     geometries: tuple
+    scan_step: float = SCAN_STEP
+    rescan: bool = False
+    gap_abs: float = GAP_ABS
 
 
 def _axial(S: NDArray) -> NDArray:
@@ -387,8 +413,11 @@ def _track_kinematics(al, u: NDArray):
 
 
 # ---------------------------------------------------------------------------- evaluation
-def _search(st: _Setup, geom: str, y: NDArray, yaw: NDArray):
-    """Rigid contact at all stations: ``z, roll (n, W)``, rows ``(n, W, 2, K, N_COLS)``."""
+def _search(st: _Setup, geom: str, y: NDArray, yaw: NDArray, missing_ok: bool = False):
+    """Rigid contact at all stations: ``z, roll (n, W)``, rows ``(n, W, 2, K, N_COLS)``,
+    counts ``(n, W, 2)``, cols ``(n, W, 2, K)`` (the col of each gap minimum, ``inf`` for a
+    wheel's lowest); ``missing_ok``: a wheelset with a wheel without contact gets counts 0
+    instead of raising."""
     n, W = st.u.shape
     m = n * W
     z = np.zeros(m)
@@ -396,10 +425,12 @@ def _search(st: _Setup, geom: str, y: NDArray, yaw: NDArray):
     rows = np.zeros((m, 2, MAX_CONTACTS, RK.N_COLS))
     counts = np.zeros((m, 2), dtype=np.int64)
     iters = np.zeros(m, dtype=np.int64)
+    cols = np.full((m, 2, MAX_CONTACTS), np.inf)
+    parents = np.full((m, 2, MAX_CONTACTS), -1, dtype=np.int64)
     wL, wR = st.wheels
     rl, rr = st.rails_tab
     span = max(wL[1][0] * (wL[2].size - 1), wR[1][0] * (wR[2].size - 1))
-    ns = max(16, int(np.ceil(span / SCAN_STEP)) + 1)
+    ns = max(16, int(np.ceil(span / st.scan_step)) + 1)
     r0L, r0R = st.wheelset.radii
     f = lambda a: np.ascontiguousarray(a.reshape((m,) + a.shape[2:]))  # noqa: E731
     RK._rigid_stations(wL, wR, r0L, r0R, st.wheelset.taping_line_offset, rl, rr, f(st.A),
@@ -407,10 +438,14 @@ def _search(st: _Setup, geom: str, y: NDArray, yaw: NDArray):
                        f(st.F[geom]["right"]), f(st.r[geom]["right"]),
                        np.ascontiguousarray(y.ravel(), dtype=np.float64),
                        np.ascontiguousarray(yaw.ravel(), dtype=np.float64), ns,
-                       TOL.prominence, TOL.report_window, REFINE_ABS, GAP_ABS,
-                       TOL.equilibrium_iterations, z, roll, rows, counts, iters)
+                       PROMINENCE, TOL.report_window, REFINE_ABS, st.gap_abs,
+                       TOL.equilibrium_iterations, bool(st.rescan), COL_STEP, z, roll, rows,
+                       counts, iters, cols, parents)
     bad = iters < 0
-    if np.any(bad):
+    if missing_ok:  # no contact, or no rigid contact found: reported as counts 0
+        counts[bad | (iters > TOL.equilibrium_iterations)] = 0
+        iters[iters > TOL.equilibrium_iterations] = 0
+    elif np.any(bad):
         i = int(np.flatnonzero(bad)[0])
         raise NoContactError(
             f"{geom} geometry: a wheel has no gap minimum over its rail's profile at station "
@@ -423,15 +458,16 @@ def _search(st: _Setup, geom: str, y: NDArray, yaw: NDArray):
                                f"{float(st.u.ravel()[i])} m", residual=float("nan"))
     sh = (n, W)
     return z.reshape(sh), roll.reshape(sh), rows.reshape(sh + rows.shape[1:]), \
-        counts.reshape(sh + (2,))
+        counts.reshape(sh + (2,)), (cols.reshape(sh + cols.shape[1:]),
+                                    parents.reshape(sh + cols.shape[1:]))
 
 
 def _evaluate(st: _Setup, geom: str, y: NDArray, yaw: NDArray, y_u: NDArray | None = None,
-              yaw_u: NDArray | None = None) -> dict:
+              yaw_u: NDArray | None = None, strict: bool = True) -> dict:
     """Contacts, normal loads, creepages and creep forces at all stations for one geometry."""
     n, W = st.u.shape
     K = MAX_CONTACTS
-    z, roll, rows, counts = _search(st, geom, y, yaw)
+    z, roll, rows, counts, cols = _search(st, geom, y, yaw)
     valid = np.arange(K)[None, None, None, :] < counts[..., None]  # (n, W, 2, K)
     # ---- local -> global: rail frame with the field side to +Y
     Floc = np.stack([st.F[geom][s] * np.array([1.0, 1.0 if s == "left" else -1.0, 1.0])
@@ -458,22 +494,9 @@ def _evaluate(st: _Setup, geom: str, y: NDArray, yaw: NDArray, y_u: NDArray | No
     e1 = hertz.ellipse(Ah, Bh, 1.0, m.E1, m.nu1, m.E2, m.nu2)
     # ---- the wheel load shared by the elastic approach (vertical force balance)
     gap = np.where(valid, rows[..., C_GAP], np.inf)
-    ap1 = e1.approach
-    Q = st.loads  # (n, W, 2)
-    k0 = np.argmin(gap, axis=-1)
-    take = lambda a: np.take_along_axis(a, k0[..., None], axis=-1)[..., 0]  # noqa: E731
-    d = take(gap) + take(ap1) * Q ** (2.0 / 3.0) / take(cr)
-    for _ in range(30):
-        pen = np.maximum(d[..., None] - gap, 0.0) * cr
-        x = pen / ap1
-        f = np.sum(x**1.5 * cr, axis=-1) - Q
-        df = np.sum(1.5 * np.sqrt(x) * cr * cr / ap1, axis=-1)
-        step = f / df
-        d = d - step
-        if np.all(np.abs(f) <= 1e-10 * Q):
-            break
-    pen = np.maximum(d[..., None] - gap, 0.0) * cr
-    N = (pen / ap1) ** 1.5
+    N = _share_load(gap, np.where(valid, cols[0], np.inf), np.where(valid, cols[1], -1), cr,
+                    e1.approach, st.loads)
+    Q = st.loads
     act = valid & (N > 1e-9 * Q[..., None])
     N = np.where(act, N, 0.0)
     scale = np.cbrt(np.where(act, N, 1.0))
@@ -523,7 +546,9 @@ def _evaluate(st: _Setup, geom: str, y: NDArray, yaw: NDArray, y_u: NDArray | No
         Mv = np.cross(Pm[sel] - cen[sel], force) + fr_[:, :, 2] * fx.Mz[:, None]
         return np.bincount(wsid[sel], np.sum(Mv * ax[sel], axis=1), minlength=nws)
 
-    # pitch rate for zero rolling moment: secant steps, FASTSIM only where not converged
+    # pitch rate for zero rolling moment: secant steps (at most PITCH_STEP relative) until the
+    # moment changes sign, then the Illinois variant of regula falsi on the bracket; FASTSIM
+    # only on the wheelsets not converged
     rho_m = np.bincount(wsid, rho[idx] * Nm, minlength=nws) / np.maximum(
         np.bincount(wsid, Nm, minlength=nws), 1e-300)
     Om0 = st.V / np.where(rho_m > 0.0, rho_m, r0)  # rolling at the loaded mean radius
@@ -533,23 +558,36 @@ def _evaluate(st: _Setup, geom: str, y: NDArray, yaw: NDArray, y_u: NDArray | No
     f1 = moment(fx)
     Fx_c, Fy_c, Mz_c = fx.Fx.copy(), fx.Fy.copy(), fx.Mz.copy()
     todo = np.ones(nws, dtype=bool)
-    for _ in range(30):
+    brk = np.sign(f0) * np.sign(f1) < 0.0  # (Om0, f0) and (Om1, f1) bracket the root
+    for _ in range(PITCH_ITERATIONS):
         den = f1 - f0
         with np.errstate(divide="ignore", invalid="ignore"):
-            Om2 = np.where(todo & (den != 0.0), Om1 - f1 * (Om1 - Om0) / den, Om1)
-        todo = todo & (np.abs(Om2 - Om1) * r0 > PITCH_ABS * st.V)
-        Om2 = np.where(todo, Om2, Om1)  # converged: keep the rate the forces belong to
-        Om0, f0 = np.where(todo, Om1, Om0), np.where(todo, f1, f0)
-        Om1 = Om2
-        sel = np.flatnonzero(np.isin(wsid, np.flatnonzero(todo))) if todo.any() else None
-        if sel is None:
+            Om2 = Om1 - f1 * (Om1 - Om0) / den
+        cap = PITCH_STEP * np.abs(Om1)
+        last = Om1 - Om0
+        free = ~brk
+        Om2 = np.where(free & ~np.isfinite(Om2), Om1 + 2.0 * last, Om2)
+        Om2 = np.where(free, Om1 + np.clip(Om2 - Om1, -cap, cap), Om2)
+        lo, hi = np.minimum(Om0, Om1), np.maximum(Om0, Om1)
+        Om2 = np.where(brk & ~((Om2 > lo) & (Om2 < hi)), 0.5 * (Om0 + Om1), Om2)
+        todo = todo & (np.abs(Om2 - Om1) * r0 > PITCH_ABS * st.V) & (f1 != 0.0)
+        if not todo.any():
             break
-        fsel = forces(Om1, sel)
-        f1 = np.where(todo, moment(fsel, sel), f1)
+        sel = np.flatnonzero(np.isin(wsid, np.flatnonzero(todo)))
+        fsel = forces(np.where(todo, Om2, Om1), sel)
+        f2 = np.where(todo, moment(fsel, sel), f1)
         Fx_c[sel], Fy_c[sel], Mz_c[sel] = fsel.Fx, fsel.Fy, fsel.Mz
+        change = np.sign(f2) * np.sign(f1) < 0.0
+        keep = brk & ~change  # Illinois: the end kept again gets half its moment
+        f0 = np.where(todo, np.where(change | ~brk, f1, 0.5 * f0), f0)
+        Om0 = np.where(todo & (change | ~brk), Om1, Om0)
+        del keep
+        brk = np.where(todo, brk | change, brk)
+        Om1, f1 = np.where(todo, Om2, Om1), f2
     else:
-        raise ConvergenceError("pitch rate for zero rolling moment did not converge",
-                               residual=float(np.abs(f1).max()))
+        if strict:
+            raise ConvergenceError("pitch rate for zero rolling moment did not converge",
+                                   residual=float(np.abs(f1).max()))
     fx = type(fx)(Fx=Fx_c, Fy=Fy_c, Mz=Mz_c)
     o = Om1[wsid]
     xi, eta, phi = c0.xi + o * c1.xi, c0.eta + o * c1.eta, c0.phi + o * c1.phi
@@ -566,8 +604,78 @@ def _evaluate(st: _Setup, geom: str, y: NDArray, yaw: NDArray, y_u: NDArray | No
         "Fx": full(fx.Fx), "Fy": full(fx.Fy), "Mz": full(fx.Mz),
         "pitch_rate": Om1.reshape(n, W), "rail_y": rows[..., C_Y], "wheel_y": rows[..., C_YW],
         "contact_angle": np.arctan(dzr), "centre": centre,
+        "pitch_failed": todo.reshape(n, W),
     }
     return res
+
+
+def _share_load(gap: NDArray, col: NDArray, parent: NDArray, cr: NDArray, ap1: NDArray,
+                Q: NDArray) -> NDArray:
+    r"""Normal forces of a wheel's contacts carrying its vertical load ``Q``.
+
+    The wheel sinks by ``d`` below its rigid contact.  Contact ``k`` (gap ``g_k``) is a gap
+    minimum separated from a lower one ``p`` (its parent) by a col of height ``c_k``; while
+    ``d < c_k`` the two interpenetration lobes are apart and each penetrates by ``d - g``; past
+    the col they join, and the joined depth ``(d - c_k)^+`` is split between them in the ratio
+    of their own lobes' depths ``c_k - g_k : c_k - g_p``:
+
+    .. math:: p_k = \min(d, c_k) - g_k + w_k (d - c_k)^+, \qquad
+              p_p = d - g_p - \sum_{k \to p} w_k (d - c_k)^+, \qquad
+              w_k = \frac{c_k - g_k}{(c_k - g_k) + (c_k - g_p)},
+
+    (times ``cos(delta)`` along the normal), ``N = (p / delta_1)^{3/2}`` (Hertz, ``delta_1`` the
+    approach at 1 N) and ``sum N cos(delta) = Q`` solved for ``d`` by Newton's method.  The
+    rule does not depend on which of two minima is the lower one, and a minimum that separates
+    (``c_k = g_k``) starts unloaded, so the loads are continuous in the pose where the set of
+    gap minima changes (a stated approximation of the joined, non-Hertzian patch; with lobes
+    apart it is the usual multi-Hertzian sharing, Piotrowski & Chollet, VSD 43, 2005).
+
+    Parameters
+    ----------
+    gap, col, cr, ap1 : (..., K) float
+        Gaps (``inf`` for empty slots), cols (``inf`` for the lowest), ``cos(delta)`` and the
+        Hertz approach at 1 N.
+    parent : (..., K) int
+        Parent slot of each contact (``-1``: none).
+    Q : (...) float
+
+    Returns
+    -------
+    (..., K) float
+    """
+    K = gap.shape[-1]
+    g0 = np.min(gap, axis=-1)
+    k0 = np.argmin(gap, axis=-1)
+    take = lambda a: np.take_along_axis(a, k0[..., None], axis=-1)[..., 0]  # noqa: E731
+    child = np.isfinite(col) & (parent >= 0)
+    cc = np.where(child, col, 0.0)
+    gp = np.take_along_axis(np.where(np.isfinite(gap), gap, 0.0), np.maximum(parent, 0), -1)
+    own, par = np.maximum(cc - gap, 0.0), np.maximum(cc - gp, 0.0)
+    w = np.where(child, own / np.maximum(own + par, 1e-300), 0.0)
+
+    def penetration(d):
+        dd = d[..., None]
+        join = np.where(child, np.maximum(dd - cc, 0.0), 0.0)
+        pen = np.where(child, np.minimum(dd, cc), dd) - gap + w * join
+        dpen = np.where(child, np.where(dd < cc, 1.0, w), 1.0)
+        for j in range(K):  # the parents give up the joined depth they share
+            to_j = child & (parent == j)
+            pen[..., j] -= np.sum(np.where(to_j, w * join, 0.0), axis=-1)
+            dpen[..., j] -= np.sum(np.where(to_j & (dd >= cc), w, 0.0), axis=-1)
+        on = np.isfinite(gap) & (pen > 0.0)
+        return np.where(on, pen, 0.0) * cr, np.where(on, dpen, 0.0) * cr
+
+    d = g0 + take(ap1) * Q ** (2.0 / 3.0) / take(cr)
+    for _ in range(50):
+        pen, dpen = penetration(d)
+        x = pen / ap1
+        f = np.sum(x**1.5 * cr, axis=-1) - Q
+        df = np.sum(1.5 * np.sqrt(x) * dpen * cr / ap1, axis=-1)
+        d = d - f / np.maximum(df, 1e-300)
+        if np.all(np.abs(f) <= 1e-10 * Q):
+            break
+    pen, _ = penetration(d)
+    return (pen / ap1) ** 1.5
 
 
 def _totals(st: _Setup, ev: dict) -> dict:
@@ -689,10 +797,12 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
         FASTSIM elements per axis.
     geometries : tuple of {"exact", "shared"}
     tol : float
-        Quasi-static mode: residual of the force balances relative to the wheel load (the
-        FASTSIM grid and the pitch-rate iteration leave a noise of about 1e-6).
+        Quasi-static mode: residual of the force balances relative to the wheel load ``Q0``
+        (lateral force) and to ``Q0 * 0.75 m`` (yaw moment); the FASTSIM grid and the
+        pitch-rate iteration leave a noise of about 1e-7.
     max_iterations : int
-        Quasi-static mode: Newton iterations.
+        Quasi-static mode: evaluations of the yaw balance per station (each with the lateral
+        balance solved, at most 80 evaluations).
     sweeps : dict, optional
         ``{"left": RailSweep, "right": RailSweep}``: rails already swept (e.g. the
         :class:`track.rails.AncfRailSweep` of meshes at hand); overrides ``rails``.
@@ -704,6 +814,21 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
     Returns
     -------
     RunResult
+        In quasi-static mode ``RunResult.solver[geometry]`` holds ``evaluations`` (contact
+        evaluations per station) and ``residual``.
+
+    Notes
+    -----
+    Quasi-static curving, per station (``contact.run._quasistatic``; ``docs/runs.md``):
+    unknowns the shift ``y_b`` and yaw ``psi_b`` of the wheelset, or of the rigid bogie frame
+    with its wheelsets at ``+-a`` (``y_i = y_b +- a psi_b - kappa a^2/2``,
+    ``psi_i = psi_b -+ kappa a``); the vertical position and roll of each wheelset from the
+    rigid contact, the normal loads from the wheel loads (elastic approach, contacts joined
+    past their col share the joint depth); residuals
+    ``r1 = sum_i (Y_i - F_i) / Q0`` and
+    ``r2 = sum_i (M_i + a_i (Y_i - F_i)) / (Q0 e0)`` (bogie) or
+    ``(M - k_psi psi) / (Q0 e0)`` (wheelset), ``F_i`` the cant-deficiency force,
+    ``Y_i``/``M_i`` the lateral force and yaw moment of the wheel-rail forces on wheelset ``i``.
 
     Examples
     --------
@@ -720,6 +845,7 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
     if not isinstance(wheelset, Wheelset):
         raise ContactError(f"wheelset must be a Wheelset, got {type(wheelset).__name__}")
     vehicle = Vehicle() if vehicle is None else vehicle
+    mode = "quasistatic" if mode == "quasi-static" else mode
     if mode not in MODES:
         raise ContactError(f"mode {mode!r}: expected one of {MODES}")
     V = float(speed)
@@ -772,7 +898,7 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
                 omega_A=omA, R_u=R_u, A_u=A_u, F=F, r=r, V=V, mu=mu, material=material,
                 G=float(G), nu=float(nu), grid=int(grid), loads=loads, F_req=F_req,
                 geometries=tuple(geometries))
-    evs, tots, poses = {}, {}, {}
+    evs, tots, poses, solver = {}, {}, {}, {}
     for g in geometries:
         if mode == "kinematic":
             y = np.repeat(_profile_of(lateral_shift, u, "lateral_shift")[:, None], len(offs), 1)
@@ -784,6 +910,8 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
             y, ya, ev, res_g = _quasistatic(st, g, vehicle, al, u, tol, max_iterations,
                                             strict)
             ev["residual"] = np.repeat(res_g[:, None], len(offs), 1)
+            solver[g] = {"evaluations": ev["evaluations"][:, 0].copy(),
+                         "residual": res_g.copy()}
         evs[g], tots[g], poses[g] = ev, _totals(st, ev), (y, ya)
     table = _table(st, u, offs, pair, evs, tots, poses, vehicle)
     settings = dict(mode=mode, speed=V, rails=rails, element_length=float(element_length),
@@ -792,7 +920,7 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
     contacts = {g: {k: evs[g][k] for k in ("position", "normal", "frame", "N", "a", "b", "xi",
                                             "eta", "phi", "Fx", "Fy", "Mz")}
                 for g in geometries}
-    return RunResult(table=table, contacts=contacts, settings=settings)
+    return RunResult(table=table, contacts=contacts, settings=settings, solver=solver)
 
 
 def default_wheelset() -> Wheelset:
@@ -801,81 +929,401 @@ def default_wheelset() -> Wheelset:
     return Wheelset(w, w, back_to_back=1.360, flange_back=-0.070, radius=0.46)
 
 
+def _subset(st: _Setup, idx: NDArray) -> _Setup:
+    """The setup of the stations ``idx`` only."""
+    from dataclasses import replace
+
+    arrays = {k: getattr(st, k)[idx] for k in ("u", "A", "R", "omega_A", "R_u", "A_u",
+                                                "loads", "F_req")}
+    arrays["F"] = {g: {s: v[idx] for s, v in d.items()} for g, d in st.F.items()}
+    arrays["r"] = {g: {s: v[idx] for s, v in d.items()} for g, d in st.r.items()}
+    return replace(st, **arrays)
+
+
+def _balance(st: _Setup, g: str, vehicle: Vehicle, kb: NDArray, xb: NDArray, psib: NDArray,
+             full: bool = False):
+    """Force and moment balances of the wheelset (bogie) poses ``xb, psib (m,)``.
+
+    Returns ``(r1, r2)`` (lateral and yaw residuals relative to ``Q0`` and ``Q0 e0``; NaN where a
+    wheel finds no contact) and, with ``full``, the evaluation, its totals and the poses."""
+    m, W = st.u.shape
+    y, ya = _poses(vehicle, kb, xb, psib)
+    z, roll, rows, counts, cols = _search(st, g, y, ya, missing_ok=True)
+    ok = np.all(counts > 0, axis=(1, 2))
+    r1 = np.full(m, np.nan)
+    r2 = np.full(m, np.nan)
+    if not ok.any():
+        return (r1, r2) if not full else (r1, r2, None, None, (y, ya))
+    sub = st if ok.all() else _subset(st, np.flatnonzero(ok))
+    ev = _evaluate(sub, g, y[ok], ya[ok], strict=False)
+    t = _totals(sub, ev)
+    Q0 = vehicle.wheel_load
+    e0 = QS_ARM
+    Fj = t["force"][..., 1].sum(axis=2)  # (m, W) lateral wheel-rail force on the wheelsets
+    Mz = t["moment"][..., 2]
+    G = Fj - sub.F_req
+    r1[ok] = G.sum(axis=1) / Q0
+    if W == 1:
+        r2[ok] = (Mz[:, 0] - vehicle.yaw_stiffness * ya[ok, 0]) / (Q0 * e0)
+    else:
+        r2[ok] = (Mz + vehicle.offsets[None, :] * G).sum(axis=1) / (Q0 * e0)
+    failed = np.zeros(m, dtype=bool)
+    failed[ok] = ev["pitch_failed"].any(axis=1)
+    r1[failed] = np.nan
+    r2[failed] = np.nan
+    if full:
+        return r1, r2, ev, t, (y, ya)
+    return r1, r2
+
+
+def _poses(vehicle: Vehicle, kb: NDArray, xb: NDArray, psib: NDArray):
+    """Shift and yaw of each wheelset relative to its own track frame, ``(m, W)``, from the
+    bogie's (or single wheelset's) shift ``xb`` and yaw ``psib`` relative to the track frame at
+    the bogie centre (curvature ``kb``): ``y_i = y_b + a_i psi_b - kb a_i^2 / 2``,
+    ``psi_i = psi_b - kb a_i`` (the track's chord offset and heading change at ``a_i``)."""
+    a = vehicle.offsets[None, :]
+    return (xb[:, None] + a * psib[:, None] - 0.5 * kb[:, None] * a**2,
+            psib[:, None] - kb[:, None] * a)
+
+
+def _bracket_solve(fun, x0: NDArray, step: NDArray, lim: float, ftol: float, xtol: float,
+                   max_evals: int, direction: NDArray | None = None, n_aux: int = 1,
+                   max_step: float = np.inf):
+    r"""Roots of ``m`` independent scalar equations ``f_i(x_i) = 0``, vectorised.
+
+    A safeguarded bracketing method for continuous, possibly very steep or jumping functions:
+    from ``x0`` a first step of size ``step`` (towards the root as the sign of the slope
+    ``direction`` says, always so when given; +1 first, then as the secant says, when not
+    given), then secant steps, at least the last step and at
+    most four times it and ``max_step``, until the sign of ``f`` changes (never beyond
+    ``|x| <= lim``; where
+    ``f`` is NaN the step is halved back), then the Illinois variant of regula falsi (Dowell &
+    Jarratt, BIT 11, 1971) on the bracket, with a bisection step whenever the bracket has not
+    halved in three steps.  Stops where ``|f| <= ftol`` or the bracket is narrower than
+    ``xtol``: then ``f`` jumps across the bracket, and the root is the convex combination of
+    its ends with weight ``lam = f_a / (f_a - f_b)`` on ``b`` (a set-valued completion of the
+    jump, see :func:`_quasistatic`).
+
+    ``fun(x, idx)`` returns ``(f, aux)`` at ``x`` for the problems ``idx``, ``aux (k, n_aux)``
+    any values to carry along.  Returns a dict: ``a``, ``b``, ``lam``, ``aux_a``, ``aux_b``
+    (the ends, equal where a root was hit), ``f`` (the residual of the combination), ``evals``
+    and ``ok`` (``|f| <= ftol`` or a bracketed jump).
+    """
+    m = x0.size
+    x = x0.astype(np.float64).copy()
+    f, aux = fun(x, np.arange(m))
+    f = np.asarray(f, dtype=np.float64).copy()
+    aux = np.asarray(aux, dtype=np.float64).reshape(m, n_aux).copy()
+    nev = np.ones(m, dtype=np.int64)
+    a, fa, fa0, aux_a = x.copy(), f.copy(), f.copy(), aux.copy()
+    b, fb, fb0, aux_b = x.copy(), f.copy(), f.copy(), aux.copy()
+    bracketed = np.zeros(m, dtype=bool)
+    jump = np.zeros(m, dtype=bool)
+    active = ~(np.abs(f) <= ftol) & np.isfinite(f)
+    sgn = np.ones(m) if direction is None else np.where(np.asarray(direction) < 0, -1.0, 1.0)
+    dx = np.where(f > 0, -1.0, 1.0) * sgn * step
+    prev_x, prev_f = np.full(m, np.nan), np.full(m, np.nan)
+    side = np.zeros(m, dtype=np.int64)
+    width0 = np.full(m, np.inf)
+    since = np.zeros(m, dtype=np.int64)
+    while True:
+        idx = np.flatnonzero(active & (nev < max_evals))
+        if idx.size == 0:
+            break
+        xt = np.empty(idx.size)
+        for k, i in enumerate(idx):  # scalar bookkeeping per problem (the evaluation is batched)
+            if bracketed[i]:
+                w = abs(b[i] - a[i])
+                den = fb[i] - fa[i]
+                t = (a[i] * fb[i] - b[i] * fa[i]) / den if den != 0.0 else 0.5 * (a[i] + b[i])
+                if since[i] >= 3 and w > 0.5 * width0[i]:
+                    t = 0.5 * (a[i] + b[i])  # bisection safeguard
+                    width0[i], since[i] = w, 0
+                if not min(a[i], b[i]) < t < max(a[i], b[i]):
+                    t = 0.5 * (a[i] + b[i])
+                xt[k] = t
+            else:
+                d = dx[i]
+                if np.isfinite(prev_f[i]) and prev_f[i] != f[i]:
+                    sec = -f[i] * (x[i] - prev_x[i]) / (f[i] - prev_f[i])
+                    if direction is not None:  # the slope's sign is known: keep the way
+                        sec = math.copysign(sec, -f[i] * sgn[i])
+                    d = math.copysign(min(max(abs(sec), abs(d)), 4.0 * abs(d), max_step), sec)
+                elif np.isfinite(prev_f[i]):
+                    d = math.copysign(min(2.0 * abs(d), max_step), d)
+                xt[k] = min(max(x[i] + d, -lim), lim)
+                dx[i] = xt[k] - x[i]
+        ft, at = fun(xt, idx)
+        ft = np.asarray(ft, dtype=np.float64)
+        at = np.asarray(at, dtype=np.float64).reshape(idx.size, n_aux)
+        nev[idx] += 1
+        for k, i in enumerate(idx):
+            xi, fi = xt[k], ft[k]
+            if not np.isfinite(fi):
+                if bracketed[i]:
+                    active[i] = False
+                else:  # no contact there: step back halfway
+                    dx[i] = 0.5 * (xi - x[i])
+                    prev_x[i] = np.nan
+                    if abs(dx[i]) < xtol:
+                        active[i] = False
+                continue
+            if abs(fi) <= ftol:
+                x[i], f[i], aux[i] = xi, fi, at[k]
+                a[i] = b[i] = xi
+                fa0[i] = fb0[i] = fi
+                aux_a[i] = aux_b[i] = at[k]
+                active[i] = False
+                bracketed[i] = False
+                continue
+            if bracketed[i]:
+                since[i] += 1
+                if np.sign(fi) == np.sign(fb[i]):
+                    b[i], fb[i], fb0[i], aux_b[i] = xi, fi, fi, at[k]
+                    side[i] = side[i] + 1 if side[i] > 0 else 1
+                    if side[i] >= 2:
+                        fa[i] *= 0.5  # Illinois: the end kept twice gets half its value
+                else:
+                    a[i], fa[i], fa0[i], aux_a[i] = xi, fi, fi, at[k]
+                    side[i] = side[i] - 1 if side[i] < 0 else -1
+                    if side[i] <= -2:
+                        fb[i] *= 0.5
+                x[i], f[i] = xi, fi
+                if abs(b[i] - a[i]) <= xtol:
+                    jump[i] = True
+                    active[i] = False
+            elif np.sign(fi) != np.sign(f[i]):
+                bracketed[i] = True
+                a[i], fa[i], fa0[i], aux_a[i] = x[i], f[i], f[i], aux[i]
+                b[i], fb[i], fb0[i], aux_b[i] = xi, fi, fi, at[k]
+                width0[i], since[i] = abs(xi - x[i]), 0
+                x[i], f[i] = xi, fi
+            else:
+                prev_x[i], prev_f[i] = x[i], f[i]
+                x[i], f[i], aux[i] = xi, fi, at[k]
+                a[i] = b[i] = xi
+                fa0[i] = fb0[i] = fi
+                aux_a[i] = aux_b[i] = at[k]
+                if abs(xi) >= lim:
+                    active[i] = False
+    # unfinished brackets and jumps: the convex combination of the ends with zero residual
+    br = bracketed
+    lam = np.where(br, fa0 / np.where(br, fa0 - fb0, 1.0), 0.0)
+    lam = np.clip(np.where(np.isfinite(lam), lam, 0.0), 0.0, 1.0)
+    fres = np.where(br, (1.0 - lam) * fa0 + lam * fb0, fa0)
+    ok = (np.abs(f) <= ftol) | (br & jump)
+    fres = np.where(br & ~jump, np.minimum(np.abs(fa0), np.abs(fb0)), fres)
+    lam = np.where(br & ~jump, (np.abs(fb0) < np.abs(fa0)).astype(float), lam)
+    return dict(a=a, b=b, lam=lam, aux_a=aux_a, aux_b=aux_b, f=fres, evals=nev, ok=ok)
+
+
+#: lever arm scaling the yaw-moment residual (m): half the rail head distance of 1.5 m
+QS_ARM = 0.75
+#: lateral shift (m) and yaw (rad) beyond which the quasi-static solver does not search
+QS_SHIFT_LIMIT = 0.010
+QS_YAW_LIMIT = 0.03
+#: largest steps of the bracketing searches (m, rad): a flange is not stepped over
+QS_SHIFT_MAX_STEP = 5e-4
+QS_YAW_MAX_STEP = 5e-4
+#: first steps of the bracketing searches (m, rad)
+QS_SHIFT_STEP = 2e-4
+QS_YAW_STEP = 2e-4
+#: gap tolerance of the rigid contact in the quasi-static mode (m)
+QS_GAP_ABS = 1e-11
+#: evaluations of the inner (lateral) bracketing solve per outer step
+QS_INNER_EVALS = 80
+#: bracket width (m, rad) below which a sign change of a balance is a jump of the forces
+QS_XTOL = 1e-12
+#: every this many stations are solved first; the others start from them
+QS_COARSE = 8
+#: sampling of the yaw balance where the secant search fails (rad, rings each side)
+QS_SCAN_STEP = 1e-4
+QS_SCAN_RINGS = 40
+
+
 def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: float,
                  max_iterations: int, strict: bool = True):
-    """Newton on the shift and yaw (of the wheelset, or of the bogie) at all stations."""
+    """Quasi-static curving at all stations by nested bracketing (model in :func:`run`).
+
+    Inner: the lateral force balance ``r1`` in the shift ``y_b`` at a given yaw ``psi_b``
+    (monotone in ``y_b``: every wheel's lateral force grows towards its flange).  Outer: the
+    yaw-moment balance ``r2`` in ``psi_b``, each value with the inner balance solved.  Both by
+    :func:`_bracket_solve`; a station whose balance falls on a jump of the contact forces (the
+    contact point leaving the tread for the flange at a conformal flange root) is the convex
+    combination of the two contact states on either side, i.e. two-point contact with the load
+    split that balances the forces, the lateral shift held at the jump as at a stop.  Stations
+    first on a coarse subset, the others started from their neighbours' interpolated solutions.
+
+    Returns the poses, the evaluation (the states combined, contact slots concatenated), the
+    residual ``max(|r1|, |r2|)`` and the evaluations per station."""
+    from dataclasses import replace
+
     n, W = st.u.shape
-    kappa = al.curvature(st.u)  # (n, W)
-    offs = vehicle.offsets
-    Q0 = vehicle.wheel_load
+    st = replace(st, scan_step=SCAN_STEP_QUASISTATIC, rescan=True, gap_abs=QS_GAP_ABS)
+    kb = al.curvature(u) if W > 1 else np.zeros(n)
+    ftol_in = 0.25 * tol
+    A = np.zeros((n, 2))  # outer ends: psi_a, psi_b
+    MU = np.zeros(n)
+    AUX = np.zeros((n, 2, 4))  # per outer end: y_a, y_b, lam, inner residual
+    evals = np.zeros(n, dtype=np.int64)
 
-    def poses(x):
-        yb, psib = x[:, 0:1], x[:, 1:2]
-        if W == 1:
-            return np.repeat(yb, 1, 1), np.repeat(psib, 1, 1)
-        a = offs[None, :]
-        kb = al.curvature(u)[:, None]
-        return yb + a * psib - 0.5 * kb * a**2, psib - kb * a
+    def make_outer(sub, kbs, ycur, count, scale):
+        """The yaw-moment residual with the lateral balance solved (warm started at ``ycur``)."""
 
-    def resid(x):
-        y, ya = poses(x)
-        ev = _evaluate(st, g, y, ya)
-        t = _totals(st, ev)
-        Fj = t["force"][..., 1].sum(axis=2)  # (n, W) lateral wheel-rail force on wheelsets
-        Mz = t["moment"][..., 2]  # (n, W)
-        r1 = (Fj - st.F_req).sum(axis=1) / Q0
-        if W == 1:
-            r2 = (Mz[:, 0] - vehicle.yaw_stiffness * ya[:, 0]) / (Q0 * 0.75)
-        else:
-            r2 = (Mz + offs[None, :] * (Fj - st.F_req)).sum(axis=1) / (Q0 * 0.75)
-        return np.stack([r1, r2], axis=1), ev
+        def outer(psi, j):
+            ss = sub if j.size == ycur.size else _subset(sub, j)
+            kj = kbs[j]
 
-    del kappa
-    x = np.zeros((n, 2))
-    h = np.array([1e-5, 1e-5])
-    lim = np.array([1e-3, 1e-3])
-    for it in range(max_iterations):
-        r, ev = resid(x)
-        if np.all(np.abs(r) <= tol):
-            y, ya = poses(x)
-            return y, ya, ev, np.abs(r).max(axis=1)
-        J = np.empty((n, 2, 2))
-        for j in range(2):
-            xp = x.copy()
-            xp[:, j] += h[j]
-            J[:, :, j] = (resid(xp)[0] - r) / h[j]
-        det = J[:, 0, 0] * J[:, 1, 1] - J[:, 0, 1] * J[:, 1, 0]
-        det = np.where(det == 0.0, 1e-30, det)
-        dx0 = (J[:, 1, 1] * r[:, 0] - J[:, 0, 1] * r[:, 1]) / det
-        dx1 = (-J[:, 1, 0] * r[:, 0] + J[:, 0, 0] * r[:, 1]) / det
-        dx = -np.stack([dx0, dx1], axis=1)
-        dx = np.where(np.isfinite(dx), dx, 0.0)
-        # scale the step into the trust box (keeps its direction)
-        sc = np.max(np.abs(dx) / lim, axis=1)
-        dx = dx / np.maximum(sc, 1.0)[:, None]
-        done = np.all(np.abs(r) <= tol, axis=1)
-        dx[done] = 0.0
-        # backtracking: halve the step where the residual norm grows
-        nr = np.linalg.norm(r, axis=1)
-        lam = np.ones(n)
-        for _ in range(5):
-            xt = x + lam[:, None] * dx
-            rt = resid(xt)[0]
-            worse = (np.linalg.norm(rt, axis=1) > nr) & ~done
-            if not worse.any():
+            def inner(y, k):
+                s2 = ss if k.size == j.size else _subset(ss, k)
+                r1, r2 = _balance(s2, g, vehicle, kj[k], y, psi[k])
+                return r1, r2[:, None]
+
+            r = _bracket_solve(inner, ycur[j], np.full(j.size, QS_SHIFT_STEP * scale),
+                               QS_SHIFT_LIMIT, ftol_in, QS_XTOL, QS_INNER_EVALS,
+                               direction=-np.ones(j.size), max_step=QS_SHIFT_MAX_STEP)
+            lam = r["lam"]
+            ycur[j] = (1.0 - lam) * r["a"] + lam * r["b"]
+            count[j] += r["evals"]
+            r2 = (1.0 - lam) * r["aux_a"][:, 0] + lam * r["aux_b"][:, 0]
+            r2 = np.where(r["ok"], r2, np.nan)
+            return r2, np.stack([r["a"], r["b"], lam, r["f"]], axis=1)
+
+        return outer
+
+    def solve(idx, y0, psi0, scale, step=None, direction=None):
+        ycur = y0.copy()
+        count = np.zeros(idx.size, dtype=np.int64)
+        outer = make_outer(_subset(st, idx), kb[idx], ycur, count, scale)
+        step = np.full(idx.size, QS_YAW_STEP * scale) if step is None else step
+        r = _bracket_solve(outer, psi0, step, QS_YAW_LIMIT, tol, QS_XTOL, max_iterations,
+                           direction=direction, n_aux=4, max_step=QS_YAW_MAX_STEP)
+        return r, count
+
+    def scan(idx):
+        """Brackets of the yaw balance by sampling ``psi_b`` outwards from zero in rings of
+        ``QS_SCAN_STEP`` (the stations where the secant search failed: an irregular balance)."""
+        m = idx.size
+        both = np.concatenate([idx, idx])
+        ycur = np.zeros(2 * m)
+        count = np.zeros(2 * m, dtype=np.int64)
+        outer = make_outer(_subset(st, both), kb[both], ycur, count, 1.0)
+        f_prev, _ = outer(np.zeros(2 * m), np.arange(2 * m))
+        p_prev = np.zeros(2 * m)
+        y_prev = ycur.copy()
+        found = np.zeros(m, dtype=bool)
+        lo, ylo, dirn = np.zeros(m), np.zeros(m), np.ones(m)
+        sgn = np.concatenate([np.ones(m), -np.ones(m)])
+        for k in range(1, min(QS_SCAN_RINGS, (max_iterations - 1) // 2) + 1):
+            act = np.flatnonzero(~np.concatenate([found, found]))
+            if act.size == 0:
                 break
-            lam = np.where(worse, 0.5 * lam, lam)
-        x = x + lam[:, None] * dx
-    r, ev = resid(x)
-    if not strict:
-        y, ya = poses(x)
-        return y, ya, ev, np.abs(r).max(axis=1)
-    bad = int(np.argmax(np.abs(r).max(axis=1)))
-    raise ConvergenceError(f"quasi-static curving ({g} geometry) did not converge in "
-                           f"{max_iterations} iterations at station {float(u[bad])} m "
-                           f"(strict=False keeps the iterate and reports the residual): "
-                           f"largest relative residual {float(np.abs(r).max())}",
-                           residual=float(np.abs(r).max()))
+            p = sgn[act] * k * QS_SCAN_STEP
+            f, _ = outer(p, act)
+            change = np.isfinite(f) & np.isfinite(f_prev[act]) & (np.sign(f) != np.sign(
+                f_prev[act]))
+            for q in np.flatnonzero(change):  # the nearest sign change of each station
+                a = act[q]
+                i = a % m
+                if not found[i]:
+                    found[i] = True
+                    lo[i], ylo[i] = p_prev[a], y_prev[a]
+                    dirn[i] = np.sign((f[q] - f_prev[a]) / (p[q] - p_prev[a]))
+            f_prev[act], p_prev[act], y_prev[act] = f, p, ycur[act]
+        return found, lo, ylo, dirn, count[:m] + count[m:]
+
+    coarse = np.arange(0, n, QS_COARSE)
+    if coarse[-1] != n - 1:
+        coarse = np.append(coarse, n - 1)
+    rest = np.setdiff1d(np.arange(n), coarse)
+    for idx, scale in ((coarse, 1.0), (rest, 0.25)):
+        if idx.size == 0:
+            continue
+        if scale == 1.0:
+            y0, p0 = np.zeros(idx.size), np.zeros(idx.size)
+        else:  # continuation: start from the neighbours' solutions
+            ysol = (1 - MU[coarse]) * ((1 - AUX[coarse, 0, 2]) * AUX[coarse, 0, 0]
+                                       + AUX[coarse, 0, 2] * AUX[coarse, 0, 1]) + MU[coarse] * (
+                (1 - AUX[coarse, 1, 2]) * AUX[coarse, 1, 0] + AUX[coarse, 1, 2] * AUX[coarse, 1, 1])
+            psol = (1 - MU[coarse]) * A[coarse, 0] + MU[coarse] * A[coarse, 1]
+            y0, p0 = np.interp(u[idx], u[coarse], ysol), np.interp(u[idx], u[coarse], psol)
+        r, count = solve(idx, y0, p0, scale)
+        if not np.all(r["ok"]) and max_iterations >= 3:  # irregular: bracket by sampling
+            again = np.flatnonzero(~r["ok"])
+            found, lo, ylo, dirn, c1 = scan(idx[again])
+            count[again] += c1
+            if found.any():
+                f_ = again[found]
+                r2_, c2 = solve(idx[f_], ylo[found], lo[found], 1.0,
+                                step=np.full(f_.size, QS_SCAN_STEP), direction=dirn[found])
+                better = r2_["ok"] | (np.abs(r2_["f"]) < np.abs(r["f"][f_]))
+                for key in r:
+                    r[key][f_[better]] = r2_[key][better]
+                count[f_] += c2
+        A[idx, 0], A[idx, 1], MU[idx] = r["a"], r["b"], r["lam"]
+        AUX[idx, 0], AUX[idx, 1] = r["aux_a"], r["aux_b"]
+        evals[idx] = count
+    # the (up to) four contact states of each station and their weights
+    states = []
+    for e, wpsi in ((0, 1.0 - MU), (1, MU)):
+        lam = AUX[:, e, 2]
+        for yk, wy in ((0, 1.0 - lam), (1, lam)):
+            states.append((AUX[:, e, yk], A[:, e], wpsi * wy))
+    used = [k for k, (_, _, w) in enumerate(states) if k == 0 or np.any(w > 0.0)]
+    r1 = np.zeros(n)
+    r2 = np.zeros(n)
+    parts = []
+    for k in used:
+        yb, pb, w = states[k]
+        q1, q2, ev, _, pose = _balance(st, g, vehicle, kb, yb, pb, full=True)
+        if ev is None or not np.all(np.isfinite(q1)):
+            bad = int(np.flatnonzero(~np.isfinite(q1))[0])
+            raise NoContactError(f"quasi-static curving ({g} geometry): no contact at station "
+                                 f"{float(u[bad])} m at the solver's shift {float(yb[bad])} m")
+        r1 += w * q1
+        r2 += w * q2
+        parts.append((w, ev, pose))
+    ev, (y, ya) = _mix(parts)
+    res = np.maximum(np.abs(r1), np.abs(r2))
+    bad = ~(res <= tol)
+    if strict and bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ConvergenceError(f"quasi-static curving ({g} geometry) did not converge at "
+                               f"station {float(u[i])} m (strict=False keeps the iterate and "
+                               f"reports the residual): relative residual {float(res[i])} "
+                               f"(tolerance {tol}) after {int(evals[i])} evaluations",
+                               residual=float(res[i]))
+    ev["evaluations"] = np.repeat(evals[:, None], W, 1)
+    return y, ya, ev, res
+
+
+#: per-contact keys of an evaluation scaled by a state's weight when states are combined
+_SCALED = ("N", "Fx", "Fy", "Mz")
+#: per-contact keys concatenated as they are
+_PER_CONTACT = ("position", "normal", "frame", "a", "b", "xi", "eta", "phi", "rail_y",
+                "wheel_y", "contact_angle")
+#: per-wheelset keys averaged with the weights
+_AVERAGED = ("z", "roll", "pitch_rate", "centre")
+
+
+def _mix(parts):
+    """Convex combination of contact states ``[(weight (n,), ev, (y, yaw)), ...]``: forces and
+    normal loads scaled by the weights, contact slots concatenated, poses averaged."""
+    if len(parts) == 1:
+        return parts[0][1], parts[0][2]
+    out = {}
+    for key in _SCALED:
+        out[key] = np.concatenate([w[:, None, None, None] * ev[key] for w, ev, _ in parts],
+                                  axis=3)
+    for key in _PER_CONTACT:
+        out[key] = np.concatenate([ev[key] for _, ev, _ in parts], axis=3)
+    for key in _AVERAGED:
+        out[key] = sum(w.reshape((-1,) + (1,) * (ev[key].ndim - 1)) * ev[key]
+                       for w, ev, _ in parts)
+    out["counts"] = sum(np.where(w[:, None, None] > 0, ev["counts"], 0) for w, ev, _ in parts)
+    y = sum(w[:, None] * p[0] for w, _, p in parts)
+    ya = sum(w[:, None] * p[1] for w, _, p in parts)
+    return out, (y, ya)
 
 
 def _table(st: _Setup, u, offs, pair, evs, tots, poses, vehicle) -> dict:

@@ -139,9 +139,13 @@ def test_quasistatic_constant_curve_balances_cant_deficiency():
     for col in FORCES:
         np.testing.assert_allclose(T[f"{col}_exact"], T[f"{col}_shared"],
                                    atol=2e-5 * _scale(res, col))
-    # load transfer to the outer (right) wheel: F h / (2 e0)
+    # load transfer to the outer (right) wheel: F h / (2 e0), carried by the normal forces
     dQ = F_hand * 1.0 / 1.5
-    np.testing.assert_allclose(T["right_Q_exact"] - T["left_Q_exact"], 2 * dQ, rtol=0.05)
+    Qn = {s: T[f"{s}_Q_exact"] - T[f"{s}_Fz_exact"] for s in ("left", "right")}
+    np.testing.assert_allclose(Qn["right"] - Qn["left"], 2 * dQ, rtol=2e-5)
+    np.testing.assert_allclose(Qn["right"] - Qn["left"], 2 * T["cant_deficiency_force"] / 1.5,
+                               rtol=1e-9)
+    np.testing.assert_allclose(Qn["right"] + Qn["left"], 2 * 70e3, rtol=1e-9)
 
 
 def test_bogie_rows_and_bad_input(track_l):
@@ -250,3 +254,128 @@ def test_quasistatic_non_strict_reports_the_residual(track_l):
     assert T["residual_exact"].shape == (2,) and np.all(T["residual_exact"] > 1e-5)
     with pytest.raises(ContactError, match="station"):
         run(track_l, stations=u, mode="quasistatic", rails="exact", grid=8, max_iterations=1)
+
+
+# ------------------------------------------------------------------ quasi-static curving
+FREIGHT = dict(wheel_load=110.3e3, cg_height=1.8)  # 22.5 t axle, loaded wagon
+
+
+def _curve(hand: float, R: float = 600.0, h: float = 0.15) -> TrackScenario:
+    """Tangent 30 m, clothoid 100 m with a linear cant ramp, arc 60 m (zero grade)."""
+    return _track(hand, R=R, Ls=100.0, h=h, La=60.0, Lt=30.0)
+
+
+def _bogie_moment(sc, res, about="wheelsets"):
+    """Naive yaw moment (N m) on a rigid bogie from the contact arrays: the wheel-rail forces
+    and spin moments of every contact, and the cant-deficiency forces at the wheelset centres
+    (rebuilt from the alignment and the poses).
+
+    ``about="wheelsets"``: each wheelset's moment about its centre and its own track normal
+    ``k_i``, plus ``a_i`` times its net lateral force along its ``j_i`` (the balance the model
+    states); ``"centre"``: all moments about the bogie centre and the track normal there (the
+    rigid-body balance; equal to the former where the track has no twist)."""
+    from contact.run import default_wheelset
+
+    al = sc.alignment
+    T = res.table
+    C = res.contacts["exact"]
+    n = C["N"].shape[0]
+    uw = T["u"].reshape(n, 2)
+    ub = uw.mean(axis=1)
+    Ab, Rb = al.frame(ub), al.position(ub)
+    r0 = default_wheelset().radius
+    M = np.zeros(n)
+    for i, a in enumerate((0.9, -0.9)):
+        Ai = al.frame(uw[:, i])
+        yi, zi = T["y_exact"].reshape(n, 2)[:, i], T["z_exact"].reshape(n, 2)[:, i]
+        ci = al.position(uw[:, i]) + np.einsum("nij,nj->ni", Ai, np.stack(
+            [np.zeros(n), yi, r0 + zi], axis=1))
+        fr = C["frame"][:, i]
+        f = (fr[..., 0] * C["Fx"][:, i, ..., None] + fr[..., 1] * C["Fy"][:, i, ..., None]
+             + fr[..., 2] * C["N"][:, i, ..., None])
+        spin = fr[..., 2] * C["Mz"][:, i, ..., None]
+        Freq = T["cant_deficiency_force"].reshape(n, 2)[:, i]
+        inert = -Freq[:, None] * Ai[:, :, 1]
+        if about == "wheelsets":
+            k = Ai[:, :, 2]
+            mz = np.cross(C["position"][:, i] - ci[:, None, None, :], f) + spin
+            Y = np.einsum("nwki,ni->n", f, Ai[:, :, 1])
+            M += np.einsum("nwki,ni->n", mz, k) + a * (Y - Freq)
+        else:
+            k = Ab[:, :, 2]
+            mz = np.cross(C["position"][:, i] - Rb[:, None, None, :], f) + spin
+            M += np.einsum("nwki,ni->n", mz, k)
+            M += np.einsum("ni,ni->n", np.cross(ci - Rb, inert), k)
+    return M
+
+
+BOGIE_CURVE = dict(R=300.0, h=0.10)
+BOGIE_SPEED = 20.0
+
+
+@pytest.fixture(scope="module")
+def bogie_runs():
+    """A rigid freight bogie (1.8 m wheelbase) through the spiral and the 300 m arc at
+    20 m/s (cant deficiency 37 mm) in a left-hand and the mirrored right-hand curve: the
+    leading outer wheel in flange contact."""
+    u = np.array([40.0, 80.0, 110.0, 150.0, 175.0])
+    veh = Vehicle(semi_wheelbase=0.9, **FREIGHT)
+    out = {}
+    for hand in (1.0, -1.0):
+        out[hand] = run(_curve(hand, **BOGIE_CURVE), stations=u, mode="quasi-static",
+                        speed=BOGIE_SPEED, vehicle=veh, rails="exact", grid=16,
+                        geometries=("exact",), tol=1e-5)
+    return u, veh, out
+
+
+def test_quasistatic_bogie_converges_in_flange_contact(bogie_runs):
+    u, veh, out = bogie_runs
+    T = out[1.0].table
+    # strict=True (default): every station converged; the residual column says so
+    assert np.all(T["residual_exact"] <= 1e-5)
+    lead = T["wheelset"] == 0
+    arc = lead & (T["u"] > 131.0)
+    # the leading outer (right) wheel runs on its flange, far from the tread's 3-7 deg
+    assert np.all(T["right_contact_angle_exact"][arc] > 0.45)
+    assert np.all(T["right_YQ_exact"][arc] > 0.3)
+    # hand check of the lateral balance: all wheels' lateral forces against
+    # m (V^2 kappa cos(phi) - g sin(phi)) per wheelset in the arc, m = 2 Q0 / g
+    R, h = BOGIE_CURVE["R"], BOGIE_CURVE["h"]
+    phi = np.arcsin(h / 1.5)
+    m = 2 * veh.wheel_load / 9.80665
+    F_hand = m * (BOGIE_SPEED**2 / R * np.cos(phi) - 9.80665 * np.sin(phi))
+    Y = (T["left_Y_exact"] + T["right_Y_exact"]).reshape(-1, 2).sum(axis=1)
+    ub = T["u"].reshape(-1, 2).mean(axis=1)
+    np.testing.assert_allclose(Y[ub > 132.0], 2 * F_hand, rtol=0, atol=1e-5 * veh.wheel_load * 2)
+    # naive yaw moments from the contact arrays: the model's balance everywhere, and the
+    # rigid-body balance about the bogie centre in the arc (no twist there)
+    sc = _curve(1.0, **BOGIE_CURVE)
+    Qe = veh.wheel_load * 0.75
+    M = _bogie_moment(sc, out[1.0])
+    assert np.all(np.abs(M) < 2e-5 * Qe), M
+    Mc = _bogie_moment(sc, out[1.0], about="centre")
+    assert np.all(np.abs(Mc[ub > 132.0]) < 2e-4 * Qe), Mc
+
+
+def test_quasistatic_bogie_mirrors_left_and_right_hand_curves(bogie_runs):
+    u, veh, out = bogie_runs
+    a, b = out[1.0].table, out[-1.0].table
+    for col, sgn, atol in (("y_exact", -1.0, 2e-7), ("yaw_exact", -1.0, 2e-7)):
+        np.testing.assert_allclose(b[col], sgn * a[col], atol=atol)
+    for s, m in (("left", "right"), ("right", "left")):
+        np.testing.assert_allclose(b[f"{m}_Y_exact"], -a[f"{s}_Y_exact"], atol=5.0)
+        np.testing.assert_allclose(b[f"{m}_Q_exact"], a[f"{s}_Q_exact"], atol=5.0)
+
+
+def test_quasistatic_single_wheelset_every_station_converges():
+    """A single freight wheelset along the whole spiral and arc (the station that failed the
+    former finite-difference Newton solver included): strict, so any failure raises."""
+    sc = _curve(1.0)
+    res = run(sc, step=10.0, mode="quasistatic", speed=80 / 3.6, vehicle=Vehicle(**FREIGHT),
+              rails="exact", grid=16, tol=1e-5)
+    T = res.table
+    for g in ("exact", "shared"):
+        assert np.all(T[f"residual_{g}"] <= 1e-5)
+        # lateral balance against the cant-deficiency force (hand formula on the arc)
+        Y = T[f"left_Y_{g}"] + T[f"right_Y_{g}"]
+        np.testing.assert_allclose(Y, T["cant_deficiency_force"], atol=1e-5 * 110.3e3)
