@@ -11,6 +11,11 @@
 2. A sweep of cases through process pools of 1 .. ``--max-workers`` processes: wall time and
    speed-up against one process (target >= 0.8 x processes), with the machine's core count
    and load average.
+3. Quasi-static curving of a rigid freight bogie (22.5 t axle, 1.8 m wheelbase, S1002 on
+   UIC60 1:40) through a spiral and an arc: stations converged, largest residual, contact
+   evaluations and CPU time per station of :func:`contact.run.run`; side by side, the naive
+   reference ``scipy.optimize.root(method="hybr")`` (MINPACK's Powell hybrid method with a
+   finite-difference Jacobian) on the same two balances per station from the same start.
 
 Run ``python benchmarks/bench_run.py --help`` for the options.
 """
@@ -108,6 +113,60 @@ def bench_sweep(cases: int, max_workers: int, step: float) -> list[tuple[int, fl
     return out
 
 
+def bench_quasistatic(radius: float, cant: float, speed: float, step: float, naive: int,
+                      tol: float) -> dict:
+    import scipy.optimize
+
+    from contact import run as CR
+    from contact.sweeps import Case
+
+    case = Case(speed=speed, cant=cant, spiral_length=100.0, radius=radius,
+                tangent_length=30.0, arc_length=60.0, rails="exact")
+    sc = case.track()
+    veh = CR.Vehicle(wheel_load=110.3e3, cg_height=1.8, semi_wheelbase=0.9)
+    kw = dict(speed=speed, vehicle=veh, rails="exact", grid=16, geometries=("exact",))
+    CR.run(sc, stations=[60.0], mode="quasistatic", strict=False, **kw)  # JIT warm-up
+    c0 = time.process_time()
+    res = CR.run(sc, step=step, mode="quasistatic", tol=tol, strict=False, **kw)
+    cpu = time.process_time() - c0
+    sol = res.solver["exact"]
+    n = sol["residual"].size
+    ub = res.table["u"].reshape(n, 2).mean(axis=1)
+    # naive reference: MINPACK hybr per station on (y_b, psi_b), the same residuals
+    st, al, _, u, _, _ = CR._prepare(sc, None, speed, ub, step, veh, "exact", 5.0, 3, 0.3,
+                                     8.2e10, 0.28, 16, ("exact",), None)
+    from dataclasses import replace
+
+    st = replace(st, scan_step=CR.SCAN_STEP_QUASISTATIC, rescan=True, gap_abs=CR.QS_GAP_ABS)
+    kb = al.curvature(u)
+    idx = np.unique(np.linspace(0, n - 1, naive).astype(int))
+    ok_n, nfev, res_n = 0, [], []
+    c0 = time.process_time()
+    for i in idx:
+        si = CR._subset(st, np.array([i]))
+
+        def fun(x, si=si, i=i):
+            r1, r2 = CR._balance(si, "exact", veh, kb[i:i + 1], x[0:1], x[1:2])
+            r = np.array([r1[0], r2[0]])
+            return np.where(np.isfinite(r), r, 1e3)
+
+        out = scipy.optimize.root(fun, np.zeros(2), method="hybr",
+                                  options=dict(xtol=1e-13, maxfev=200))
+        r = float(np.abs(fun(out.x)).max())
+        res_n.append(r)
+        nfev.append(out.nfev)
+        ok_n += r <= tol
+    cpu_n = time.process_time() - c0
+    return {"stations": n, "converged": int(np.sum(sol["residual"] <= tol)),
+            "max_residual": float(sol["residual"].max()),
+            "evals_mean": float(sol["evaluations"].mean()),
+            "evals_max": int(sol["evaluations"].max()), "cpu_per_station": cpu / n,
+            "naive_stations": int(idx.size), "naive_converged": int(ok_n),
+            "naive_max_residual": float(max(res_n)), "naive_nfev_mean": float(np.mean(nfev)),
+            "naive_cpu_per_station": cpu_n / idx.size,
+            "naive_failed_at": [float(ub[i]) for i, r in zip(idx, res_n) if r > tol]}
+
+
 def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--length", type=float, default=2000.0,
@@ -129,11 +188,47 @@ def main(argv: list[str] | None = None) -> dict:
                          "count, %(default)s)")
     ap.add_argument("--sweep-step", type=float, default=0.5,
                     help="station spacing of the sweep cases in m (default: %(default)s)")
-    ap.add_argument("--skip-sweep", action="store_true", help="only the run benchmark")
+    ap.add_argument("--skip-sweep", action="store_true", help="no sweep benchmark")
+    ap.add_argument("--skip-kinematic", action="store_true", help="no kinematic run benchmark")
+    ap.add_argument("--quasistatic", action="store_true",
+                    help="also the quasi-static curving benchmark of a rigid bogie")
+    ap.add_argument("--qs-radius", type=float, default=600.0,
+                    help="quasi-static: arc radius in m (default: %(default)s)")
+    ap.add_argument("--qs-cant", type=float, default=0.150,
+                    help="quasi-static: cant of the arc in m (default: %(default)s)")
+    ap.add_argument("--qs-speed", type=float, default=80 / 3.6,
+                    help="quasi-static: speed in m/s (default: 80 km/h = %(default).3f)")
+    ap.add_argument("--qs-step", type=float, default=5.0,
+                    help="quasi-static: station spacing in m (default: %(default)s)")
+    ap.add_argument("--qs-naive", type=int, default=12,
+                    help="quasi-static: stations of the scipy hybr reference "
+                         "(default: %(default)s)")
+    ap.add_argument("--qs-tol", type=float, default=1e-5,
+                    help="quasi-static: residual tolerance relative to the wheel load "
+                         "(default: %(default)s)")
     args = ap.parse_args(argv)
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
-    r = bench_run(args.length, args.step, args.element_length, args.grid, args.naive,
-                  args.repeat)
+    r = {}
+    if args.quasistatic:
+        q = bench_quasistatic(args.qs_radius, args.qs_cant, args.qs_speed, args.qs_step,
+                              args.qs_naive, args.qs_tol)
+        print(f"quasi-static curving, rigid freight bogie, R = {args.qs_radius:.0f} m, cant "
+              f"{1e3 * args.qs_cant:.0f} mm, {3.6 * args.qs_speed:.0f} km/h, every "
+              f"{args.qs_step} m (exact rails, FASTSIM 16x16, tolerance {args.qs_tol:g}):")
+        print(f"  contact.run : {q['converged']}/{q['stations']} stations converged, largest "
+              f"residual {q['max_residual']:.2e}, {q['evals_mean']:.0f} contact evaluations "
+              f"per station (max {q['evals_max']}), {q['cpu_per_station']:.3f} s CPU per "
+              f"station")
+        print(f"  scipy hybr  : {q['naive_converged']}/{q['naive_stations']} stations "
+              f"converged, largest residual {q['naive_max_residual']:.2e}, "
+              f"{q['naive_nfev_mean']:.0f} evaluations per station, "
+              f"{q['naive_cpu_per_station']:.3f} s CPU per station; failed at "
+              f"{q['naive_failed_at']} m")
+        r["quasistatic"] = q
+    if args.skip_kinematic:
+        return r
+    r.update(bench_run(args.length, args.step, args.element_length, args.grid, args.naive,
+                       args.repeat))
     n = r["stations"]
     print(f"kinematic run, {r['length']:.0f} m every {args.step} m: {n} stations, exact and "
           f"shared geometry, FASTSIM {args.grid}x{args.grid}")

@@ -758,96 +758,15 @@ def _track_parts(track):
                        f"got {type(track).__name__}")
 
 
-def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
-        stations: ArrayLike | None = None, step: float = 0.5, mode: str = "kinematic",
-        lateral_shift: float | ArrayLike | Callable = 0.0,
-        yaw: float | ArrayLike | Callable = 0.0, vehicle: Vehicle | None = None,
-        rails: str = "ancf", element_length: float = 5.0, order: int = 3, mu: float = 0.3,
-        G: float = 8.2e10, nu: float = 0.28, grid: int = 20,
-        geometries: tuple[str, ...] = GEOMETRIES, tol: float = 1e-5,
-        max_iterations: int = 40, sweeps: dict | None = None,
-        strict: bool = True) -> RunResult:
-    r"""Run a wheelset (or a rigid bogie) along a track with exact and shared rail geometry.
-
-    Parameters
-    ----------
-    track : track.scenarios.TrackScenario or track.Alignment
-        Alignment, rails and rail profile (an Alignment gets UIC60 at 1:40).
-    wheelset : Wheelset, optional
-        Default S1002 wheels, back-to-back 1.360 m, radius 0.46 m.
-    speed : float
-        Forward speed ``V`` (m/s), > 0.
-    stations : (n,) float, optional
-        Stations of the wheelset (of the bogie centre); default every ``step`` m.
-    step : float
-        Station spacing (m) when ``stations`` is not given.
-    mode : {"kinematic", "quasistatic"}
-    lateral_shift, yaw : float, (n,) float or callable
-        Kinematic mode: the wheelset's lateral shift (m, left positive) and yaw (rad) relative
-        to the track frame per station (a callable is called with the stations).
-    vehicle : Vehicle, optional
-        Loads, centre of gravity, yaw stiffness, bogie (``semi_wheelbase``).
-    rails : {"ancf", "exact"}
-        Rail surfaces swept along the ANCF meshes (default) or the exact rails.
-    element_length, order : float, int
-        ANCF rail meshes (m; 3 Cable3 with C2 constraints, 5 Cable5).
-    mu, G, nu : float
-        Friction coefficient, shear modulus (Pa) and Poisson ratio of both bodies.
-    grid : int
-        FASTSIM elements per axis.
-    geometries : tuple of {"exact", "shared"}
-    tol : float
-        Quasi-static mode: residual of the force balances relative to the wheel load ``Q0``
-        (lateral force) and to ``Q0 * 0.75 m`` (yaw moment); the FASTSIM grid and the
-        pitch-rate iteration leave a noise of about 1e-7.
-    max_iterations : int
-        Quasi-static mode: evaluations of the yaw balance per station (each with the lateral
-        balance solved, at most 80 evaluations).
-    sweeps : dict, optional
-        ``{"left": RailSweep, "right": RailSweep}``: rails already swept (e.g. the
-        :class:`track.rails.AncfRailSweep` of meshes at hand); overrides ``rails``.
-    strict : bool
-        Quasi-static mode: raise :class:`~contact.errors.ConvergenceError` when a station does
-        not converge (default); ``False`` keeps the last iterate and reports the residual in
-        the column ``residual_{geometry}`` (relative to the wheel load).
-
-    Returns
-    -------
-    RunResult
-        In quasi-static mode ``RunResult.solver[geometry]`` holds ``evaluations`` (contact
-        evaluations per station) and ``residual``.
-
-    Notes
-    -----
-    Quasi-static curving, per station (``contact.run._quasistatic``; ``docs/runs.md``):
-    unknowns the shift ``y_b`` and yaw ``psi_b`` of the wheelset, or of the rigid bogie frame
-    with its wheelsets at ``+-a`` (``y_i = y_b +- a psi_b - kappa a^2/2``,
-    ``psi_i = psi_b -+ kappa a``); the vertical position and roll of each wheelset from the
-    rigid contact, the normal loads from the wheel loads (elastic approach, contacts joined
-    past their col share the joint depth); residuals
-    ``r1 = sum_i (Y_i - F_i) / Q0`` and
-    ``r2 = sum_i (M_i + a_i (Y_i - F_i)) / (Q0 e0)`` (bogie) or
-    ``(M - k_psi psi) / (Q0 e0)`` (wheelset), ``F_i`` the cant-deficiency force,
-    ``Y_i``/``M_i`` the lateral force and yaw moment of the wheel-rail forces on wheelset ``i``.
-
-    Examples
-    --------
-    >>> from track.scenarios import default_track
-    >>> res = run(default_track(), stations=[50.0, 150.0], rails="exact", grid=8)
-    >>> res.table["relative_pitch"].round(6).tolist()
-    [0.0, -0.001328]
-    >>> T = res.table  # exact: the longitudinal creep forces pitch with the rails
-    >>> bool(abs(T["longitudinal_angle_exact"][1] - T["relative_pitch"][1]) < 1e-12)
-    True
-    """
+def _prepare(track, wheelset, speed, stations, step, vehicle, rails, element_length, order,
+             mu, G, nu, grid, geometries, sweeps):
+    """Validated inputs of :func:`run` and the station setup: ``(setup, alignment, rail pair,
+    stations, wheelset offsets, rails label)``."""
     al, pair, profile = _track_parts(track)
     wheelset = default_wheelset() if wheelset is None else wheelset
     if not isinstance(wheelset, Wheelset):
         raise ContactError(f"wheelset must be a Wheelset, got {type(wheelset).__name__}")
     vehicle = Vehicle() if vehicle is None else vehicle
-    mode = "quasistatic" if mode == "quasi-static" else mode
-    if mode not in MODES:
-        raise ContactError(f"mode {mode!r}: expected one of {MODES}")
     V = float(speed)
     if not math.isfinite(V) or V <= 0.0:
         raise ContactError(f"speed {V} m/s: expected a finite speed > 0")
@@ -898,6 +817,101 @@ def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
                 omega_A=omA, R_u=R_u, A_u=A_u, F=F, r=r, V=V, mu=mu, material=material,
                 G=float(G), nu=float(nu), grid=int(grid), loads=loads, F_req=F_req,
                 geometries=tuple(geometries))
+    return st, al, pair, u, offs, rails
+
+
+def run(track, wheelset: Wheelset | None = None, *, speed: float = 20.0,
+        stations: ArrayLike | None = None, step: float = 0.5, mode: str = "kinematic",
+        lateral_shift: float | ArrayLike | Callable = 0.0,
+        yaw: float | ArrayLike | Callable = 0.0, vehicle: Vehicle | None = None,
+        rails: str = "ancf", element_length: float = 5.0, order: int = 3, mu: float = 0.3,
+        G: float = 8.2e10, nu: float = 0.28, grid: int = 20,
+        geometries: tuple[str, ...] = GEOMETRIES, tol: float = 1e-5,
+        max_iterations: int = 40, sweeps: dict | None = None,
+        strict: bool = True) -> RunResult:
+    r"""Run a wheelset (or a rigid bogie) along a track with exact and shared rail geometry.
+
+    Parameters
+    ----------
+    track : track.scenarios.TrackScenario or track.Alignment
+        Alignment, rails and rail profile (an Alignment gets UIC60 at 1:40).
+    wheelset : Wheelset, optional
+        Default S1002 wheels, back-to-back 1.360 m, radius 0.46 m.
+    speed : float
+        Forward speed ``V`` (m/s), > 0.
+    stations : (n,) float, optional
+        Stations of the wheelset (of the bogie centre); default every ``step`` m.
+    step : float
+        Station spacing (m) when ``stations`` is not given.
+    mode : {"kinematic", "quasistatic"}
+    lateral_shift, yaw : float, (n,) float or callable
+        Kinematic mode: the wheelset's lateral shift (m, left positive) and yaw (rad) relative
+        to the track frame per station (a callable is called with the stations).
+    vehicle : Vehicle, optional
+        Loads, centre of gravity, yaw stiffness, bogie (``semi_wheelbase``).
+    rails : {"ancf", "exact"}
+        Rail surfaces swept along the ANCF meshes (default) or the exact rails.
+    element_length, order : float, int
+        ANCF rail meshes (m; 3 Cable3 with C2 constraints, 5 Cable5).
+    mu, G, nu : float
+        Friction coefficient, shear modulus (Pa) and Poisson ratio of both bodies.
+    grid : int
+        FASTSIM elements per axis.
+    geometries : tuple of {"exact", "shared"}
+    tol : float
+        Quasi-static mode: residual of the force balances relative to the wheel load ``Q0``
+        (lateral force) and to ``Q0 * 0.75 m`` (yaw moment); the FASTSIM grid and the
+        pitch-rate iteration leave a noise of about 1e-7.
+    max_iterations : int
+        Quasi-static mode: evaluations of the yaw balance per station and search (each with
+        the lateral balance solved, in at most 80 evaluations); where the search fails and
+        ``max_iterations >= 3``, a sampling of the yaw balance (at most 80 more values) and a
+        second search follow.
+    sweeps : dict, optional
+        ``{"left": RailSweep, "right": RailSweep}``: rails already swept (e.g. the
+        :class:`track.rails.AncfRailSweep` of meshes at hand); overrides ``rails``.
+    strict : bool
+        Quasi-static mode: raise :class:`~contact.errors.ConvergenceError` when a station does
+        not converge (default); ``False`` keeps the last iterate and reports the residual in
+        the column ``residual_{geometry}`` (relative to the wheel load).
+
+    Returns
+    -------
+    RunResult
+        In quasi-static mode ``RunResult.solver[geometry]`` holds ``evaluations`` (contact
+        evaluations per station) and ``residual``.
+
+    Notes
+    -----
+    Quasi-static curving, per station (``contact.run._quasistatic``; ``docs/runs.md``):
+    unknowns the shift ``y_b`` and yaw ``psi_b`` of the wheelset, or of the rigid bogie frame
+    with its wheelsets at ``+-a`` (``y_i = y_b +- a psi_b - kappa a^2/2``,
+    ``psi_i = psi_b -+ kappa a``); the vertical position and roll of each wheelset from the
+    rigid contact, the normal loads from the wheel loads (elastic approach, contacts joined
+    past their col share the joint depth); residuals
+    ``r1 = sum_i (Y_i - F_i) / Q0`` and
+    ``r2 = sum_i (M_i + a_i (Y_i - F_i)) / (Q0 e0)`` (bogie) or
+    ``(M - k_psi psi) / (Q0 e0)`` (wheelset), ``F_i`` the cant-deficiency force,
+    ``Y_i``/``M_i`` the lateral force and yaw moment of the wheel-rail forces on wheelset ``i``.
+
+    Examples
+    --------
+    >>> from track.scenarios import default_track
+    >>> res = run(default_track(), stations=[50.0, 150.0], rails="exact", grid=8)
+    >>> res.table["relative_pitch"].round(6).tolist()
+    [0.0, -0.001328]
+    >>> T = res.table  # exact: the longitudinal creep forces pitch with the rails
+    >>> bool(abs(T["longitudinal_angle_exact"][1] - T["relative_pitch"][1]) < 1e-12)
+    True
+    """
+    mode = "quasistatic" if mode == "quasi-static" else mode
+    if mode not in MODES:
+        raise ContactError(f"mode {mode!r}: expected one of {MODES}")
+    vehicle = Vehicle() if vehicle is None else vehicle
+    st, al, pair, u, offs, rails = _prepare(track, wheelset, speed, stations, step, vehicle,
+                                            rails, element_length, order, mu, G, nu, grid,
+                                            geometries, sweeps)
+    V, mu = st.V, st.mu
     evs, tots, poses, solver = {}, {}, {}, {}
     for g in geometries:
         if mode == "kinematic":
@@ -1030,82 +1044,83 @@ def _bracket_solve(fun, x0: NDArray, step: NDArray, lim: float, ftol: float, xto
         idx = np.flatnonzero(active & (nev < max_evals))
         if idx.size == 0:
             break
-        xt = np.empty(idx.size)
-        for k, i in enumerate(idx):  # scalar bookkeeping per problem (the evaluation is batched)
-            if bracketed[i]:
-                w = abs(b[i] - a[i])
-                den = fb[i] - fa[i]
-                t = (a[i] * fb[i] - b[i] * fa[i]) / den if den != 0.0 else 0.5 * (a[i] + b[i])
-                if since[i] >= 3 and w > 0.5 * width0[i]:
-                    t = 0.5 * (a[i] + b[i])  # bisection safeguard
-                    width0[i], since[i] = w, 0
-                if not min(a[i], b[i]) < t < max(a[i], b[i]):
-                    t = 0.5 * (a[i] + b[i])
-                xt[k] = t
-            else:
-                d = dx[i]
-                if np.isfinite(prev_f[i]) and prev_f[i] != f[i]:
-                    sec = -f[i] * (x[i] - prev_x[i]) / (f[i] - prev_f[i])
-                    if direction is not None:  # the slope's sign is known: keep the way
-                        sec = math.copysign(sec, -f[i] * sgn[i])
-                    d = math.copysign(min(max(abs(sec), abs(d)), 4.0 * abs(d), max_step), sec)
-                elif np.isfinite(prev_f[i]):
-                    d = math.copysign(min(2.0 * abs(d), max_step), d)
-                xt[k] = min(max(x[i] + d, -lim), lim)
-                dx[i] = xt[k] - x[i]
+        # ---- trial points: regula falsi (Illinois) inside a bracket, secant steps outside
+        ai, bi, fai, fbi = a[idx], b[idx], fa[idx], fb[idx]
+        br = bracketed[idx]
+        mid = 0.5 * (ai + bi)
+        w = np.abs(bi - ai)
+        den = fbi - fai
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(den != 0.0, (ai * fbi - bi * fai) / den, mid)
+        bis = br & (since[idx] >= 3) & (w > 0.5 * width0[idx])  # bisection safeguard
+        t = np.where(bis, mid, t)
+        width0[idx[bis]] = w[bis]
+        since[idx[bis]] = 0
+        t = np.where((t > np.minimum(ai, bi)) & (t < np.maximum(ai, bi)), t, mid)
+        xi, fi, d = x[idx], f[idx], dx[idx]
+        px, pf = prev_x[idx], prev_f[idx]
+        has = np.isfinite(pf) & (pf != fi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            sec = np.where(has, -fi * (xi - px) / (fi - pf), d)
+        if direction is not None:  # the slope's sign is known: keep the way to the root
+            sec = np.copysign(sec, -fi * sgn[idx])
+        ad = np.abs(d)
+        d = np.where(has, np.copysign(np.minimum(np.minimum(np.maximum(np.abs(sec), ad),
+                                                            4.0 * ad), max_step), sec),
+                     np.where(np.isfinite(pf), np.copysign(np.minimum(2.0 * ad, max_step), d),
+                              d))
+        xfree = np.clip(xi + d, -lim, lim)
+        xt = np.where(br, t, xfree)
+        dx[idx] = np.where(br, dx[idx], xfree - xi)
         ft, at = fun(xt, idx)
         ft = np.asarray(ft, dtype=np.float64)
         at = np.asarray(at, dtype=np.float64).reshape(idx.size, n_aux)
         nev[idx] += 1
-        for k, i in enumerate(idx):
-            xi, fi = xt[k], ft[k]
-            if not np.isfinite(fi):
-                if bracketed[i]:
-                    active[i] = False
-                else:  # no contact there: step back halfway
-                    dx[i] = 0.5 * (xi - x[i])
-                    prev_x[i] = np.nan
-                    if abs(dx[i]) < xtol:
-                        active[i] = False
-                continue
-            if abs(fi) <= ftol:
-                x[i], f[i], aux[i] = xi, fi, at[k]
-                a[i] = b[i] = xi
-                fa0[i] = fb0[i] = fi
-                aux_a[i] = aux_b[i] = at[k]
-                active[i] = False
-                bracketed[i] = False
-                continue
-            if bracketed[i]:
-                since[i] += 1
-                if np.sign(fi) == np.sign(fb[i]):
-                    b[i], fb[i], fb0[i], aux_b[i] = xi, fi, fi, at[k]
-                    side[i] = side[i] + 1 if side[i] > 0 else 1
-                    if side[i] >= 2:
-                        fa[i] *= 0.5  # Illinois: the end kept twice gets half its value
-                else:
-                    a[i], fa[i], fa0[i], aux_a[i] = xi, fi, fi, at[k]
-                    side[i] = side[i] - 1 if side[i] < 0 else -1
-                    if side[i] <= -2:
-                        fb[i] *= 0.5
-                x[i], f[i] = xi, fi
-                if abs(b[i] - a[i]) <= xtol:
-                    jump[i] = True
-                    active[i] = False
-            elif np.sign(fi) != np.sign(f[i]):
-                bracketed[i] = True
-                a[i], fa[i], fa0[i], aux_a[i] = x[i], f[i], f[i], aux[i]
-                b[i], fb[i], fb0[i], aux_b[i] = xi, fi, fi, at[k]
-                width0[i], since[i] = abs(xi - x[i]), 0
-                x[i], f[i] = xi, fi
-            else:
-                prev_x[i], prev_f[i] = x[i], f[i]
-                x[i], f[i], aux[i] = xi, fi, at[k]
-                a[i] = b[i] = xi
-                fa0[i] = fb0[i] = fi
-                aux_a[i] = aux_b[i] = at[k]
-                if abs(xi) >= lim:
-                    active[i] = False
+        # ---- bookkeeping
+        fin = np.isfinite(ft)
+        nan_free = ~fin & ~br  # no contact there: step back halfway
+        g = idx[nan_free]
+        dx[g] = 0.5 * (xt[nan_free] - x[g])
+        prev_x[g] = np.nan
+        active[g[np.abs(dx[g]) < xtol]] = False
+        active[idx[~fin & br]] = False
+        hit = fin & (np.abs(ft) <= ftol)
+        inb = fin & ~hit & br
+        newb = fin & ~hit & ~br & (np.sign(ft) != np.sign(fi))
+        same = fin & ~hit & ~br & ~newb
+        for m in (hit, same):  # the trial point is the new iterate (and both ends)
+            g = idx[m]
+            if m is same:
+                prev_x[g], prev_f[g] = x[g], f[g]
+            x[g], f[g], aux[g] = xt[m], ft[m], at[m]
+            a[g] = b[g] = xt[m]
+            fa0[g] = fb0[g] = ft[m]
+            aux_a[g] = aux_b[g] = at[m]
+        active[idx[hit]] = False
+        bracketed[idx[hit]] = False
+        active[idx[same & (np.abs(xt) >= lim)]] = False
+        g = idx[newb]  # a sign change: bracket between the iterate and the trial point
+        bracketed[g] = True
+        a[g], fa[g], fa0[g], aux_a[g] = x[g], f[g], f[g], aux[g]
+        b[g], fb[g], fb0[g], aux_b[g] = xt[newb], ft[newb], ft[newb], at[newb]
+        width0[g], since[g] = np.abs(xt[newb] - x[g]), 0
+        x[g], f[g] = xt[newb], ft[newb]
+        g = idx[inb]
+        since[g] += 1
+        onb = np.sign(ft[inb]) == np.sign(fb[g])
+        gb, ga = g[onb], g[~onb]
+        b[gb], fb[gb], fb0[gb], aux_b[gb] = xt[inb][onb], ft[inb][onb], ft[inb][onb], \
+            at[inb][onb]
+        side[gb] = np.where(side[gb] > 0, side[gb] + 1, 1)
+        fa[gb] = np.where(side[gb] >= 2, 0.5 * fa[gb], fa[gb])  # Illinois: the end kept
+        a[ga], fa[ga], fa0[ga], aux_a[ga] = xt[inb][~onb], ft[inb][~onb], ft[inb][~onb], \
+            at[inb][~onb]
+        side[ga] = np.where(side[ga] < 0, side[ga] - 1, -1)
+        fb[ga] = np.where(side[ga] <= -2, 0.5 * fb[ga], fb[ga])  # twice gets half its value
+        x[g], f[g] = xt[inb], ft[inb]
+        jmp = g[np.abs(b[g] - a[g]) <= xtol]
+        jump[jmp] = True
+        active[jmp] = False
     # unfinished brackets and jumps: the convex combination of the ends with zero residual
     br = bracketed
     lam = np.where(br, fa0 / np.where(br, fa0 - fb0, 1.0), 0.0)
@@ -1214,7 +1229,7 @@ def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: floa
         found = np.zeros(m, dtype=bool)
         lo, ylo, dirn = np.zeros(m), np.zeros(m), np.ones(m)
         sgn = np.concatenate([np.ones(m), -np.ones(m)])
-        for k in range(1, min(QS_SCAN_RINGS, (max_iterations - 1) // 2) + 1):
+        for k in range(1, QS_SCAN_RINGS + 1):
             act = np.flatnonzero(~np.concatenate([found, found]))
             if act.size == 0:
                 break
@@ -1222,13 +1237,13 @@ def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: floa
             f, _ = outer(p, act)
             change = np.isfinite(f) & np.isfinite(f_prev[act]) & (np.sign(f) != np.sign(
                 f_prev[act]))
-            for q in np.flatnonzero(change):  # the nearest sign change of each station
-                a = act[q]
-                i = a % m
-                if not found[i]:
-                    found[i] = True
-                    lo[i], ylo[i] = p_prev[a], y_prev[a]
-                    dirn[i] = np.sign((f[q] - f_prev[a]) / (p[q] - p_prev[a]))
+            q = np.flatnonzero(change)  # the nearest sign change of each station
+            i_, first = np.unique(act[q] % m, return_index=True)
+            q, i_ = q[first], i_
+            a_ = act[q]
+            found[i_] = True
+            lo[i_], ylo[i_] = p_prev[a_], y_prev[a_]
+            dirn[i_] = np.sign((f[q] - f_prev[a_]) / (p[q] - p_prev[a_]))
             f_prev[act], p_prev[act], y_prev[act] = f, p, ycur[act]
         return found, lo, ylo, dirn, count[:m] + count[m:]
 

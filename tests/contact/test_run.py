@@ -379,3 +379,72 @@ def test_quasistatic_single_wheelset_every_station_converges():
         # lateral balance against the cant-deficiency force (hand formula on the arc)
         Y = T[f"left_Y_{g}"] + T[f"right_Y_{g}"]
         np.testing.assert_allclose(Y, T["cant_deficiency_force"], atol=1e-5 * 110.3e3)
+
+
+def test_share_load_hertz_sharing_and_continuity():
+    """Contacts apart: the classic sharing (naive root of sum ((d - g) cos / d1)^1.5 cos = Q);
+    a minimum that separates starts unloaded; two minima swapping the lowest keep their
+    loads (the rule does not depend on which is lower)."""
+    from scipy.optimize import brentq
+
+    from contact.run import _share_load
+
+    cr = np.array([[0.99, 0.95]])
+    ap1 = np.array([[2e-8, 5e-8]])
+    Q = np.array([8e4])
+
+    def naive(gap):
+        def f(d):
+            return np.sum((np.maximum(d - gap, 0) * cr / ap1) ** 1.5 * cr) - Q[0]
+        d = brentq(f, 0.0, 1e-2, xtol=1e-16)
+        return (np.maximum(d - gap, 0) * cr / ap1) ** 1.5
+
+    inf = np.inf
+    gap = np.array([[0.0, 2e-5]])
+    N = _share_load(gap, np.array([[inf, 1e-3]]), np.array([[-1, 0]]), cr, ap1, Q)
+    np.testing.assert_allclose(N, naive(gap), rtol=1e-8)
+    np.testing.assert_allclose(np.sum(N * cr), Q, rtol=1e-9)
+    # a minimum separating from the slope (col at its own gap) carries nothing, and little
+    # just after
+    N0 = _share_load(gap, np.array([[inf, 2e-5]]), np.array([[-1, 0]]), cr, ap1, Q)
+    N1 = _share_load(gap, np.array([[inf, 2e-5 + 1e-9]]), np.array([[-1, 0]]), cr, ap1, Q)
+    assert N0[0, 1] == 0.0 and 0.0 < N1[0, 1] < 1e-4 * Q[0]
+    np.testing.assert_allclose(np.sum(N0 * cr), Q, rtol=1e-9)
+    # swap: A (slot 0) lower by 1e-12, then B lower by 1e-12, with a low col between them
+    c = 3e-6
+    Na = _share_load(np.array([[0.0, 1e-12]]), np.array([[inf, c]]), np.array([[-1, 0]]),
+                     cr, ap1, Q)
+    Nb = _share_load(np.array([[1e-12, 0.0]]), np.array([[c, inf]]), np.array([[1, -1]]),
+                     cr, ap1, Q)
+    np.testing.assert_allclose(Na, Nb, rtol=1e-5)
+    # the joined depth is shared: less on the shallower lobe than apart
+    assert Na[0, 1] < naive(np.array([[0.0, 1e-12]]))[0, 1]
+
+
+def test_bracket_solve_roots_jumps_and_missing_values():
+    from contact.run import _bracket_solve
+
+    calls = []
+
+    def fun(x, idx):
+        calls.append(idx.size)
+        r = np.empty(x.size)
+        for k, (xi, i) in enumerate(zip(x, idx)):
+            if i == 0:
+                r[k] = np.tanh(1e4 * (0.3 - xi))  # steep, decreasing
+            elif i == 1:  # a jump from -1 to +2 at 0.5 (decreasing orientation)
+                r[k] = (0.5 - xi) + (2.0 if xi < 0.5 else -1.0)
+            else:  # no value beyond 0.8, root at 0.7
+                r[k] = np.nan if xi > 0.8 else 0.7 - xi
+        return r, x[:, None]
+
+    out = _bracket_solve(fun, np.zeros(3), np.full(3, 0.01), 5.0, 1e-10, 1e-12, 200,
+                         direction=-np.ones(3), max_step=0.25)
+    assert out["ok"].all()
+    x = (1 - out["lam"]) * out["a"] + out["lam"] * out["b"]
+    np.testing.assert_allclose(x, [0.3, 0.5, 0.7], atol=1e-9)
+    # the jump: a convex combination of its two sides with zero residual
+    assert abs(out["b"][1] - out["a"][1]) <= 1e-12 and 0.0 < out["lam"][1] < 1.0
+    np.testing.assert_allclose(out["lam"][1], 2.0 / 3.0, atol=1e-6)
+    assert abs(out["f"][1]) < 1e-9
+    assert max(calls) == 3 and out["evals"].max() < 200
