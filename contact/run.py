@@ -962,7 +962,7 @@ def _balance(st: _Setup, g: str, vehicle: Vehicle, kb: NDArray, xb: NDArray, psi
     wheel finds no contact) and, with ``full``, the evaluation, its totals and the poses."""
     m, W = st.u.shape
     y, ya = _poses(vehicle, kb, xb, psib)
-    z, roll, rows, counts, cols = _search(st, g, y, ya, missing_ok=True)
+    counts = _search(st, g, y, ya, missing_ok=True)[3]
     ok = np.all(counts > 0, axis=(1, 2))
     r1 = np.full(m, np.nan)
     r2 = np.full(m, np.nan)
@@ -1239,7 +1239,7 @@ def _quasistatic(st: _Setup, g: str, vehicle: Vehicle, al, u: NDArray, tol: floa
                 f_prev[act]))
             q = np.flatnonzero(change)  # the nearest sign change of each station
             i_, first = np.unique(act[q] % m, return_index=True)
-            q, i_ = q[first], i_
+            q = q[first]
             a_ = act[q]
             found[i_] = True
             lo[i_], ylo[i_] = p_prev[a_], y_prev[a_]

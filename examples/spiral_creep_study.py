@@ -19,10 +19,17 @@ Track: tangent, clothoid with a linear cant ramp to R = 600 m and 150 mm cant ov
 (cant gradient 1.5 mm/m), arc; zero grade.  The wheelset runs centred and radial (kinematic
 mode: zero lateral shift and yaw relative to the track) at 80 km/h.
 
+With ``--quasistatic`` the wagon's rigid two-axle bogie (1.8 m wheelbase, Y25-like) also
+curves quasi-statically through the same track with both geometries: lateral shift and yaw of
+the bogie solved at every station so that the wheel-rail forces balance the cant deficiency
+(here a cant excess of 24 mm) and the yaw moment vanishes; ``spiral_bogie.png`` shows the
+wheelsets' lateral shifts and the wheels' lateral forces Y, exact and shared.
+
 Run::
 
     python examples/spiral_creep_study.py --out spiral_out
     python examples/spiral_creep_study.py --quick --json spiral.json
+    python examples/spiral_creep_study.py --quick --quasistatic --no-plots
 
 It writes ``spiral_creep.png`` (relative pitch; longitudinal and lateral creep forces both ways;
 their relative difference), ``spiral_scaling.png`` (the difference against cant gradient, speed
@@ -53,6 +60,58 @@ def _run(case: Case, rails: str, element_length: float | None = None):
     return run(case.track(), speed=case.speed, step=case.step, vehicle=veh, rails=rails,
                element_length=element_length or case.element_length, mu=case.mu,
                grid=case.grid).table
+
+
+def _bogie(case: Case) -> tuple[dict, dict]:
+    """Quasi-static curving of the wagon's rigid bogie (semi-wheelbase 0.9 m), both
+    geometries, exact rails: the table and the key numbers."""
+    veh = Vehicle(wheel_load=case.wheel_load, cg_height=case.cg_height, semi_wheelbase=0.9)
+    res = run(case.track(), speed=case.speed, step=case.step, vehicle=veh, rails="exact",
+              mu=case.mu, grid=case.grid, mode="quasistatic")
+    T = res.table
+    lead = T["wheelset"] == 0
+    key = {"bogie_stations": int(lead.sum()),
+           "bogie_max_residual": max(float(res.solver[g]["residual"].max())
+                                     for g in ("exact", "shared")),
+           "bogie_evaluations_per_station": float(np.mean(
+               [res.solver[g]["evaluations"].mean() for g in ("exact", "shared")])),
+           "bogie_lead_outer_Y_kN": 1e-3 * float(T["right_Y_exact"][lead].max()),
+           "bogie_lead_outer_YQ": float(T["right_YQ_exact"][lead].max()),
+           "bogie_lead_outer_contact_angle_deg": float(np.degrees(
+               T["right_contact_angle_exact"][lead].max())),
+           "bogie_Y_exact_minus_shared_max_N": float(max(
+               np.abs(T[f"{s}_Y_exact"] - T[f"{s}_Y_shared"]).max() for s in ("left", "right")))}
+    return T, key
+
+
+def _plot_bogie(T: dict, out: Path, plt) -> Path:
+    fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    for w, ls in ((0, "-"), (1, "--")):
+        m = T["wheelset"] == w
+        name = "leading" if w == 0 else "trailing"
+        for g, c in (("exact", "C0"), ("shared", "C1")):
+            ax[0].plot(T["u"][m], 1e3 * T[f"y_{g}"][m], ls, color=c, label=f"{name}, {g}")
+            for side, c2 in (("left", "C2"), ("right", "C3")):
+                if g == "exact":
+                    ax[1].plot(T["u"][m], 1e-3 * T[f"{side}_Y_{g}"][m], ls, color=c2,
+                               label=f"{name} {side}, exact")
+                else:
+                    ax[1].plot(T["u"][m], 1e-3 * T[f"{side}_Y_{g}"][m], ":", color="k",
+                               lw=0.8, label="shared geometry (each wheel)" if side == "left"
+                               and w == 0 else None)
+    ax[0].set_ylabel("lateral shift y [mm]")
+    ax[1].set_ylabel("lateral wheel-rail force Y [kN]")
+    ax[1].set_xlabel("station u [m]")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=7, ncol=2)
+    ax[0].set_title("Rigid freight bogie (1.8 m wheelbase), quasi-static curving:\n100 m "
+                    "spiral to R = 600 m, 150 mm cant, 80 km/h")
+    fig.tight_layout()
+    p = out / "spiral_bogie.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    return p
 
 
 def _plot_main(T: dict, out: Path, plt) -> Path:
@@ -100,6 +159,8 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--workers", type=int, default=None,
                     help="processes of the sweeps (default: the number of cores)")
     ap.add_argument("--no-plots", action="store_true", help="skip the PNGs")
+    ap.add_argument("--quasistatic", action="store_true",
+                    help="also the quasi-static curving of the wagon's rigid bogie")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -167,6 +228,15 @@ def main(argv: list[str] | None = None) -> dict:
         print(f"  element {h:5.1f} m: {e:10.3e} N   (exact - shared: {geo:.1f} N)")
     print(f"  fitted order {order:.2f}")
 
+    TB = None
+    if args.quasistatic:
+        TB, kb = _bogie(base)
+        write_table(TB, out / "spiral_bogie.csv")
+        key.update(kb)
+        print("quasi-static curving of the rigid bogie (exact rails, both geometries):")
+        for k, v in kb.items():
+            print(f"  {k:36s} {v:12.5g}")
+
     if not args.no_plots:
         try:
             import matplotlib
@@ -177,6 +247,8 @@ def main(argv: list[str] | None = None) -> dict:
             print("matplotlib is not installed: no plots written", file=sys.stderr)
         else:
             _plot_main(T, out, plt)
+            if TB is not None:
+                _plot_bogie(TB, out, plt)
             fig, ax = plt.subplots(1, 3, figsize=(13, 4))
             for a, (name, unit, f) in zip(ax, (("cant_gradient", "mm/m", 1e3),
                                                ("speed", "m/s", 1.0),

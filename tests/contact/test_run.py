@@ -197,7 +197,9 @@ def test_spiral_creep_study_example(tmp_path):
     spec = importlib.util.spec_from_file_location("spiral_creep_study", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    key = mod.main(["--quick", "--out", str(tmp_path), "--no-plots", "--workers", "1"])
+    key = mod.main(["--quick", "--out", str(tmp_path), "--no-plots", "--workers", "1",
+                    "--quasistatic"])
+    assert key["bogie_max_residual"] <= 1e-5 and key["bogie_stations"] > 80
     # 150 mm over 100 m: relative pitch ~ the cant gradient 1.5 mrad (1/cos(phi) above it)
     assert 1.5 < key["max_relative_pitch_mrad"] < 1.52
     assert abs(key["max_longitudinal_angle_mrad"] - key["max_relative_pitch_mrad"]) < 1e-3
@@ -316,7 +318,7 @@ BOGIE_SPEED = 20.0
 @pytest.fixture(scope="module")
 def bogie_runs():
     """A rigid freight bogie (1.8 m wheelbase) through the spiral and the 300 m arc at
-    20 m/s (cant deficiency 37 mm) in a left-hand and the mirrored right-hand curve: the
+    20 m/s (cant deficiency 104 mm) in a left-hand and the mirrored right-hand curve: the
     leading outer wheel in flange contact."""
     u = np.array([40.0, 80.0, 110.0, 150.0, 175.0])
     veh = Vehicle(semi_wheelbase=0.9, **FREIGHT)
@@ -329,7 +331,7 @@ def bogie_runs():
 
 
 def test_quasistatic_bogie_converges_in_flange_contact(bogie_runs):
-    u, veh, out = bogie_runs
+    _, veh, out = bogie_runs
     T = out[1.0].table
     # strict=True (default): every station converged; the residual column says so
     assert np.all(T["residual_exact"] <= 1e-5)
@@ -358,7 +360,7 @@ def test_quasistatic_bogie_converges_in_flange_contact(bogie_runs):
 
 
 def test_quasistatic_bogie_mirrors_left_and_right_hand_curves(bogie_runs):
-    u, veh, out = bogie_runs
+    out = bogie_runs[2]
     a, b = out[1.0].table, out[-1.0].table
     for col, sgn, atol in (("y_exact", -1.0, 2e-7), ("yaw_exact", -1.0, 2e-7)):
         np.testing.assert_allclose(b[col], sgn * a[col], atol=atol)
