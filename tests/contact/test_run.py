@@ -311,15 +311,15 @@ def _bogie_moment(sc, res, about="wheelsets"):
     return M
 
 
-BOGIE_CURVE = dict(R=300.0, h=0.10)
+BOGIE_CURVE = dict(R=200.0, h=0.10)
 BOGIE_SPEED = 20.0
 
 
 @pytest.fixture(scope="module")
 def bogie_runs():
-    """A rigid freight bogie (1.8 m wheelbase) through the spiral and the 300 m arc at
-    20 m/s (cant deficiency 104 mm) in a left-hand and the mirrored right-hand curve: the
-    leading outer wheel in flange contact."""
+    """A rigid freight bogie (1.8 m wheelbase) through the spiral and the 200 m arc at
+    20 m/s (cant deficiency 206 mm) in a left-hand and the mirrored right-hand curve: the
+    leading outer wheel in two-point contact on its flange root and its flange."""
     u = np.array([40.0, 80.0, 110.0, 150.0, 175.0])
     veh = Vehicle(semi_wheelbase=0.9, **FREIGHT)
     out = {}
@@ -337,9 +337,19 @@ def test_quasistatic_bogie_converges_in_flange_contact(bogie_runs):
     assert np.all(T["residual_exact"] <= 1e-5)
     lead = T["wheelset"] == 0
     arc = lead & (T["u"] > 131.0)
-    # the leading outer (right) wheel runs on its flange, far from the tread's 3-7 deg
-    assert np.all(T["right_contact_angle_exact"][arc] > 0.45)
+    # the leading outer (right) wheel runs on its flange root, far from the tread's 3-7 deg,
+    # and touches its flange (70 deg) as well: two-point contact, both loaded
+    assert np.all(T["right_contact_angle_exact"][arc] > 0.5)
     assert np.all(T["right_YQ_exact"][arc] > 0.3)
+    C = out[1.0].contacts["exact"]
+    sc = _curve(1.0, **BOGIE_CURVE)
+    k = sc.alignment.frame(T["u"]).reshape(-1, 2, 3, 3)[..., :, 2]
+    ang = np.arccos(np.clip(np.einsum("nwski,nwi->nwsk", C["normal"], k), -1.0, 1.0))
+    arc_st = T["u"][lead] > 131.0
+    lead_right = ang[arc_st, 0, 1]
+    N_lr = C["N"][arc_st, 0, 1]
+    assert np.all(np.sum(N_lr * (lead_right > 1.15), axis=-1) > 1e3)  # flange, > 66 deg
+    assert np.all(np.sum(N_lr * (lead_right < 0.8), axis=-1) > 1e4)  # flange root
     # hand check of the lateral balance: all wheels' lateral forces against
     # m (V^2 kappa cos(phi) - g sin(phi)) per wheelset in the arc, m = 2 Q0 / g
     R, h = BOGIE_CURVE["R"], BOGIE_CURVE["h"]
@@ -351,7 +361,6 @@ def test_quasistatic_bogie_converges_in_flange_contact(bogie_runs):
     np.testing.assert_allclose(Y[ub > 132.0], 2 * F_hand, rtol=0, atol=1e-5 * veh.wheel_load * 2)
     # naive yaw moments from the contact arrays: the model's balance everywhere, and the
     # rigid-body balance about the bogie centre in the arc (no twist there)
-    sc = _curve(1.0, **BOGIE_CURVE)
     Qe = veh.wheel_load * 0.75
     M = _bogie_moment(sc, out[1.0])
     assert np.all(np.abs(M) < 2e-5 * Qe), M
