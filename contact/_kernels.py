@@ -46,7 +46,7 @@ N_COLS = 14
 _GOLD = 0.5 * (3.0 - math.sqrt(5.0))
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT, inline="always")
 def _interval(x, xs):
     """Index k with xs[k] <= x < xs[k+1] (clipped to the table).
 
@@ -65,7 +65,7 @@ def _interval(x, xs):
     return k
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT, inline="always")
 def _hermite(x, xs, f, df, ddf):
     """Cubic Hermite value and slope from (f, df) and linear second derivative at ``x``."""
     k = _interval(x, xs)
@@ -87,14 +87,14 @@ def _hermite(x, xs, f, df, ddf):
     return v, d, dd
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT, inline="always")
 def _linear(x, xs, f):
     k = _interval(x, xs)
     t = (x - xs[k]) / (xs[k + 1] - xs[k])
     return (1.0 - t) * f[k] + t * f[k + 1]
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT, inline="always")
 def _locus_constants(M):
     """``(cos alpha, sin alpha, t_y / R)`` of the contact locus for the placement ``M``:
     the rail axis in wheel coordinates is ``t = M[0]``, ``R = sqrt(t_x^2 + t_z^2)``,
@@ -106,7 +106,7 @@ def _locus_constants(M):
     return tx / R, tz / R, ty / R
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT, inline="always")
 def _locus_point(yw, zw, dzw, rnom, e, M, o, ca, sa, kty):
     """Point of the wheel circle through profile point ``yw`` whose wheel normal is
     perpendicular to the rail's local X axis (the contact locus), in rail-local coordinates.
@@ -135,16 +135,19 @@ def _locus_point(yw, zw, dzw, rnom, e, M, o, ca, sa, kty):
     return X, Y, Z, sth, cth, rho
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT, inline="always")
 def _gap_at(yw, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row):
-    """Gap of the locus point of wheel coordinate ``yw``; fills ``row`` when given."""
+    """Gap of the locus point of wheel coordinate ``yw``; fills ``row`` when given (length
+    > 0).  ``rkl`` the rail's longitudinal curvature per sample (empty: a straight rail).
+    Shared by the per-station search and the batched run kernels
+    (:mod:`contact._run_kernels`)."""
     zw, dzw, ddzw = _hermite(yw, wy, wz, wdz, wddz)
     ca, sa, kty = _locus_constants(M)
     X, Y, Z, sth, cth, rho = _locus_point(yw, zw, dzw, rnom, e, M, o, ca, sa, kty)
     if Y < ry[0] or Y > ry[ry.shape[0] - 1]:
         return np.inf
     zr, dzr, ddzr = _hermite(Y, ry, rz, rdz, rddz)
-    kl = _linear(Y, ry, rkl)
+    kl = _linear(Y, ry, rkl) if rkl.shape[0] > 0 else 0.0
     g = Z - (zr - 0.5 * kl * X * X)
     if row.shape[0] > 0:
         row[C_YW] = yw
@@ -164,6 +167,62 @@ def _gap_at(yw, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row):
     return g
 
 
+#: bracket width (m) at which the golden-section refinement of a gap minimum hands over to
+#: successive parabolic steps (:func:`_refine_minimum`)
+PARABOLA_START = 2e-5
+
+
+@numba.jit(**JIT)
+def _refine_minimum(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, a, b, xs, gs,
+                    refine_abs, row):
+    """Minimum of the gap on ``[a, b]``: golden section down to ``PARABOLA_START`` (m), then
+    successive parabolic steps until a step is below ``refine_abs``; fills ``row`` and returns
+    the gap.  ``xs``, ``gs``: the best sample, kept if the refinement does not improve on it
+    (a flat gap)."""
+    empty = row[:0]
+    x1 = a + _GOLD * (b - a)
+    x2 = b - _GOLD * (b - a)
+    f1 = _gap_at(x1, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
+    f2 = _gap_at(x2, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
+    while b - a > max(PARABOLA_START, refine_abs):
+        if f1 <= f2:
+            b = x2
+            x2 = x1
+            f2 = f1
+            x1 = a + _GOLD * (b - a)
+            f1 = _gap_at(x1, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
+        else:
+            a = x1
+            x1 = x2
+            f1 = f2
+            x2 = b - _GOLD * (b - a)
+            f2 = _gap_at(x2, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
+    if f1 <= f2:
+        xm, fm = x1, f1
+    else:
+        xm, fm = x2, f2
+    h = 0.5 * (b - a)
+    for _ in range(4):
+        fl = _gap_at(xm - h, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
+        fr = _gap_at(xm + h, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
+        den = fl - 2.0 * fm + fr
+        if not (den > 0.0) or not np.isfinite(den):
+            break
+        step = 0.5 * h * (fl - fr) / den
+        if abs(step) > h:
+            step = h if step > 0.0 else -h
+        xn = xm + step
+        fn = _gap_at(xn, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
+        if fn <= fm:
+            xm, fm = xn, fn
+        h = max(abs(step), refine_abs)
+        if abs(step) < refine_abs:
+            break
+    if fm <= gs:
+        return _gap_at(xm, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row)
+    return _gap_at(xs, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row)
+
+
 @numba.jit(**JIT)
 def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
                   prominence, window, refine_abs, stride, out):
@@ -176,7 +235,6 @@ def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
     n = (nw - 1) // stride + 1
     g = np.empty(n)
     ys = np.empty(n)
-    empty = np.empty(0)
     ca, sa, kty = _locus_constants(M)
     # wheel samples whose lateral position can fall on the rail section (Y is e + y_w
     # times M[1, 1] plus terms of the order of the radius times small angles)
@@ -245,33 +303,9 @@ def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
         i = stack[order[q]]
         if g[i] > gmin + window or count >= maxc:
             break
-        # golden-section refinement on [y_{i-1}, y_{i+1}]
-        a = ys[i - 1]
-        b = ys[i + 1]
-        x1 = a + _GOLD * (b - a)
-        x2 = b - _GOLD * (b - a)
-        f1 = _gap_at(x1, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
-        f2 = _gap_at(x2, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, empty)
-        while b - a > refine_abs:
-            if f1 <= f2:
-                b = x2
-                x2 = x1
-                f2 = f1
-                x1 = a + _GOLD * (b - a)
-                f1 = _gap_at(x1, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
-                             empty)
-            else:
-                a = x1
-                x1 = x2
-                f1 = f2
-                x2 = b - _GOLD * (b - a)
-                f2 = _gap_at(x2, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
-                             empty)
-        xm = 0.5 * (a + b)
-        gm = _gap_at(xm, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, out[count])
-        if gm > g[i]:  # refinement left the sample minimum (flat gap): keep the sample
-            _gap_at(ys[i], wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
-                    out[count])
+        # refinement on [y_{i-1}, y_{i+1}] (the shared golden-section and parabolic search)
+        _refine_minimum(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, ys[i - 1],
+                        ys[i + 1], ys[i], g[i], refine_abs, out[count])
         count += 1
     return count
 

@@ -7,9 +7,14 @@ function that validates its input:
   wheelset at which both wheels touch their rails, for every station at once, with the
   contact points of the locus search of :func:`contact.search.wheelset_contacts`).
 
-The wheel-on-rail search is the contact locus search of :func:`contact._kernels._search_wheel`
-(same output rows), written here for uniform profile tables (direct interval lookup) with a
-linear-time merge of the gap minima, so that thousands of stations run in milliseconds.
+The gap along the contact locus and the refinement of its minima are those of the
+per-station search, shared with it (:func:`contact._kernels._gap_at`,
+:func:`contact._kernels._refine_minimum`, inlined into these kernels); the tables are uniform
+(the interval lookup is then direct) and the rail is straight in its profile frame (no
+longitudinal curvature).  What is specific here: the scan with a linear-time merge of the gap
+minima, the tracking of known minima between small steps, the height-and-roll iteration of
+many stations at once and the cols of the minima, so that thousands of stations run in
+milliseconds.
 """
 
 from __future__ import annotations
@@ -19,9 +24,9 @@ import math
 import numba
 import numpy as np
 
+from contact import _kernels as K
 from contact._config import JIT
-from contact._kernels import (C_DDZR, C_DDZW, C_DZR, C_DZW, C_GAP, C_KLR, C_RHO, C_THETA,
-                              C_X, C_Y, C_YW, C_Z, C_ZR, C_ZW, N_COLS)
+from contact._kernels import C_GAP, C_YW, N_COLS
 
 __all__ = ["_rigid_stations", "N_COLS"]
 
@@ -67,9 +72,6 @@ def _placement(A, R, F, r, sign, yaw, roll, y, zc, M, o):
         o[i] = fi * (F[0, i] * d0 + F[1, i] * d1 + F[2, i] * d2)
 
 
-_GOLD = 0.5 * (3.0 - math.sqrt(5.0))
-#: bracket width (m) at which the golden-section refinement hands over to parabolic steps
-PARABOLA_START = 2e-5
 #: lift (m) of a wheelset whose start pose gives a wheel no gap minimum (flange inside)
 RAISE = 0.04
 #: largest height change (m) of a wheel in one step of the rigid contact iteration
@@ -78,130 +80,34 @@ STEP_MAX = 2e-3
 TRACK_MAX = 1e-4
 
 
-@numba.jit(**JIT)
-def _hermite_u(x, x0, h, f, df, ddf):
-    """Cubic Hermite value and slope, linear second derivative, on a uniform table."""
-    n = f.shape[0]
-    k = int((x - x0) / h)
-    if k < 0:
-        k = 0
-    if k > n - 2:
-        k = n - 2
-    t = (x - x0) / h - k
-    t2 = t * t
-    t3 = t2 * t
-    v = ((2.0 * t3 - 3.0 * t2 + 1.0) * f[k] + (t3 - 2.0 * t2 + t) * h * df[k]
-         + (-2.0 * t3 + 3.0 * t2) * f[k + 1] + (t3 - t2) * h * df[k + 1])
-    d = ((6.0 * t2 - 6.0 * t) / h * f[k] + (3.0 * t2 - 4.0 * t + 1.0) * df[k]
-         + (-6.0 * t2 + 6.0 * t) / h * f[k + 1] + (3.0 * t2 - 2.0 * t) * df[k + 1])
-    dd = (1.0 - t) * ddf[k] + t * ddf[k + 1]
-    return v, d, dd
+@numba.jit(**JIT, inline="always")
+def _gap(yw, w, r0, e, M, o, r, row):
+    """Gap of the contact-locus point of wheel coordinate ``yw``: the shared
+    :func:`contact._kernels._gap_at` on the tables ``w = (y, z, dz, ddz)`` of the wheel and
+    ``r = (y, z, dz, ddz, k_long)`` of the rail (``k_long`` empty: a straight rail); fills
+    ``row`` unless it is empty."""
+    return K._gap_at(yw, w[0], w[1], w[2], w[3], r0, e, M, o, r[0], r[1], r[2], r[3], r[4],
+                     row)
 
 
-@numba.jit(**JIT)
-def _gap(yw, w, r0, e, M, o, r, row, fill):
-    """Gap of the contact-locus point of wheel coordinate ``yw`` (rows as
-    :func:`contact._kernels._gap_at`); ``w``/``r`` = (x0, h, f, df, ddf) tables."""
-    zw, dzw, ddzw = _hermite_u(yw, w[0][0], w[1][0], w[2], w[3], w[4])
-    tx = M[0, 0]
-    ty = M[0, 1]
-    tz = M[0, 2]
-    Rn = math.sqrt(tx * tx + tz * tz)
-    arg = -dzw * ty / Rn
-    if arg > 1.0:
-        arg = 1.0
-    if arg < -1.0:
-        arg = -1.0
-    th = math.atan2(tz, tx) + math.asin(arg)
-    rho = r0 - zw
-    px = rho * math.sin(th)
-    py = e + yw
-    pz = -rho * math.cos(th)
-    X = M[0, 0] * px + M[0, 1] * py + M[0, 2] * pz + o[0]
-    Y = M[1, 0] * px + M[1, 1] * py + M[1, 2] * pz + o[1]
-    Z = M[2, 0] * px + M[2, 1] * py + M[2, 2] * pz + o[2]
-    y0 = r[0][0]
-    y1 = y0 + r[1][0] * (r[2].shape[0] - 1)
-    if Y < y0 or Y > y1:
-        return np.inf
-    zr, dzr, ddzr = _hermite_u(Y, y0, r[1][0], r[2], r[3], r[4])
-    g = Z - zr
-    if fill:
-        row[C_YW] = yw
-        row[C_THETA] = th
-        row[C_X] = X
-        row[C_Y] = Y
-        row[C_Z] = Z
-        row[C_GAP] = g
-        row[C_ZR] = zr
-        row[C_DZR] = dzr
-        row[C_DDZR] = ddzr
-        row[C_KLR] = 0.0
-        row[C_ZW] = zw
-        row[C_DZW] = dzw
-        row[C_DDZW] = ddzw
-        row[C_RHO] = rho
-    return g
-
-
-@numba.jit(**JIT)
+@numba.jit(**JIT, inline="always")
 def _refine(w, r0, e, M, o, r, a, b, xs, gs, refine_abs, row):
-    """Minimum of the gap on ``[a, b]``: golden section down to ``PARABOLA_START`` (m), then
-    successive parabolic steps to ``refine_abs``; fills ``row``, returns the gap.  ``xs``,
-    ``gs``: the best sample (kept if the refinement does not improve on it)."""
-    x1 = a + _GOLD * (b - a)
-    x2 = b - _GOLD * (b - a)
-    f1 = _gap(x1, w, r0, e, M, o, r, row, False)
-    f2 = _gap(x2, w, r0, e, M, o, r, row, False)
-    while b - a > PARABOLA_START:
-        if f1 <= f2:
-            b = x2
-            x2 = x1
-            f2 = f1
-            x1 = a + _GOLD * (b - a)
-            f1 = _gap(x1, w, r0, e, M, o, r, row, False)
-        else:
-            a = x1
-            x1 = x2
-            f1 = f2
-            x2 = b - _GOLD * (b - a)
-            f2 = _gap(x2, w, r0, e, M, o, r, row, False)
-    # three points around the minimum, then parabolic steps
-    if f1 <= f2:
-        xm, fm = x1, f1
-    else:
-        xm, fm = x2, f2
-    h = 0.5 * (b - a)
-    for _ in range(4):
-        fl = _gap(xm - h, w, r0, e, M, o, r, row, False)
-        fr = _gap(xm + h, w, r0, e, M, o, r, row, False)
-        den = fl - 2.0 * fm + fr
-        if not (den > 0.0) or not np.isfinite(den):
-            break
-        step = 0.5 * h * (fl - fr) / den
-        if abs(step) > h:
-            step = h if step > 0.0 else -h
-        xn = xm + step
-        fn = _gap(xn, w, r0, e, M, o, r, row, False)
-        if fn <= fm:
-            xm, fm = xn, fn
-        h = max(abs(step), refine_abs)
-        if abs(step) < refine_abs:
-            break
-    if fm <= gs:
-        return _gap(xm, w, r0, e, M, o, r, row, True)
-    return _gap(xs, w, r0, e, M, o, r, row, True)
+    """Minimum of the gap on ``[a, b]`` (the shared :func:`contact._kernels._refine_minimum`);
+    fills ``row``, returns the gap."""
+    return K._refine_minimum(w[0], w[1], w[2], w[3], r0, e, M, o, r[0], r[1], r[2], r[3],
+                             r[4], a, b, xs, gs, refine_abs, row)
 
 
 @numba.jit(**JIT)
 def _wheel_minima(w, r0, e, M, o, r, ns, prominence, window, refine_abs, out, g, ys):
     """All gap minima of one wheel (``ns`` scan points); rows by increasing gap; count."""
+    empty = out[0, :0]
     x0 = w[0][0]
-    span = w[1][0] * (w[2].shape[0] - 1)
+    span = w[0][w[0].shape[0] - 1] - x0
     dy = span / (ns - 1)
     for i in range(ns):
         ys[i] = x0 + dy * i
-        g[i] = _gap(ys[i], w, r0, e, M, o, r, out[0], False)
+        g[i] = _gap(ys[i], w, r0, e, M, o, r, empty)
     # discrete interior minima, merged when the hump between them is below ``prominence``
     maxc = out.shape[0]
     cand = np.empty(ns, dtype=np.int64)
@@ -256,9 +162,10 @@ def _wheel_minima(w, r0, e, M, o, r, ns, prominence, window, refine_abs, out, g,
 def _track_minima(w, r0, e, M, o, r, count, half, refine_abs, out):
     """Re-refine ``count`` known minima (rows of ``out``) within ``+-half`` of their wheel
     coordinate after a small change of the placement; rows re-sorted by gap."""
+    empty = out[0, :0]
     for c in range(count):
         yc = out[c, C_YW]
-        gc = _gap(yc, w, r0, e, M, o, r, out[c], False)
+        gc = _gap(yc, w, r0, e, M, o, r, empty)
         _refine(w, r0, e, M, o, r, yc - half, yc + half, yc, gc, refine_abs, out[c])
     for p in range(1, count):
         q = p
@@ -281,6 +188,7 @@ def _cols(w, r0, e, M, o, r, count, step, out, col, parent):
     its neighbours, and ``col[k]`` is the smallest such maximum over ``j`` (the topographic
     col), ``parent[k]`` that ``j`` (``-1`` for the lowest and empty rows).  Continuous in the
     placement where the minima are."""
+    empty = out[0, :0]
     col[0] = np.inf
     parent[0] = -1
     for k in range(1, count):
@@ -296,13 +204,13 @@ def _cols(w, r0, e, M, o, r, count, step, out, col, parent):
             gmax = -np.inf
             imax = 0
             for i in range(1, m):
-                gi = _gap(a + h * i, w, r0, e, M, o, r, out[0], False)
+                gi = _gap(a + h * i, w, r0, e, M, o, r, empty)
                 if gi > gmax:
                     gmax = gi
                     imax = i
             if imax > 0 and np.isfinite(gmax):
-                gl = _gap(a + h * (imax - 1), w, r0, e, M, o, r, out[0], False)
-                gr = _gap(a + h * (imax + 1), w, r0, e, M, o, r, out[0], False)
+                gl = _gap(a + h * (imax - 1), w, r0, e, M, o, r, empty)
+                gr = _gap(a + h * (imax + 1), w, r0, e, M, o, r, empty)
                 den = gl - 2.0 * gmax + gr
                 if den < 0.0 and np.isfinite(den):
                     t = 0.5 * (gl - gr) / den
@@ -355,7 +263,7 @@ def _rigid_stations(wL, wR, r0L, r0R, e, rL_tab, rR_tab, A, R, FL, rL, FR, rR, y
     roll0 = roll[0]
     zi = z0
     ri = roll0
-    span_local = 2.0 * (wL[1][0] * (wL[2].shape[0] - 1)) / (ns - 1)
+    span_local = 2.0 * (wL[0][wL[0].shape[0] - 1] - wL[0][0]) / (ns - 1)
     for i in range(n):
         if rescan:  # independent stations: each from its own start values
             zi = z[i]

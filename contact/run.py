@@ -340,20 +340,23 @@ def table_to_parquet(table: dict[str, NDArray], path: str | Path) -> Path:
 
 # ---------------------------------------------------------------------------- geometry
 def _uniform(y, z, dz, ddz):
-    """A profile table for the kernels: ``(x0 (1,), h (1,), z, dz, ddz)`` on uniform ``y``."""
+    """A profile table for the kernels: ``(y, z, dz, ddz)`` on uniformly spaced ``y`` (the
+    table lookup of :func:`contact._kernels._hermite` is then a direct index)."""
     h = (y[-1] - y[0]) / (y.size - 1)
     if not np.allclose(np.diff(y), h, rtol=1e-9, atol=1e-15):
         raise ContactError("profile table: expected uniformly spaced lateral coordinates")
     c = np.ascontiguousarray
-    return (np.array([y[0]]), np.array([h]), c(z, dtype=np.float64), c(dz, dtype=np.float64),
+    return (c(y, dtype=np.float64), c(z, dtype=np.float64), c(dz, dtype=np.float64),
             c(ddz, dtype=np.float64))
 
 
 def _rail_table(profile):
+    """The rail's table ``(y, z, dz, ddz, k_long)``; ``k_long`` empty (a straight rail in its
+    profile frame, see ``docs/runs.md``)."""
     lo, hi = profile.graph_range
     n = max(8, int(np.ceil((hi - lo) / TOL.rail_step)) + 1)
     y = np.linspace(lo, hi, n)
-    return _uniform(y, profile.z(y), profile.z(y, der=1), profile.z(y, der=2))
+    return _uniform(y, profile.z(y), profile.z(y, der=1), profile.z(y, der=2)) + (np.zeros(0),)
 
 
 def _wheel_table(profile: WheelProfile):
@@ -429,7 +432,7 @@ def _search(st: _Setup, geom: str, y: NDArray, yaw: NDArray, missing_ok: bool = 
     parents = np.full((m, 2, MAX_CONTACTS), -1, dtype=np.int64)
     wL, wR = st.wheels
     rl, rr = st.rails_tab
-    span = max(wL[1][0] * (wL[2].size - 1), wR[1][0] * (wR[2].size - 1))
+    span = max(wL[0][-1] - wL[0][0], wR[0][-1] - wR[0][0])
     ns = max(16, int(np.ceil(span / st.scan_step)) + 1)
     r0L, r0R = st.wheelset.radii
     f = lambda a: np.ascontiguousarray(a.reshape((m,) + a.shape[2:]))  # noqa: E731

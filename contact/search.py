@@ -16,7 +16,9 @@ side):
    :math:`t_x \sin\theta - t_z \cos\theta = -z_w' t_y`, solved in closed form;
 3. the vertical gap :math:`g = Z_w - (z_r(Y_w) - \tfrac12 \kappa_{r,x} X_w^2)` along the locus
    is scanned, its local minima separated by a hump higher than ``TOL.prominence`` are the
-   contact points (tread and flange), each refined by golden-section search;
+   contact points (tread and flange), each refined by golden-section search and then
+   successive parabolic steps (``contact._kernels._refine_minimum``, shared with the batched
+   runs of :mod:`contact.run`);
 4. per contact: position, rail normal, contact angle :math:`\delta = \arctan z_r'(Y)`,
    rolling radius :math:`\rho = r_0 - z_w(y_w)`, principal curvatures of wheel
    (:math:`\cos(\arctan z_w')/\rho`, :math:`z_w''/(1+z_w'^2)^{3/2}`) and rail, and the normal
