@@ -114,16 +114,16 @@ def bench_sweep(cases: int, max_workers: int, step: float) -> list[tuple[int, fl
 
 
 def bench_quasistatic(radius: float, cant: float, speed: float, step: float, naive: int,
-                      tol: float) -> dict:
+                      tol: float, hand: float = 1.0, bogie: bool = True) -> dict:
     import scipy.optimize
 
     from contact import run as CR
     from contact.sweeps import Case
 
     case = Case(speed=speed, cant=cant, spiral_length=100.0, radius=radius,
-                tangent_length=30.0, arc_length=60.0, rails="exact")
+                tangent_length=30.0, arc_length=60.0, rails="exact", hand=hand)
     sc = case.track()
-    veh = CR.Vehicle(wheel_load=110.3e3, cg_height=1.8, semi_wheelbase=0.9)
+    veh = CR.Vehicle(wheel_load=110.3e3, cg_height=1.8, semi_wheelbase=0.9 if bogie else None)
     kw = dict(speed=speed, vehicle=veh, rails="exact", grid=16, geometries=("exact",))
     CR.run(sc, stations=[60.0], mode="quasistatic", strict=False, **kw)  # JIT warm-up
     c0 = time.process_time()
@@ -131,14 +131,14 @@ def bench_quasistatic(radius: float, cant: float, speed: float, step: float, nai
     cpu = time.process_time() - c0
     sol = res.solver["exact"]
     n = sol["residual"].size
-    ub = res.table["u"].reshape(n, 2).mean(axis=1)
+    ub = res.table["u"].reshape(n, veh.n_wheelsets).mean(axis=1)
     # naive reference: MINPACK hybr per station on (y_b, psi_b), the same residuals
     st, al, _, u, _, _ = CR._prepare(sc, None, speed, ub, step, veh, "exact", 5.0, 3, 0.3,
                                      8.2e10, 0.28, 16, ("exact",), None)
     from dataclasses import replace
 
     st = replace(st, scan_step=CR.SCAN_STEP_QUASISTATIC, rescan=True, gap_abs=CR.QS_GAP_ABS)
-    kb = al.curvature(u)
+    kb = al.curvature(u) if bogie else np.zeros(u.size)
     idx = np.unique(np.linspace(0, n - 1, naive).astype(int))
     ok_n, nfev, res_n = 0, [], []
     c0 = time.process_time()
@@ -203,6 +203,11 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--qs-naive", type=int, default=12,
                     help="quasi-static: stations of the scipy hybr reference "
                          "(default: %(default)s)")
+    ap.add_argument("--qs-right-hand", action="store_true",
+                    help="quasi-static: a right-hand curve (default: left-hand)")
+    ap.add_argument("--qs-wheelset", action="store_true",
+                    help="quasi-static: a single wheelset (primary yaw stiffness 5 MN m/rad) "
+                         "instead of the bogie")
     ap.add_argument("--qs-tol", type=float, default=1e-5,
                     help="quasi-static: residual tolerance relative to the wheel load "
                          "(default: %(default)s)")
@@ -211,8 +216,11 @@ def main(argv: list[str] | None = None) -> dict:
     r = {}
     if args.quasistatic:
         q = bench_quasistatic(args.qs_radius, args.qs_cant, args.qs_speed, args.qs_step,
-                              args.qs_naive, args.qs_tol)
-        print(f"quasi-static curving, rigid freight bogie, R = {args.qs_radius:.0f} m, cant "
+                              args.qs_naive, args.qs_tol, -1.0 if args.qs_right_hand else 1.0,
+                              not args.qs_wheelset)
+        what = "freight wheelset" if args.qs_wheelset else "rigid freight bogie"
+        print(f"quasi-static curving, {what}, "
+              f"{'right' if args.qs_right_hand else 'left'}-hand, R = {args.qs_radius:.0f} m, cant "
               f"{1e3 * args.qs_cant:.0f} mm, {3.6 * args.qs_speed:.0f} km/h, every "
               f"{args.qs_step} m (exact rails, FASTSIM 16x16, tolerance {args.qs_tol:g}):")
         print(f"  contact.run : {q['converged']}/{q['stations']} stations converged, largest "
