@@ -31,7 +31,8 @@ class Tolerances:
     table_window: float = 2e-5
     #: most contact points reported per wheel
     max_contacts: int = 6
-    #: golden-section refinement of a gap minimum: bracket width at which it stops
+    #: refinement of a gap minimum (golden section, then parabolic steps): it stops at a
+    #: parabolic step below this (m)
     refine_abs: float = 1e-11
     #: Newton iteration of the full 3D search: tolerance on the parameters (m or rad)
     newton_abs: float = 1e-11
