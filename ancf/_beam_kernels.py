@@ -335,3 +335,226 @@ def _banded_matvec(ab, kl, ku, x, out):
         hi = min(n, j + kl + 1)
         for i in range(lo, hi):
             out[i] += ab[off + i - j, j] * xj
+
+
+# ---------------------------------------------------------------------- structural beam
+#: input vectors of the structural strains at a point: 0 r_x, 1 r_l (linear interpolation of
+#: the nodal slopes), 2 d2 = r_y, 3 d3 = r_z, 4 d2', 5 d3', 6 b = r_x - r_l, 7 b'
+_N_IN = 8
+
+
+@nb.njit(**JIT)
+def _term(X, typ, u, v, w, gp):
+    """Value ``P`` of one strain term, ``X_u . X_v`` (``typ`` 0) or ``X_u . (X_v x X_w)``
+    (1), and its gradients with respect to ``X_u``, ``X_v``, ``X_w`` in ``gp`` (3, 3)."""
+    if typ == 0:
+        s = 0.0
+        for a in range(3):
+            s += X[u, a] * X[v, a]
+            gp[0, a] = X[v, a]
+            gp[1, a] = X[u, a]
+            gp[2, a] = 0.0
+        return s
+    gp[0, 0] = X[v, 1] * X[w, 2] - X[v, 2] * X[w, 1]
+    gp[0, 1] = X[v, 2] * X[w, 0] - X[v, 0] * X[w, 2]
+    gp[0, 2] = X[v, 0] * X[w, 1] - X[v, 1] * X[w, 0]
+    gp[1, 0] = X[w, 1] * X[u, 2] - X[w, 2] * X[u, 1]
+    gp[1, 1] = X[w, 2] * X[u, 0] - X[w, 0] * X[u, 2]
+    gp[1, 2] = X[w, 0] * X[u, 1] - X[w, 1] * X[u, 0]
+    gp[2, 0] = X[u, 1] * X[v, 2] - X[u, 2] * X[v, 1]
+    gp[2, 1] = X[u, 2] * X[v, 0] - X[u, 0] * X[v, 2]
+    gp[2, 2] = X[u, 0] * X[v, 1] - X[u, 1] * X[v, 0]
+    return X[u, 0] * gp[0, 0] + X[u, 1] * gp[0, 1] + X[u, 2] * gp[0, 2]
+
+
+@nb.njit(**JIT)
+def _norm_factor(X, i2, i3, al, be, gphi):
+    """``phi = |X_i2|^-al |X_i3|^-be`` and its gradients ``gphi`` (2, 3) w.r.t. ``X_i2``,
+    ``X_i3``; returns ``(phi, s2, s3)`` with ``s = X . X``."""
+    s2 = X[i2, 0] ** 2 + X[i2, 1] ** 2 + X[i2, 2] ** 2
+    s3 = X[i3, 0] ** 2 + X[i3, 1] ** 2 + X[i3, 2] ** 2
+    phi = s2 ** (-0.5 * al) * s3 ** (-0.5 * be)
+    for a in range(3):
+        gphi[0, a] = -al * phi * X[i2, a] / s2
+        gphi[1, a] = -be * phi * X[i3, a] / s3
+    return phi, s2, s3
+
+
+@nb.njit(**JIT)
+def _strains_structural(X, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, inv_j, eps, g):
+    """Strains ``eps`` (9,) and their gradients ``g`` (9, 8, 3) with respect to the input
+    vectors ``X`` (8, 3): each strain is a sum of terms ``coef P phi``, ``P = X_u . X_v``
+    (type 0) or ``X_u . (X_v x X_w)`` (type 1), ``phi = |d2|^-al |d3|^-be`` (inputs 2, 3), the
+    coefficient times ``inv_j`` where scaled."""
+    gp = np.empty((3, 3))
+    gphi = np.empty((2, 3))
+    for c in range(eps.size):
+        eps[c] = 0.0
+    for c in range(g.shape[0]):
+        for v in range(_N_IN):
+            for a in range(3):
+                g[c, v, a] = 0.0
+    for t in range(ttype.size):
+        c = tstr[t]
+        al = tcoef[t] * (inv_j if tscaled[t] else 1.0)
+        P = _term(X, ttype[t], tu[t], tv[t], tw[t], gp)
+        phi, _, _ = _norm_factor(X, 2, 3, tal[t], tbe[t], gphi)
+        eps[c] += al * P * phi
+        nslot = 2 if ttype[t] == 0 else 3
+        for j in range(nslot):
+            v = tu[t] if j == 0 else (tv[t] if j == 1 else tw[t])
+            for a in range(3):
+                g[c, v, a] += al * phi * gp[j, a]
+        for j in range(2):
+            for a in range(3):
+                g[c, 2 + j, a] += al * P * gphi[j, a]
+
+
+@nb.njit(**JIT)
+def _add_skew(H, p, r, sgn, x):
+    """``H[p, :, r, :] += sgn [x]_x`` (``[x]_x y = x cross y``)."""
+    H[p, 0, r, 1] -= sgn * x[2]
+    H[p, 0, r, 2] += sgn * x[1]
+    H[p, 1, r, 0] += sgn * x[2]
+    H[p, 1, r, 2] -= sgn * x[0]
+    H[p, 2, r, 0] -= sgn * x[1]
+    H[p, 2, r, 1] += sgn * x[0]
+
+
+@nb.njit(**JIT)
+def _term_hessian(X, typ, u, v, w, al, be, s, H):
+    """``H += s d2(P phi)/dX2`` of one term (see :func:`_strains_structural`), ``H`` (8, 3, 8, 3)."""
+    gp = np.empty((3, 3))
+    gphi = np.empty((2, 3))
+    P = _term(X, typ, u, v, w, gp)
+    phi, s2, s3 = _norm_factor(X, 2, 3, al, be, gphi)
+    sp_ = s * phi
+    if typ == 0:
+        for a in range(3):
+            H[u, a, v, a] += sp_
+            H[v, a, u, a] += sp_
+    else:
+        # d2/du dv = -[X_w]x, d2/dv dw = -[X_u]x, d2/du dw = [X_v]x (and transposes)
+        _add_skew(H, u, v, -sp_, X[w])
+        _add_skew(H, v, u, sp_, X[w])
+        _add_skew(H, v, w, -sp_, X[u])
+        _add_skew(H, w, v, sp_, X[u])
+        _add_skew(H, u, w, sp_, X[v])
+        _add_skew(H, w, u, -sp_, X[v])
+    if al == 0.0 and be == 0.0:
+        return
+    nslot = 2 if typ == 0 else 3
+    for j in range(nslot):  # gP (x) gphi + gphi (x) gP
+        r = u if j == 0 else (v if j == 1 else w)
+        for m in range(2):
+            for a in range(3):
+                for b in range(3):
+                    x = s * gp[j, a] * gphi[m, b]
+                    H[r, a, 2 + m, b] += x
+                    H[2 + m, b, r, a] += x
+    # P d2phi: phi [c_i c_j d_i d_j^T / (s_i s_j) - delta_ij e_i I / s_i], c = (al, be)
+    ex = (al, be)
+    sq = (s2, s3)
+    sP = s * P * phi
+    for m in range(2):
+        for n in range(2):
+            fac = ex[m] * ex[n] + (2.0 * ex[m] if m == n else 0.0)
+            if fac == 0.0:
+                continue
+            for a in range(3):
+                for b in range(3):
+                    H[2 + m, a, 2 + n, b] += sP * fac * X[2 + m, a] * X[2 + n, b] / (sq[m] * sq[n])
+        if ex[m] != 0.0:
+            for a in range(3):
+                H[2 + m, a, 2 + m, a] -= sP * ex[m] / sq[m]
+
+
+@nb.njit(**JIT)
+def _beam_structural(coords, Nin, inv_j, Wq, eps0, ttype, tstr, tcoef, tscaled, tu, tv, tw,
+                     tal, tbe, jac, f_out, k_out, u_out):
+    """Structural (Reissner-type) elastic forces of Beam3243 elements (see :mod:`ancf.beam`).
+
+    ``coords`` (ne, 8, 3) nodal vectors; at the axial points ``p`` of element ``e`` the input
+    vectors are ``X_v = sum_k Nin[e, p, v, k] coords[e, k]`` (8 inputs, see ``_N_IN``),
+    ``inv_j`` (ne, np) the inverse reference stretch ``1 / |r0_x|``, ``Wq`` (ne, np, 9) the
+    weights times the section stiffnesses of each strain (zero where a strain is not sampled),
+    ``eps0`` (ne, np, 9) the reference strains; the strain term table ``t*``
+    (:func:`_strains_structural`). Energy ``sum Wq_c (eps_c - eps0_c)^2 / 2``; force ``f_out`` (ne, 24), exact Hessian
+    ``k_out`` (ne, 24, 24) when ``jac``, energy ``u_out`` (ne,)."""
+    ne = coords.shape[0]
+    npt = Nin.shape[1]
+    nc = Wq.shape[2]
+    X = np.empty((_N_IN, 3))
+    eps = np.empty(nc)
+    g = np.empty((nc, _N_IN, 3))
+    Bk = np.empty((nc, 24))
+    Hin = np.empty((_N_IN, 3, _N_IN, 3))
+    T1 = np.empty((_N_IN, 3, 8, 3))
+    sig = np.empty(nc)
+    for e in range(ne):
+        for i in range(24):
+            f_out[e, i] = 0.0
+            if jac:
+                for j in range(24):
+                    k_out[e, i, j] = 0.0
+        U = 0.0
+        for p in range(npt):
+            N = Nin[e, p]
+            for v in range(_N_IN):
+                for a in range(3):
+                    s = 0.0
+                    for k in range(8):
+                        s += N[v, k] * coords[e, k, a]
+                    X[v, a] = s
+            _strains_structural(X, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, inv_j[e, p], eps, g)
+            for c in range(nc):
+                de = eps[c] - eps0[e, p, c]
+                sig[c] = Wq[e, p, c] * de
+                U += 0.5 * sig[c] * de
+                for k in range(8):
+                    for a in range(3):
+                        s = 0.0
+                        for v in range(_N_IN):
+                            s += N[v, k] * g[c, v, a]
+                        Bk[c, 3 * k + a] = s
+                for i in range(24):
+                    f_out[e, i] += sig[c] * Bk[c, i]
+            if not jac:
+                continue
+            for c in range(nc):
+                wk = Wq[e, p, c]
+                if wk == 0.0:
+                    continue
+                for i in range(24):
+                    bi = wk * Bk[c, i]
+                    if bi != 0.0:
+                        for j in range(24):
+                            k_out[e, i, j] += bi * Bk[c, j]
+            # geometric part: Hessians of the terms in the input space, then mapped
+            for v in range(_N_IN):
+                for a in range(3):
+                    for u in range(_N_IN):
+                        for b in range(3):
+                            Hin[v, a, u, b] = 0.0
+            for t in range(ttype.size):
+                s0 = sig[tstr[t]] * tcoef[t] * (inv_j[e, p] if tscaled[t] else 1.0)
+                if s0 != 0.0:
+                    _term_hessian(X, ttype[t], tu[t], tv[t], tw[t], tal[t], tbe[t], s0, Hin)
+            for v in range(_N_IN):
+                for a in range(3):
+                    for l in range(8):
+                        for b in range(3):
+                            s = 0.0
+                            for u in range(_N_IN):
+                                s += Hin[v, a, u, b] * N[u, l]
+                            T1[v, a, l, b] = s
+            for k in range(8):
+                for v in range(_N_IN):
+                    nvk = N[v, k]
+                    if nvk == 0.0:
+                        continue
+                    for a in range(3):
+                        for l in range(8):
+                            for b in range(3):
+                                k_out[e, 3 * k + a, 3 * l + b] += nvk * T1[v, a, l, b]
+        u_out[e] = U

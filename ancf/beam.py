@@ -356,7 +356,8 @@ def _clamp_rows(model, i: int) -> list:
     n1 /= np.linalg.norm(n1)
     n2 = np.cross(t0, n1)
     dx, dy, dz = (np.arange(3) + i * k + 3 * v for v in (1, 2, 3))
-    for nv in (n1, n2):
+    structural = getattr(model.beam_options, "formulation", "continuum") == "structural"
+    for nv in (n1, n2) if not structural else ():  # a structural beam shears at the clamp
         rows.append((dx, nv, 0.0))
     rows.append((dy, t0, float(t0 @ mesh.r_y[i])))
     rows.append((dz, t0, float(t0 @ mesh.r_z[i])))
@@ -411,8 +412,15 @@ class BeamOptions:
     shear_points: int = 2
     shear_blend: float | None = 0.3
     section_points: int = 3
+    formulation: str = "continuum"
+    section_penalty: float = 1.0
 
     def __post_init__(self):
+        if self.formulation not in ("continuum", "structural"):
+            raise ParameterError(f"formulation must be 'continuum' or 'structural', got {self.formulation!r}")
+        if (isinstance(self.section_penalty, bool) or not isinstance(self.section_penalty, (int, float))
+                or not np.isfinite(self.section_penalty) or self.section_penalty <= 0):
+            raise ParameterError(f"section_penalty must be a positive number, got {self.section_penalty!r}")
         if self.poisson not in ("split", "none"):
             raise ParameterError(f"poisson must be 'split' or 'none', got {self.poisson!r}")
         if self.shear not in ("timoshenko", "continuum"):
@@ -446,6 +454,113 @@ class ElasticBeam:
     split: bool
     damping_axial: float = 0.0
     damping_bending: float = 0.0
+
+
+@dataclass(frozen=True)
+class StructuralBeam:
+    """Element data of the structural (Reissner-type) elastic force
+    (:func:`ancf._beam_kernels._beam_structural`): input-vector coefficients ``Nin``
+    (ne, np, 8, 8), inverse reference stretches ``inv_j`` and weights ``W`` (ne, np),
+    reference strains ``eps0`` (ne, np, 9), section stiffnesses ``kmod`` (9,) and the strain
+    term table ``terms`` (see :func:`_structural_terms`)."""
+
+    Nin: NDArray[np.float64]
+    inv_j: NDArray[np.float64]
+    W: NDArray[np.float64]
+    eps0: NDArray[np.float64]
+    kmod: NDArray[np.float64]
+    terms: tuple
+    damping_axial: float = 0.0
+    damping_bending: float = 0.0
+
+
+# input vectors of the structural strains (ancf._beam_kernels._N_IN)
+_RX, _RL, _D2, _D3, _D2P, _D3P, _B, _BP = range(8)
+
+
+def _structural_terms(assumed_shear: bool, enhanced: bool) -> tuple:
+    """Term table ``(type, strain, coef, scaled, u, v, w)`` of the 9 structural strains:
+    type 0 ``coef X_u . X_v``, type 1 ``coef X_u . (X_v x X_w)``; ``scaled`` terms carry one
+    ``x`` derivative and are divided by the reference stretch ``|r0_x|``. Strains (up to
+    constants, which cancel against the reference): 0 axial, 1-2 shear, 3 torsion, 4-5
+    bending, 6-8 section stretches and section shear (see :mod:`ancf.beam`)."""
+    # (type, strain, coef, scaled, u, v, w, power of 1/|d2|, power of 1/|d3|)
+    t = [(1, 0, 1.0, 1, _RX, _D2, _D3, 1, 1)]
+    rs = _RL if assumed_shear else _RX
+    t += [(0, 1, 1.0, 1, rs, _D2, 0, 1, 0), (0, 2, 1.0, 1, rs, _D3, 0, 0, 1)]
+    t += [(0, 3, 0.5, 1, _D3, _D2P, 0, 1, 1), (0, 3, -0.5, 1, _D2, _D3P, 0, 1, 1)]
+    t += [(1, 4, 1.0, 1, _D2, _D3, _D3P, 1, 2), (1, 5, -1.0, 1, _D2, _D3, _D2P, 2, 1)]
+    if enhanced:
+        t += [(0, 4, -1.0, 1, _BP, _D3, 0, 0, 1), (0, 4, -1.0, 1, _B, _D3P, 0, 0, 1),
+              (0, 5, 1.0, 1, _BP, _D2, 0, 1, 0), (0, 5, 1.0, 1, _B, _D2P, 0, 1, 0)]
+    t += [(0, 6, 0.5, 0, _D2, _D2, 0, 0, 0), (0, 7, 0.5, 0, _D3, _D3, 0, 0, 0),
+          (0, 8, 1.0, 0, _D2, _D3, 0, 0, 0)]
+    cols = list(zip(*t))
+    return (np.array(cols[0], dtype=np.int64), np.array(cols[1], dtype=np.int64),
+            np.array(cols[2], dtype=float), np.array(cols[3], dtype=np.bool_),
+            np.array(cols[4], dtype=np.int64), np.array(cols[5], dtype=np.int64),
+            np.array(cols[6], dtype=np.int64), np.array(cols[7], dtype=float),
+            np.array(cols[8], dtype=float))
+
+
+def _structural_data(model, opts: BeamOptions) -> StructuralBeam:
+    mesh = model.mesh
+    sec = model.section
+    E = sec.E
+    if sec.G is None and sec.nu is None:
+        raise ParameterError("a beam section needs Poisson's ratio nu (or G)")
+    G = sec.G if sec.G is not None else E / (2.0 * (1.0 + sec.nu))
+    A, Iy, Iz = sec.A, sec.I_y, sec.I_z
+    timo = opts.shear == "timoshenko"
+    ky, kz = (sec.k_y, sec.k_z) if timo else (1.0, 1.0)
+    J = sec.J if (timo and sec.J is not None) else Iy + Iz
+    p = float(opts.section_penalty)
+    kmod = np.array([E * A, ky * G * A, kz * G * A, G * J, E * Iy, E * Iz, p * E * A, p * E * A, p * G * A])
+    terms = _structural_terms(assumed_shear=timo, enhanced=timo)
+    L = mesh.element_lengths
+    ne = L.size
+    xg, wg = _gauss01(opts.axial_points)
+    # the bending/shear/axial strains at the Gauss points, the section strains at the nodes
+    xs = np.concatenate([xg, [0.0, 1.0]])
+    npt = xs.size
+    Nin = np.zeros((ne, npt, 8, 8))
+    a1 = np.empty(8)
+    a2 = np.empty(8)
+    for e in range(ne):  # set-up only, once per model
+        for i, x in enumerate(xs):
+            _gb.beam3243_axial(float(x), float(L[e]), 1, a1)
+            _gb.beam3243_axial(float(x), float(L[e]), 2, a2)
+            N = Nin[e, i]
+            for k in (0, 1, 4, 5):
+                N[_RX, k] = a1[k]
+            N[_RL, 1], N[_RL, 5] = 1.0 - x, x
+            N[_D2, 2], N[_D2, 6] = 1.0 - x, x
+            N[_D3, 3], N[_D3, 7] = 1.0 - x, x
+            N[_D2P, 2], N[_D2P, 6] = -1.0 / L[e], 1.0 / L[e]
+            N[_D3P, 3], N[_D3P, 7] = -1.0 / L[e], 1.0 / L[e]
+            N[_B] = N[_RX] - N[_RL]
+            for k in (0, 1, 4, 5):
+                N[_BP, k] = a2[k]
+            N[_BP, 1] += 1.0 / L[e]
+            N[_BP, 5] -= 1.0 / L[e]
+    rx0 = np.einsum("epk,eka->epa", Nin[:, :, _RX], mesh._coords)
+    j0 = np.linalg.norm(rx0, axis=2)
+    if not (j0 > 0).all():
+        raise MeshError("the beam's reference slope r_x vanishes at a quadrature point")
+    inv_j = 1.0 / j0
+    W = np.zeros((ne, npt, 9))
+    W[:, : xg.size, :6] = (wg[None, :] * L[:, None] * j0[:, : xg.size])[:, :, None] * kmod[None, None, :6]
+    W[:, xg.size :, 6:] = (0.5 * L[:, None] * j0[:, xg.size :])[:, :, None] * kmod[None, None, 6:]
+    eps0 = np.zeros((ne, npt, 9))
+    el = StructuralBeam(np.ascontiguousarray(Nin), np.ascontiguousarray(inv_j), np.ascontiguousarray(W),
+                        eps0, kmod, terms)
+    X = np.empty((8, 3))
+    g = np.empty((9, 8, 3))
+    for e in range(ne):  # reference strains (a curved reference is stress-free)
+        for i in range(npt):
+            X[:] = Nin[e, i] @ mesh._coords[e]
+            _beam_kernels._strains_structural(X, *terms, inv_j[e, i], eps0[e, i], g)
+    return el
 
 
 def _gauss01(n: int):
@@ -522,11 +637,15 @@ def _elastic_data(model, opts: BeamOptions) -> ElasticBeam:
                        np.ascontiguousarray(Wsz), float(E), float(G), Dv, float(ky), float(kz), float(kt), opts.poisson == "split")
 
 
-def _element_forces(el: ElasticBeam, coords, jac: bool):
+def _element_forces(el, coords, jac: bool):
     ne = coords.shape[0]
     f = np.empty((ne, 24))
     k = np.empty((ne, 24, 24)) if jac else np.empty((1, 24, 24))
     u = np.empty(ne)
+    if isinstance(el, StructuralBeam):
+        _beam_kernels._beam_structural(np.ascontiguousarray(coords), el.Nin, el.inv_j, el.W, el.eps0,
+                                       *el.terms, bool(jac), f, k, u)
+        return f, (k if jac else None), u
     _beam_kernels._beam_elastic(np.ascontiguousarray(coords), el.Hv, el.Wv, el.Hc, el.Wc, el.Hs,
                                 el.Ws, el.Wsz, el.E, el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split, bool(jac),
                                 f, k, u)
@@ -576,7 +695,8 @@ class BeamSystem(System):
         self._set_reduction(model)
         mesh = model.mesh
         self.options = model.beam_options
-        self.elastic = _elastic_data(model, self.options)
+        self.elastic = (_structural_data(model, self.options) if self.options.formulation == "structural"
+                        else _elastic_data(model, self.options))
         self.joints = model.kink_joints
         self.dead = DeadLoads(forces._dead_loads(model))
         k = mesh.dofs_per_node
@@ -611,8 +731,10 @@ class BeamSystem(System):
         if len(m):
             sec = self.model.section
             ip = sec.I_y + sec.I_z
-            _beam_kernels._section_moments(q, m.dofs, m.moments, sec.I_z / ip, sec.I_y / ip,
-                                           float(lam), bool(jac), fm, km)
+            # a structural beam carries the torque by the rotation of its directors alone: an
+            # equal share, no work on the section shear (ancf.beam.StructuralBeam)
+            al, be = (0.5, 0.5) if isinstance(self.elastic, StructuralBeam) else (sec.I_z / ip, sec.I_y / ip)
+            _beam_kernels._section_moments(q, m.dofs, m.moments, al, be, float(lam), bool(jac), fm, km)
             np.add.at(f, m.dofs.ravel(), fm.ravel())
         r = self.reduce(f)
         ab = None
