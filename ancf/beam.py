@@ -412,7 +412,7 @@ class BeamOptions:
     shear_points: int = 2
     shear_blend: float | None = 0.3
     section_points: int = 3
-    formulation: str = "continuum"
+    formulation: str = "structural"
     section_penalty: float = 1.0
 
     def __post_init__(self):

@@ -1,6 +1,9 @@
 """Beam3243: generated code, exact tangent, rigid motion, published benchmarks (Nachbagauer et
-al. 2011/2013 via Exudyn's ANCFBeamTest.py / ANCFBeamEigTest.py, Chrono's 3243 textbook checks)."""
+al. 2011/2013 via Exudyn's ANCFBeamTest.py / ANCFBeamEigTest.py, Chrono's 3243 textbook checks,
+Obrezkov et al. 2022's ANSYS Princeton beam) and an independent Simo-Reissner shooting solution
+(Reissner 1972, ZAMP 23:795) for both formulations."""
 
+import itertools
 import re
 
 import numpy as np
@@ -14,12 +17,42 @@ from ancf.beam import BeamMesh, BeamOptions, beam_element_forces
 from ancf.errors import MeshError, ParameterError
 
 INCH = 0.0254
+CONT = BeamOptions(formulation="continuum")
+STRUCT = BeamOptions(formulation="structural")
 
 
-def _cantilever(ne, F, opts=None, L=2.0):
+def _cantilever(ne, F, opts=CONT, L=2.0, section="fixed"):
     sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
-    m = ancf.Model(BeamMesh.straight(L, ne), sec, beam=opts).clamp(0).point_force(-1, F)
+    m = ancf.Model(BeamMesh.straight(L, ne), sec, beam=opts).clamp(0, section=section).point_force(-1, F)
     return m
+
+
+def _reissner_tip(L, EA, GAk, EI, F, q=(0.0, 0.0), M=0.0):
+    """Tip position of the planar Simo-Reissner cantilever (resultants N = EA eps, Q = GAk
+    gamma, M = EI kappa; clamp at the origin along x) under a dead tip force ``F``, a dead
+    load ``q`` per reference length and a tip moment ``M``, by shooting on the root moment:
+    ``theta' = m / EI``, ``m' = -(r' x n)``, ``r' = (1 + eps) t + gamma d``, ``n(s) = F + q (L - s)``,
+    ``eps = n . t / EA``, ``gamma = n . d / GAk``, ``m(L) = M``."""
+    from scipy.integrate import solve_ivp
+    from scipy.optimize import newton
+
+    F, q = np.asarray(F, float), np.asarray(q, float)
+
+    def rhs(s, y):
+        th, m = y[0], y[1]
+        n = F + q * (L - s)
+        t, d = np.array([np.cos(th), np.sin(th)]), np.array([-np.sin(th), np.cos(th)])
+        rp = (1 + n @ t / EA) * t + (n @ d / GAk) * d
+        return [m / EI, -(rp[0] * n[1] - rp[1] * n[0]), rp[0], rp[1]]
+
+    def end(m0):
+        return solve_ivp(rhs, (0, L), [0.0, m0, 0.0, 0.0], rtol=1e-12, atol=1e-14 * L).y[:, -1]
+
+    m_lin = F[1] * L + q[1] * L**2 / 2 + M
+    scale = abs(F[1] * L) + abs(q[1] * L**2) + abs(M)
+    m0 = newton(lambda m: end(m)[1] - M, m_lin, x1=1.01 * m_lin + 1e-3 * scale, tol=1e-12 * scale, maxiter=100)
+    assert abs(end(m0)[1] - M) < 1e-9 * scale
+    return end(m0)[2:]
 
 
 def _tip(model, steps=1):
@@ -39,7 +72,9 @@ def _random_state(model, scale, seed=0):
     return model.mesh.q + scale * rng.standard_normal(model.mesh.n_dofs)
 
 
-@pytest.mark.parametrize("opts", [BeamOptions(), BeamOptions(poisson="none"), BeamOptions(shear="continuum")])
+@pytest.mark.parametrize("opts", [CONT, BeamOptions(formulation="continuum", poisson="none"),
+                                  BeamOptions(formulation="continuum", shear="continuum"), STRUCT,
+                                  BeamOptions(formulation="structural", shear="continuum")])
 def test_tangent_equals_finite_differences(opts):
     sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
     curve = ancf.CableMesh(np.array([0.0, 0.7, 1.5]), np.array([[0, 0, 0], [0.7, 0.1, 0.0], [1.4, 0.3, 0.2]]),
@@ -87,8 +122,9 @@ def test_rigid_motion_gives_zero_force():
     arc = np.linspace(0, 1.2, 5)
     curve = ancf.CableMesh(arc, np.stack([3 * np.sin(arc / 3), 3 - 3 * np.cos(arc / 3), 0 * arc], 1),
                            np.stack([np.cos(arc / 3), np.sin(arc / 3), 0 * arc], 1))
-    for mesh in (BeamMesh.straight(2.0, 3), BeamMesh.from_curve(curve, up=(0, 0.3, 1))):
-        model = ancf.Model(mesh, sec)
+    for mesh, opts in itertools.product((BeamMesh.straight(2.0, 3), BeamMesh.from_curve(curve, up=(0, 0.3, 1))),
+                                        (CONT, STRUCT)):
+        model = ancf.Model(mesh, sec, beam=opts)
         v = mesh.q.reshape(-1, 4, 3)
         w = v.copy()
         w[:, 0] = v[:, 0] @ R.T + [1.0, -2.0, 0.5]
@@ -100,7 +136,8 @@ def test_rigid_motion_gives_zero_force():
 
 
 def test_linear_cantilever_nachbagauer():
-    """Nachbagauer et al. (2011) 1, 2, 4 elements; convergence to Timoshenko's 8.099034e-4."""
+    """Continuum: Nachbagauer et al. (2011) 1, 2, 4 elements; convergence to Timoshenko's
+    8.099034e-4."""
     paper = {1: 6.16666566e-4, 2: 7.61594059e-4, 4: 7.97825954e-4}
     for ne, uy in paper.items():
         u, _ = _tip(_cantilever(ne, (0, 62500.0, 0)))
@@ -114,10 +151,95 @@ def test_linear_cantilever_nachbagauer():
     assert err[-1] / timo < 6e-4
 
 
+def test_structural_linear_cantilever_is_exact():
+    """Structural: the tip-load Timoshenko solution (cubic deflection, quadratic section
+    rotation, constant shear) lies in the element's space: 1, 2, 4 elements give Timoshenko's
+    P L^3 / (3 E I) + P L / (k G A) (8.099034e-4) with the clamp of beam theory."""
+    sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
+    timo = 62500 * 8 / (3 * sec.E * sec.I_z) + 62500 * 2 / (sec.k_y * sec.G * sec.A)
+    assert_allclose(timo, 8.099034e-4, rtol=1e-6)
+    for ne in (1, 2, 4):
+        u, _ = _tip(_cantilever(ne, (0, 62500.0, 0), STRUCT, section="free"))
+        assert_allclose(u[1], timo, rtol=1e-6)
+
+
+def test_large_deflection_cantilever_structural():
+    """Nachbagauer et al. (2011), F = 62.5e6 N, 1024 elements: (0.15097103, 0.71056837), the
+    Simo-Reissner solution of the same section resultants (shooting: 0.1509711, 0.7105686).
+    Structural: converges to it at second order with an error constant ~100 times below
+    Exudyn's ObjectANCFBeam (benchmarks/bench_exudyn_beam.py)."""
+    sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
+    ref = _reissner_tip(2.0, sec.EA, sec.k_y * sec.G * sec.A, sec.E * sec.I_z, (0.0, 62.5e6))
+    ref = np.array([2.0 - ref[0], ref[1]])
+    assert_allclose(ref, [0.15097103, 0.71056837], rtol=2e-6)
+    ns = np.array([4, 8, 16])
+    err = []
+    for n in ns:
+        u = _tip(_cantilever(n, (0, 62.5e6, 0), STRUCT, section="free"), steps=10)[0]
+        err.append(np.hypot(-u[0] - ref[0], u[1] - ref[1]))
+    order = -np.polyfit(np.log(ns), np.log(err), 1)[0]
+    assert 1.9 < order < 2.8  # measured 2.3 (4-16), 2.0 asymptotically
+    assert err[1] < 6e-5  # Exudyn's ObjectANCFBeam at 8 elements: 4.2e-3
+    # with every gradient clamped (Model.clamp(0)) the wall cannot shear: first order
+    u = _tip(_cantilever(16, (0, 62.5e6, 0), STRUCT), steps=10)[0]
+    assert np.hypot(-u[0] - ref[0], u[1] - ref[1]) < 1e-3
+
+
+@pytest.mark.parametrize("case", ["oblique", "distributed", "moment"])
+def test_structural_against_reissner_shooting(case):
+    """Other loads and a different section, against the independent Simo-Reissner solution:
+    an oblique tip force with a compressive axial part, a heavy distributed load, a tip force
+    with a counter moment; second-order convergence, 8 elements within 1e-4 L."""
+    L = 1.5
+    sec = ancf.Section.rectangle(0.06, 0.15, E=2.1e11, nu=0.29, rho=7800)
+    sec = sec.replace(k_y=0.75)
+    EI, GAk = sec.E * sec.I_z, sec.k_y * sec.G * sec.A
+    F, q, M = np.zeros(2), np.zeros(2), 0.0
+    if case == "oblique":
+        F = 2.5 * EI / L**2 * np.array([-np.sin(0.5), np.cos(0.5)])
+    elif case == "distributed":
+        q = np.array([0.0, -4.0 * EI / L**3])
+    else:
+        F, M = np.array([0.0, 3.0 * EI / L**2]), -1.2 * EI / L
+    ref = _reissner_tip(L, sec.EA, GAk, EI, F, q, M)
+    err = []
+    ns = np.array([4, 8, 16])
+    for n in ns:
+        m = ancf.Model(BeamMesh.straight(L, n), sec, beam=STRUCT).clamp(0, section="free")
+        m.point_force(-1, (F[0], F[1], 0.0))
+        if case == "distributed":
+            m.gravity((0.0, q[1] / (sec.rho * sec.A), 0.0))
+        if M:
+            m.end_moment(-1, (0.0, 0.0, M))
+        r = ancf.solve_static(m, steps=10).mesh.r[-1]
+        err.append(np.hypot(*(r[:2] - ref)))
+    order = -np.polyfit(np.log(ns), np.log(err), 1)[0]
+    assert order > 1.8
+    assert err[1] < 1e-4 * L
+
+
+def test_end_moment_circle_structural():
+    """A tip moment bends the beam into a circular arc (Reissner: no shear, no axial force),
+    tip (sin(kL)/k, (1 - cos kL)/k): fourth-order convergence (the bubble-enhanced curvature
+    is linear per element, as the cubic cable's)."""
+    sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
+    M = 0.25 * np.pi * sec.E * sec.I_z
+    k = M / (sec.E * sec.I_z)
+    exact = np.array([np.sin(2 * k) / k, (1 - np.cos(2 * k)) / k])
+    ns = np.array([4, 8, 16])
+    err = []
+    for n in ns:
+        m = ancf.Model(BeamMesh.straight(2.0, n), sec, beam=STRUCT).clamp(0, section="free")
+        err.append(np.hypot(*(ancf.solve_static(m.end_moment(-1, (0, 0, M)), steps=5).mesh.r[-1, :2] - exact)))
+    order = -np.polyfit(np.log(ns), np.log(err), 1)[0]
+    assert order > 3.6
+    assert err[-1] < 5e-6
+
+
 def test_large_deflection_cantilever():
-    """Nachbagauer et al. (2011), F = 62.5e6 N: 1024-element (0.15097103, 0.71056837). The
-    St. Venant-Kirchhoff continuum converges to uy within 0.6 % of it (a different material
-    law at 15 % bending strain); mesh convergence is second order."""
+    """Continuum, F = 62.5e6 N: the St. Venant-Kirchhoff continuum converges to uy within
+    0.6 % of Nachbagauer et al.'s (0.15097103, 0.71056837) but ux 4.5 % off (a different
+    material law at 15 % bending strain); mesh convergence is second order."""
     us = []
     ns = [4, 8, 16, 32]
     for n in ns:
@@ -134,15 +256,16 @@ def test_bending_and_torsion_3d():
     """Nachbagauer-Gruber-Gerstmayr (2013) Table 4: tip moments Mx, My, 32 elements."""
     s = ancf.Section.rectangle(0.2, 0.4, E=2.07e11, nu=0.3, rho=1.0)
     s = s.replace(J=0.5768 * (s.I_y + s.I_z), k_y=0.8331, k_z=0.7961)
-    m = ancf.Model(BeamMesh.straight(2.0, 32), s).clamp(0).end_moment(-1, (0.5e6, 2e6, 0.0))
-    u, res = _tip(m, steps=2)
-    assert_allclose(abs(u[2]), 1.8117e-2, rtol=2e-4)
-    assert_allclose(abs(u[1]), 1.8625e-4, rtol=4e-2)
-    assert_allclose(abs(u[0]), 1.0943e-4, rtol=4e-2)
-    # the twist is Saint-Venant's M L / (G J) (small torque: linear)
-    m = ancf.Model(BeamMesh.straight(2.0, 8), s).clamp(0).end_moment(-1, (500.0, 0, 0))
-    ry = ancf.solve_static(m, steps=1).mesh.r_y[-1]
-    assert_allclose(np.arctan2(ry[2], ry[1]), 500 * 2 / (s.G * s.J), rtol=1e-6)
+    for opts, tol in ((CONT, 4e-2), (STRUCT, 3e-3)):
+        m = ancf.Model(BeamMesh.straight(2.0, 32), s, beam=opts).clamp(0).end_moment(-1, (0.5e6, 2e6, 0.0))
+        u, res = _tip(m, steps=2)
+        assert_allclose(abs(u[2]), 1.8117e-2, rtol=2e-4)
+        assert_allclose(abs(u[1]), 1.8625e-4, rtol=tol)
+        assert_allclose(abs(u[0]), 1.0943e-4, rtol=tol)
+        # the twist is Saint-Venant's M L / (G J) (small torque: linear)
+        m = ancf.Model(BeamMesh.straight(2.0, 8), s, beam=opts).clamp(0).end_moment(-1, (500.0, 0, 0))
+        ry = ancf.solve_static(m, steps=1).mesh.r_y[-1]
+        assert_allclose(np.arctan2(ry[2], ry[1]), 500 * 2 / (s.G * s.J), rtol=1e-6)
 
 
 def test_poisson_locking_remedy():
@@ -151,27 +274,29 @@ def test_poisson_locking_remedy():
     exact = 2e6 * 4 / (2 * s.E * s.I_y)
     out = {}
     for p in ("split", "none"):
-        m = ancf.Model(BeamMesh.straight(2.0, 8), s, beam=BeamOptions(poisson=p)).clamp(0)
+        m = ancf.Model(BeamMesh.straight(2.0, 8), s, beam=BeamOptions(formulation="continuum", poisson=p)).clamp(0)
         out[p] = abs(_tip(m.end_moment(-1, (0, 2e6, 0)))[0][2])
     assert_allclose(out["split"], exact, rtol=1e-3)
     assert out["none"] < 0.8 * exact
 
 
-def test_thick_beam_eigenfrequencies():
+@pytest.mark.parametrize("opts", [CONT, STRUCT])
+def test_thick_beam_eigenfrequencies(opts):
     """Exudyn ANCFBeamEigTest (Nachbagauer et al. 2013): 256-element reference."""
     s = ancf.Section.rectangle(0.4, 0.4, E=1e9, nu=0.3, rho=7850)
     s = s.replace(J=0.8436 * (s.I_y + s.I_z))
     mesh = BeamMesh.straight(2.0, 32)
     k, n = mesh.dofs_per_node, mesh.n_nodes
-    m = ancf.Model(mesh, s).pin(0).fix([(n - 1) * k + 1, (n - 1) * k + 2])
+    m = ancf.Model(mesh, s, beam=opts).pin(0).fix([(n - 1) * k + 1, (n - 1) * k + 2])
     om = ancf.eigen(m, n=10)[0]
     om = om[om > 1.0]
     assert_allclose(om[:6], [95.635645, 95.635645, 280.322475, 319.346597, 332.254249, 332.254249],
                     rtol=2e-3)
 
 
+@pytest.mark.parametrize("opts", [CONT, STRUCT])
 @pytest.mark.parametrize("case", ["axial", "tip", "gravity", "torsion"])
-def test_chrono_textbook_checks(case):
+def test_chrono_textbook_checks(case, opts):
     """Chrono utest_FEA_ANCFbeam_3243_Formulation: 20 elements, L = 20 in, Al 7075, < 2 %."""
     L = 20 * INCH
     E, nu, rho = 71.7e9, 0.33, 2810.0
@@ -181,7 +306,7 @@ def test_chrono_textbook_checks(case):
         s = ancf.Section.rectangle(0.125 * INCH, 0.5 * INCH, E=E, nu=nu, rho=rho)
     else:
         s = ancf.Section.rectangle(0.5 * INCH, 0.125 * INCH, E=E, nu=nu, rho=rho)
-    m = ancf.Model(BeamMesh.straight(L, 20), s).clamp(0)
+    m = ancf.Model(BeamMesh.straight(L, 20), s, beam=opts).clamp(0)
     if case == "axial":
         u, _ = _tip(m.point_force(-1, (10.0, 0, 0)))
         assert_allclose(u[0], 10 * L / (E * s.A), rtol=0.02)
@@ -246,6 +371,10 @@ def test_mesh_helpers_and_bad_input():
         BeamMesh(np.array([0.0, 1.0, 1.0]), *(np.zeros((3, 3)),) * 4)
     with pytest.raises(ParameterError, match="poisson"):
         BeamOptions(poisson="maybe")
+    with pytest.raises(ParameterError, match="formulation"):
+        BeamOptions(formulation="shell")
+    with pytest.raises(ParameterError, match="-1.0"):
+        BeamOptions(section_penalty=-1.0)
     sec = ancf.Section(E=1e9, A=0.01, I=1e-5)
     with pytest.raises(ParameterError, match="Poisson"):
         ancf.Model(BeamMesh.straight(1.0, 2), sec).system()
@@ -292,20 +421,23 @@ def test_beam_theory_clamp_leaves_the_section_free():
     for sec_ in ("fixed", "free"):
         r = []
         for ne in (4, 8, 16):
-            m = ancf.Model(BeamMesh.straight(L, ne), s).clamp(0, section=sec_).point_force(-1, (10.0, 0, 0))
+            m = ancf.Model(BeamMesh.straight(L, ne), s, beam=CONT).clamp(0, section=sec_).point_force(-1, (10.0, 0, 0))
             r.append((ancf.solve_static(m, steps=1).mesh.r[-1, 0] - L) / (10 * L / (E * s.A)))
         ratios[sec_] = np.array(r)
     assert_allclose(ratios["free"], 1.0, rtol=1e-4)
     err = 1.0 - ratios["fixed"]
     assert_allclose(np.polyfit(np.log([4, 8, 16]), np.log(err), 1)[0], -1.0, atol=0.1)
-    m = ancf.Model(BeamMesh.straight(L, 4), s).clamp(0, section="free").end_moment(-1, (0.5, 0.2, 0.3))
-    res = ancf.solve_static(m, steps=1).mesh
-    assert abs(res.r_y[0] @ res.r_x[0]) < 1e-12 and abs(res.r_z[0] @ res.r_x[0]) < 1e-12
+    for opts in (CONT, STRUCT):
+        m = ancf.Model(BeamMesh.straight(L, 4), s, beam=opts).clamp(0, section="free")
+        res = ancf.solve_static(m.end_moment(-1, (0.5, 0.2, 0.3)), steps=1).mesh
+        assert abs(res.r_y[0][0]) < 1e-12 and abs(res.r_z[0][0]) < 1e-12  # normal to t0 = e_x
+        assert abs(res.r_y[0][2] - res.r_z[0][1]) < 1e-12  # no twist
     with pytest.raises(ParameterError, match="section"):
         ancf.Model(BeamMesh.straight(L, 4), s).clamp(0, section="loose")
 
 
-def test_princeton_beam_against_ansys():
+@pytest.mark.parametrize("opts", [CONT, STRUCT])
+def test_princeton_beam_against_ansys(opts):
     """Princeton beam (Dowell & Traybar), F = 8.896 N at beta = 0, 45, 90 deg against the
     ANSYS beam values of Obrezkov et al. (2022, Nonlinear Dyn 109), 32 elements."""
     s = ancf.Section.rectangle(12.3777e-3, 3.2024e-3, E=71.7e9, nu=0.31, rho=2700)
@@ -313,7 +445,7 @@ def test_princeton_beam_against_ansys():
     ref = {0: (1.071418e-2, 0.0), 45: (8.837226e-3, 0.1089879), 90: (0.0, 0.1462460)}
     for deg, (uy, uz) in ref.items():
         b = np.radians(deg)
-        m = ancf.Model(BeamMesh.straight(0.508, 32), s).clamp(0)
+        m = ancf.Model(BeamMesh.straight(0.508, 32), s, beam=opts).clamp(0)
         m.point_force(-1, 8.896 * np.array([0.0, -np.cos(b), np.sin(b)]))
         u = _tip(m, steps=10)[0]
         assert_allclose(abs(u[1]), uy, rtol=2e-2, atol=1e-9)
