@@ -1,4 +1,4 @@
-"""Fully parameterised ANCF beams: ``Beam3243`` meshes and their continuum-mechanics forces.
+"""Fully parameterised ANCF beams: ``Beam3243`` meshes, their structural and continuum elastic forces.
 
 A :class:`BeamMesh` is a chain of two-node :class:`~ancf.elements.Beam3243` elements with the
 nodal vectors ``r``, ``r_x``, ``r_y``, ``r_z`` (24 coordinates per element). The position of a
@@ -13,12 +13,44 @@ z`` (Gerstmayr & Shabana, ECCOMAS Multibody Dynamics 2005; Chrono's
 :meth:`~ancf.Model.system` is then a :class:`BeamSystem`, and ``solve_static``,
 ``solve_dynamic`` and ``eigen`` take it unchanged.
 
-Elastic force (general continuum mechanics, St. Venant-Kirchhoff; Shabana, *Computational
-Continuum Mechanics*, 2008, ch. 7): ``F = (dr/dX)(dr0/dX)^-1``, ``E = (F^T F - I) / 2``,
-``U = int_V E : D : E / 2 dV`` with the isotropic ``D``; force ``dU/dq`` and exact tangent
-``d2U/dq2`` (material plus geometric part) from :func:`ancf._beam_kernels._beam_elastic`.
-A curved reference is stress-free (``F = I`` there). Locking remedies (see
-``docs/beam.md`` for numbers):
+Two elastic forces, chosen by :class:`BeamOptions` ``formulation`` (numbers in
+``docs/beam.md``):
+
+**Structural (default, ``formulation="structural"``)**: a Simo-Reissner-type beam on the 3243
+kinematics (Reissner 1972, ZAMP 23:795; Simo 1985, CMAME 49:55; with ANCF section vectors as
+in Nachbagauer, Gruber & Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004), integrated along
+the axis only (no section quadrature, no Poisson locking: a beam has no transverse stress).
+With the section directors ``a = r_y / |r_y|``, ``c = r_z / |r_z|``, ``n = a x c`` and the
+reference stretch ``j = |r0_x|``, the strains per reference arc length are
+
+- axial ``Gamma_1 = r_x . n / j`` and shear ``Gamma_2 = r_l . a / j``, ``Gamma_3 = r_l . c / j``,
+  ``r_l`` the linear interpolation of the nodal slopes (an assumed shear strain);
+- torsion ``K_1 = (c . a' - a . c') / (2 j)`` and bending
+  ``K_2 = (n . c' - (b . c)') / j``, ``K_3 = (-n . a' + (b . a)') / j``, the section
+  curvature plus the rotation of the centreline's slope bubble ``b = r_x - r_l``;
+- section stretches ``(|r_y|^2 - 1) / 2``, ``(|r_z|^2 - 1) / 2`` and shear ``r_y . r_z`` at
+  the nodes, a penalty ``section_penalty`` times ``E A``, ``E A``, ``G A``;
+
+energy ``1/2 int (EA G1^2 + k_y GA G2^2 + k_z GA G3^2 + GJ K1^2 + EI_y K2^2 + EI_z K3^2) ds``
+relative to the reference (a curved reference is stress-free), 3-point Gauss rule. The
+enhancement makes the section rotation ``theta_lin + (phi - phi_lin)`` (``phi`` the
+centreline's slope angle): the tip-load Timoshenko solution (cubic deflection, quadratic
+rotation, constant shear) is exact with one element, the thin limit is the cubic Euler-Bernoulli
+element (curvature linear per element, the end-moment circle converges at fourth order), and
+large deflections converge at second order with an error about 100 times below Exudyn's
+``ObjectANCFBeam``. The clamp of beam theory fixes ``r``, ``r_y``, ``r_z`` and leaves the slope
+``r_x`` free (``Model.clamp(i, section="free")``): with every gradient fixed the beam cannot
+shear at the wall (first-order convergence). ``structural_strains="plain"``: the shear from
+``r_x`` and the curvature from the section vectors only (Exudyn-like, second order with the
+larger constant). Exact tangent from :func:`ancf._beam_kernels._beam_structural`.
+
+**Continuum (``formulation="continuum"``)**: general continuum mechanics, St. Venant-Kirchhoff
+(Shabana, *Computational Continuum Mechanics*, 2008, ch. 7): ``F = (dr/dX)(dr0/dX)^-1``,
+``E = (F^T F - I) / 2``, ``U = int_V E : D : E / 2 dV`` with the isotropic ``D``; force
+``dU/dq`` and exact tangent ``d2U/dq2`` (material plus geometric part) from
+:func:`ancf._beam_kernels._beam_elastic`. At finite strain this is a different model from a
+Reissner beam (the large-deflection cantilever: ux 4.5 % above the Reissner value). Locking
+remedies (see ``docs/beam.md`` for numbers):
 
 - **Poisson locking** (``poisson="split"``, default): the linear cross-section field cannot
   show the thickness change of bending, so the full ``D`` makes bending too stiff by up to
@@ -26,7 +58,7 @@ A curved reference is stress-free (``F = I`` there). Locking remedies (see
   0.75 of beam theory at any element count). The normal block of ``D`` is split into ``diag(E)``,
   integrated over the volume, and the Poisson part ``D_v = D_nn - diag(E)``, integrated on
   the centreline only (the split of Chrono's 3243 and 3333, after Nachbagauer, Gruber &
-  Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004). ``poisson="none"``: full ``D``.
+  Gerstmayr 2013). ``poisson="none"``: full ``D``.
 - **Shear and cross-section locking / torsion** (``shear="timoshenko"``, default): the
   transverse shear strains ``gamma_xy``, ``gamma_xz`` are split into their centreline value,
   integrated on the centreline (reduced 2-point Gauss rule along the axis, stabilised by a
@@ -36,7 +68,7 @@ A curved reference is stress-free (``F = I`` there). Locking remedies (see
   Saint-Venant ``G J`` instead of the warping-free ``G I_p``. ``shear="continuum"``: plain
   continuum shear (``k = k_t = 1``, full axial rule).
 
-Sections: the volume integral uses ``n x n`` Gauss points over the equivalent rectangle of the
+Continuum sections: the volume integral uses ``n x n`` Gauss points over the equivalent rectangle of the
 section (``b_y = sqrt(12 I_z / A)``, ``b_z = sqrt(12 I_y / A)``, so ``A``, ``I_y``, ``I_z``
 are exact; exact for a rectangle). ``I_y = int z^2 dA``, ``I_z = int y^2 dA``.
 """
@@ -371,13 +403,30 @@ def _clamp_rows(model, i: int) -> list:
 class BeamOptions:
     """Formulation options of a beam :class:`ancf.Model` (``Model(..., beam=BeamOptions())``).
 
+    The default is the structural formulation; ``BeamOptions(formulation="continuum")`` is
+    the St. Venant-Kirchhoff continuum.
+
     Parameters
     ----------
+    formulation : {"structural", "continuum"}
+        Elastic force (see :mod:`ancf.beam`): the Simo-Reissner-type structural beam
+        (default: a beam model, converges to Reissner's solution, ~100 times more accurate
+        per coordinate than Exudyn's ObjectANCFBeam on the large-deflection cantilever), or
+        the St. Venant-Kirchhoff continuum with the locking remedies below.
+    structural_strains : {"enhanced", "plain"}
+        Structural only: the assumed shear from the nodal slopes and the bending curvature
+        enhanced by the slope bubble (default), or shear from ``r_x`` and curvature from
+        the section vectors alone.
+    section_penalty : float
+        Structural only: stiffness factor of the section's stretches (``E A``) and shear
+        (``G A``) at the nodes (default 1; the strains do not depend on them to first order).
     poisson : {"split", "none"}
-        Poisson-locking remedy (see :mod:`ancf.beam`): the elasticity split, or none.
+        Continuum only: Poisson-locking remedy, the elasticity split, or none.
     shear : {"timoshenko", "continuum"}
-        Transverse shear on the centreline with ``k_y``, ``k_z`` and the torsion factor
-        ``k_t = J / (I_y + I_z)``, or plain continuum shear.
+        Shear factors ``k_y``, ``k_z`` and the Saint-Venant torsion constant ``J`` of the
+        section, or ``k = 1`` and ``G I_p`` (continuum: also plain continuum shear at the
+        volume points instead of the centreline shear with the torsion factor
+        ``k_t = J / (I_y + I_z)``).
     axial_points : int
         Gauss points along the axis for the volume terms (default 3).
     shear_points : int
@@ -391,19 +440,25 @@ class BeamOptions:
         nodal positions fixed); ``theta`` gives it a bending-scale stiffness (no locking for
         slender elements) and turns to the full rule for stocky ones. ``None``: the plain rule.
     section_points : int
-        Gauss points per direction over the equivalent rectangle (default 3: exact).
+        Continuum: Gauss points per direction over the equivalent rectangle (default 3: exact).
+
+    Notes
+    -----
+    ``axial_points`` applies to both formulations; ``shear_points``, ``shear_blend``,
+    ``section_points`` and ``poisson`` to the continuum only.
 
     Examples
     --------
     >>> import ancf
     >>> sec = ancf.Section.rectangle(0.2, 0.4, E=2.07e11, nu=0.3, rho=1.0)
     >>> tips = []
-    >>> for opts in (BeamOptions(), BeamOptions(poisson="none")):
+    >>> for opts in (BeamOptions(), BeamOptions(formulation="continuum"),
+    ...              BeamOptions(formulation="continuum", poisson="none")):
     ...     m = ancf.Model(BeamMesh.straight(2.0, 8), sec, beam=opts).clamp(0)
     ...     res = ancf.solve_static(m.end_moment(-1, (0.0, 2e6, 0.0)), steps=1)
     ...     tips.append(round(float(-res.mesh.r[-1, 2] / (2e6 * 4 / (2 * sec.E * sec.I_y))), 3))
-    >>> tips  # tip deflection / beam theory: Poisson locking without the split
-    [1.0, 0.743]
+    >>> tips  # tip deflection / beam theory: Poisson locking of the continuum without the split
+    [1.0, 1.0, 0.743]
     """
 
     poisson: str = "split"
@@ -413,9 +468,12 @@ class BeamOptions:
     shear_blend: float | None = 0.3
     section_points: int = 3
     formulation: str = "structural"
+    structural_strains: str = "enhanced"
     section_penalty: float = 1.0
 
     def __post_init__(self):
+        if self.structural_strains not in ("enhanced", "plain"):
+            raise ParameterError(f"structural_strains must be 'enhanced' or 'plain', got {self.structural_strains!r}")
         if self.formulation not in ("continuum", "structural"):
             raise ParameterError(f"formulation must be 'continuum' or 'structural', got {self.formulation!r}")
         if (isinstance(self.section_penalty, bool) or not isinstance(self.section_penalty, (int, float))
@@ -516,7 +574,8 @@ def _structural_data(model, opts: BeamOptions) -> StructuralBeam:
     J = sec.J if (timo and sec.J is not None) else Iy + Iz
     p = float(opts.section_penalty)
     kmod = np.array([E * A, ky * G * A, kz * G * A, G * J, E * Iy, E * Iz, p * E * A, p * E * A, p * G * A])
-    terms = _structural_terms(assumed_shear=timo, enhanced=timo)
+    enh = opts.structural_strains == "enhanced"
+    terms = _structural_terms(assumed_shear=enh, enhanced=enh)
     L = mesh.element_lengths
     ne = L.size
     xg, wg = _gauss01(opts.axial_points)

@@ -1,12 +1,22 @@
-"""Large-deflection shear-deformable cantilever: ancf Beam3243 against Exudyn's ObjectANCFBeam.
+"""Large-deflection shear-deformable cantilevers: ancf Beam3243 against Exudyn's ObjectANCFBeam.
 
-Case (Nachbagauer, Pechstein, Irschik & Gerstmayr 2011; Exudyn TestModels/ANCFBeamTest.py case
-1): L = 2 m, section 0.5 m (load direction) x 0.1 m, E = 2.07e11 Pa, nu = 0.3, Cowper shear
-factors, tip force 62.5e6 N, static. Each code's error is taken against its own converged
-solution (``--ref-elements``), since the two solve different continuum models (St.
-Venant-Kirchhoff continuum versus Exudyn's structural-mechanics strains); the paper's
-1024-element value (0.15097103, 0.71056837) is printed for both. Run:
-``python benchmarks/bench_exudyn_beam.py --help``.
+Cases (static, dead tip force, clamped at node 0):
+
+- ``tip`` (Nachbagauer, Pechstein, Irschik & Gerstmayr 2011; Exudyn TestModels/ANCFBeamTest.py
+  case 1): L = 2 m, section 0.5 m (load direction y) x 0.1 m, E = 2.07e11 Pa, nu = 0.3, Cowper
+  shear factors, tip force 62.5e6 N along y; paper (1024 el) (0.15097103, 0.71056837);
+- ``oblique``: L = 1.5 m, 0.06 m (y) x 0.15 m, E = 2.1e11, nu = 0.29, k_y = 0.75, a tip force
+  2.5 E I_z / L^2 at 0.5 rad from y towards -x (a compressive axial part);
+- ``princeton``: the Princeton beam (Dowell & Traybar), L = 0.508, 12.3777 mm (y) x 3.2024 mm,
+  Al, k = 1, J = 0.198 (I_y + I_z), F = 8.896 N at 45 deg out of the stiff plane (3D:
+  bending about both axes and twist).
+
+Reference: the planar cases against the Simo-Reissner solution of the same section resultants
+(shooting, Reissner 1972, ZAMP 23:795), which both codes' structural strains converge to; the
+3D case each code against its own ``--ref-elements`` solution (the difference of the two
+converged values is printed). The continuum formulation (St. Venant-Kirchhoff) converges to
+another model and is measured against its own converged solution. Error: Euclidean norm of the
+tip displacement error. Run: ``python benchmarks/bench_exudyn_beam.py --help``.
 """
 
 from __future__ import annotations
@@ -23,60 +33,83 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import ancf  # noqa: E402
 from ancf.beam import BeamMesh, BeamOptions  # noqa: E402
 
-L, H, W, E, NU, F = 2.0, 0.5, 0.1, 2.07e11, 0.3, 62.5e6
 PAPER = np.array([0.15097103, 0.71056837])
 
 
-def ours(n, steps, formulation="structural", clamp="section"):
-    """Beam3243; ((ux, uy) shortening positive, seconds of set-up plus solve, coordinates).
+def case_data(name):
+    """Length, section (width along y, height along z), E, nu, shear factor k, torsion
+    constant J (None: Saint-Venant's of the rectangle) and tip force (3,) of a case."""
+    if name == "tip":
+        return dict(L=2.0, b=0.5, h=0.1, E=2.07e11, nu=0.3, k=None, J=None, F=np.array([0.0, 62.5e6, 0.0]))
+    if name == "oblique":
+        b, h, E = 0.06, 0.15, 2.1e11
+        f = 2.5 * E * h * b**3 / 12 / 1.5**2
+        return dict(L=1.5, b=b, h=h, E=E, nu=0.29, k=0.75, J=None, F=f * np.array([-np.sin(0.5), np.cos(0.5), 0.0]))
+    b, h = 12.3777e-3, 3.2024e-3
+    beta = np.radians(45.0)
+    return dict(L=0.508, b=b, h=h, E=71.7e9, nu=0.31, k=1.0, J=0.198 * (b * h**3 + h * b**3) / 12,
+                F=8.896 * np.array([0.0, -np.cos(beta), np.sin(beta)]))
+
+
+def section(c):
+    sec = ancf.Section.rectangle(c["b"], c["h"], E=c["E"], nu=c["nu"], rho=7800)
+    kw = {}
+    if c["k"] is not None:
+        kw.update(k_y=c["k"], k_z=c["k"])
+    if c["J"] is not None:
+        kw.update(J=c["J"])
+    return sec.replace(**kw) if kw else sec
+
+
+def ours(c, n, steps, formulation="structural", clamp="section"):
+    """Beam3243: (tip displacement (3,), seconds of set-up plus solve, coordinates).
 
     ``clamp="section"``: ``r``, ``r_y``, ``r_z`` of node 0 fixed, ``r_x`` free (the clamp of
     beam theory: the section is fixed, the centreline may shear at the wall, as Exudyn's
     clamp of its r, r_y, r_z); ``"all"``: every gradient fixed (``Model.clamp(0)``)."""
-    sec = ancf.Section.rectangle(H, W, E=E, nu=NU, rho=7800)
+    sec = section(c)
     t0 = time.perf_counter()
-    m = ancf.Model(BeamMesh.straight(L, n), sec, beam=BeamOptions(formulation=formulation))
+    m = ancf.Model(BeamMesh.straight(c["L"], n), sec, beam=BeamOptions(formulation=formulation))
     m = m.fix([0, 1, 2, 6, 7, 8, 9, 10, 11]) if clamp == "section" else m.clamp(0)
-    m = m.point_force(-1, (0, F, 0))
+    m = m.point_force(-1, c["F"])
     res = ancf.solve_static(m, steps=steps)
     t = time.perf_counter() - t0
-    u = res.mesh.r[-1] - m.mesh.r[-1]
-    return np.array([-u[0], u[1]]), t, m.mesh.n_dofs
+    return res.mesh.r[-1] - m.mesh.r[-1], t, m.mesh.n_dofs
 
 
-def exudyn_beam(n, steps):
+def exudyn_beam(c, n, steps):
     """Exudyn ObjectANCFBeam (NodePointSlope23: r, r_y, r_z), all 9 coordinates of node 0
-    fixed, tip force on the last node; section stiffness diag(EA, GA ks, GA ks, GJ, EI_y,
-    EI_z) with J = I_y + I_z (Exudyn TestModels/ANCFBeamTest.py)."""
+    fixed, tip force on the last node; section stiffness diag(EA, GA k_y, GA k_z, GJ, EI_y,
+    EI_z) with the same data as ours (Exudyn TestModels/ANCFBeamTest.py); (tip displacement,
+    seconds, coordinates)."""
     import exudyn as exu
     from exudyn.itemInterface import (CoordinateConstraint, Force, MarkerNodeCoordinate,
                                       MarkerNodePosition, NodePointGround, NodePointSlope23,
                                       ObjectANCFBeam)
 
-    A, Iz, Iy = H * W, W * H**3 / 12, H * W**3 / 12
-    G = E / (2 * (1 + NU))
-    ks = 10 * (1 + NU) / (12 + 11 * NU)
-    J = Iy + Iz
+    sec = section(c)
+    E, L, F = c["E"], c["L"], c["F"]
+    A, Iz, Iy, G, J = sec.A, sec.I_z, sec.I_y, sec.G, sec.J
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()
-    sec = exu.BeamSection()
-    sec.stiffnessMatrix = np.diag([E * A, G * A * ks, G * A * ks, G * J, E * Iy, E * Iz])
-    sec.inertia = np.diag([7800 * J, 7800 * Iy, 7800 * Iz])
-    sec.massPerLength = 7800 * A
+    bs = exu.BeamSection()
+    bs.stiffnessMatrix = np.diag([E * A, G * A * sec.k_y, G * A * sec.k_z, G * J, E * Iy, E * Iz])
+    bs.inertia = np.diag([7800 * (Iy + Iz), 7800 * Iy, 7800 * Iz])
+    bs.massPerLength = 7800 * A
     t0 = time.perf_counter()
     le = L / n
     nodes = [mbs.AddNode(NodePointSlope23(referenceCoordinates=[i * le, 0, 0, 0, 1, 0, 0, 0, 1]))
              for i in range(n + 1)]
     for i in range(n):
         mbs.AddObject(ObjectANCFBeam(nodeNumbers=[nodes[i], nodes[i + 1]], length=le,
-                                     sectionData=sec, crossSectionPenaltyFactor=[1, 1, 1]))
+                                     sectionData=bs, crossSectionPenaltyFactor=[1, 1, 1]))
     ground = mbs.AddNode(NodePointGround())
     m_ground = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
-    for c in range(9):
-        mc = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nodes[0], coordinate=c))
+    for k in range(9):
+        mc = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nodes[0], coordinate=k))
         mbs.AddObject(CoordinateConstraint(markerNumbers=[m_ground, mc]))
     mt = mbs.AddMarker(MarkerNodePosition(nodeNumber=nodes[-1]))
-    mbs.AddLoad(Force(markerNumber=mt, loadVector=[0, F, 0]))
+    mbs.AddLoad(Force(markerNumber=mt, loadVector=list(F)))
     mbs.Assemble()
     s = exu.SimulationSettings()
     s.solution.file.write = False
@@ -85,47 +118,50 @@ def exudyn_beam(n, steps):
     s.staticSolver.numberOfLoadSteps = steps
     s.staticSolver.verboseMode = 0
     s.staticSolver.newton.relativeTolerance = 1e-10
-    s.staticSolver.newton.absoluteTolerance = 1e-10 * F
+    # relative to the load, floored above the round-off of the stiffness (thin sections)
+    s.staticSolver.newton.absoluteTolerance = 1e-10 * max(float(np.linalg.norm(F)), 1e-4 * E * A)
     mbs.SolveStatic(s)
     t = time.perf_counter() - t0
     u = np.asarray(mbs.GetNodeOutput(nodes[-1], exu.OutputVariableType.Displacement))
-    return np.array([-u[0], u[1]]), t, len(mbs.systemData.GetODE2Coordinates())
+    return u, t, len(mbs.systemData.GetODE2Coordinates())
 
 
-def reissner_tip(steps=None):
-    """Tip (ux shortening, uy) of the planar geometrically exact (Simo-Reissner) cantilever with
-    the same section resultants (``N = EA eps``, ``Q = k G A gamma``, ``M = E I kappa``) under
-    the dead tip load: shooting on ``theta'(0)`` with ``EI theta'' = -F [(1 + eps) cos theta -
-    gamma sin theta]``, ``eps = F sin(theta) / EA``, ``gamma = F cos(theta) / (k G A)``,
-    ``theta'(L) = 0`` (Reissner 1972, ZAMP 23:795; Simo 1985)."""
+def reissner_tip(c):
+    """Tip displacement (3,) of the planar Simo-Reissner cantilever with the case's section
+    resultants (``N = EA eps``, ``Q = k G A gamma``, ``M = E I_z kappa``) under the dead tip
+    force: shooting on the root moment of ``theta' = m / EI``, ``m' = -(r' x F)``,
+    ``r' = (1 + eps) t + gamma d``, ``eps = F . t / EA``, ``gamma = F . d / (k G A)``,
+    ``m(L) = 0`` (Reissner 1972; Simo 1985)."""
     from scipy.integrate import solve_ivp
-    from scipy.optimize import brentq
+    from scipy.optimize import newton
 
-    A, I = H * W, W * H**3 / 12
-    G = E / (2 * (1 + NU))
-    ks = 10 * (1 + NU) / (12 + 11 * NU)
+    sec = section(c)
+    L, F = c["L"], c["F"][:2]
+    EA, GAk, EI = sec.EA, sec.k_y * sec.G * sec.A, sec.E * sec.I_z
 
     def rhs(x, y):
-        th, m = y[0], y[1]
-        eps, gam = F * np.sin(th) / (E * A), F * np.cos(th) / (ks * G * A)
-        rx = (1 + eps) * np.cos(th) - gam * np.sin(th)
-        ry = (1 + eps) * np.sin(th) + gam * np.cos(th)
-        return [m / (E * I), -F * rx, rx, ry]
+        th = y[0]
+        t, d = np.array([np.cos(th), np.sin(th)]), np.array([-np.sin(th), np.cos(th)])
+        rp = (1 + F @ t / EA) * t + (F @ d / GAk) * d
+        return [y[1] / EI, -(rp[0] * F[1] - rp[1] * F[0]), rp[0], rp[1]]
 
     def end(m0):
-        return solve_ivp(rhs, (0, L), [0, m0, 0, 0], rtol=1e-12, atol=1e-14).y[:, -1]
+        return solve_ivp(rhs, (0, L), [0, m0, 0, 0], rtol=1e-12, atol=1e-14 * L).y[:, -1]
 
-    m0 = brentq(lambda m: end(m)[1], 0.0, 2 * F * L, xtol=1e-6)
+    m0 = newton(lambda m: end(m)[1], F[1] * L, x1=1.01 * F[1] * L, tol=1e-12 * abs(F[1] * L))
     y = end(m0)
-    return np.array([L - y[2], y[3]])
+    return np.array([y[2] - L, y[3], 0.0])
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--case", choices=["tip", "oblique", "princeton"], default="tip",
+                   help="load case (default tip, the paper's)")
     p.add_argument("--elements", type=int, nargs="+", default=[8, 32, 128],
                    help="element counts to compare (default 8 32 128)")
     p.add_argument("--ref-elements", type=int, default=256,
-                   help="element count of the continuum formulation's own converged solution (default 256)")
+                   help="element count of a code's own converged solution where there is no "
+                        "Reissner solution (3D case, continuum formulation) (default 256)")
     p.add_argument("--steps", type=int, default=10, help="load steps, both codes (default 10)")
     p.add_argument("--formulation", choices=["structural", "continuum"], default="structural",
                    help="ancf beam formulation (default structural)")
@@ -134,29 +170,47 @@ def main(argv=None):
                         "all = every gradient fixed, Model.clamp(0) (default section)")
     a = p.parse_args(argv)
     try:
-        import exudyn  # noqa: F401
+        import exudyn
     except ImportError:
         print("exudyn is not installed: pip install exudyn to run this benchmark")
         return {}
+    c = case_data(a.case)
 
     def run(n):
-        return ours(n, a.steps, a.formulation, a.clamp)
+        return ours(c, n, a.steps, a.formulation, a.clamp)
 
     run(2)  # numba compilation outside the timing
-    exact = reissner_tip()
-    ref_o = exact if a.formulation == "structural" else run(a.ref_elements)[0]
-    print(f"Simo-Reissner solution (ux, uy) {exact}, paper (1024 el) {PAPER}; "
-          f"ancf ({a.formulation}, clamp {a.clamp}) error against {ref_o}, Exudyn against the Reissner solution")
+    planar = a.case != "princeton"
+    exact = reissner_tip(c) if planar else None
+    ref_o = exact if (planar and a.formulation == "structural") else run(a.ref_elements)[0]
+    if planar:
+        ref_x = exact
+    else:
+        try:
+            ref_x = exudyn_beam(c, a.ref_elements, a.steps)[0]
+        except exudyn.SolverError:
+            print(f"Exudyn's static solver fails at {a.ref_elements} elements: its error is taken "
+                  "against ancf's converged solution")
+            ref_x = ref_o
+    print(f"case {a.case}: reference tip displacement ancf ({a.formulation}, clamp {a.clamp}) {ref_o}, "
+          f"Exudyn {ref_x}" + (f" (Simo-Reissner; paper 1024 el: ux {-PAPER[0]}, uy {PAPER[1]})"
+                               if a.case == "tip" else ""))
+    if not planar:
+        print(f"difference of the two converged solutions: {np.linalg.norm(ref_o - ref_x):.3e}")
     out = {}
     print(f"{'ne':>5} {'coords a/x':>11} {'err ancf':>10} {'err exu':>10} {'err ancf@=coords':>22} "
           f"{'t ancf [s]':>10} {'t exu [s]':>10} {'ratio':>6} {'ratio@=coords':>13}")
     for n in a.elements:
         uo, to, no = run(n)
-        ux, tx, nx = exudyn_beam(n, a.steps)
+        try:
+            ux, tx, nx = exudyn_beam(c, n, a.steps)
+        except exudyn.SolverError:
+            print(f"{n:5d} Exudyn's static solver fails")
+            continue
         n_eq = max(1, round((nx / 12) - 1))  # ancf elements with about Exudyn's coordinates
         ue, te, _ = run(n_eq)
         eo = float(np.linalg.norm(uo - ref_o))
-        ex = float(np.linalg.norm(ux - exact))
+        ex = float(np.linalg.norm(ux - ref_x))
         ee = float(np.linalg.norm(ue - ref_o))
         print(f"{n:5d} {no:5d}/{nx:5d} {eo:10.3e} {ex:10.3e} {ee:10.3e} ({n_eq:4d} el) "
               f"{to:10.4f} {tx:10.4f} {to / tx:6.2f} {te / tx:13.2f}")

@@ -74,7 +74,7 @@ def _random_state(model, scale, seed=0):
 
 @pytest.mark.parametrize("opts", [CONT, BeamOptions(formulation="continuum", poisson="none"),
                                   BeamOptions(formulation="continuum", shear="continuum"), STRUCT,
-                                  BeamOptions(formulation="structural", shear="continuum")])
+                                  BeamOptions(formulation="structural", structural_strains="plain")])
 def test_tangent_equals_finite_differences(opts):
     sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
     curve = ancf.CableMesh(np.array([0.0, 0.7, 1.5]), np.array([[0, 0, 0], [0.7, 0.1, 0.0], [1.4, 0.3, 0.2]]),
