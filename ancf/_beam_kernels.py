@@ -411,6 +411,23 @@ def _strains_structural(X, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, in
 
 
 @nb.njit(**JIT)
+def _structural_reference(coords, Nin, inv_j, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, eps0):
+    """Strains ``eps0`` (ne, np, 9) of the configuration ``coords`` (ne, 8, 3) at the points
+    of :func:`_beam_structural` (the reference strains of the structural beam)."""
+    X = np.empty((_N_IN, 3))
+    g = np.empty((eps0.shape[2], _N_IN, 3))
+    for e in range(coords.shape[0]):
+        for p in range(Nin.shape[1]):
+            for v in range(_N_IN):
+                for a in range(3):
+                    s = 0.0
+                    for k in range(8):
+                        s += Nin[e, p, v, k] * coords[e, k, a]
+                    X[v, a] = s
+            _strains_structural(X, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, inv_j[e, p], eps0[e, p], g)
+
+
+@nb.njit(**JIT)
 def _add_skew(H, p, r, sgn, x):
     """``H[p, :, r, :] += sgn [x]_x`` (``[x]_x y = x cross y``)."""
     H[p, 0, r, 1] -= sgn * x[2]

@@ -585,23 +585,26 @@ def _structural_data(model, opts: BeamOptions) -> StructuralBeam:
     Nin = np.zeros((ne, npt, 8, 8))
     a1 = np.empty(8)
     a2 = np.empty(8)
-    for e in range(ne):  # set-up only, once per model
+    Lu, inv = np.unique(L, return_inverse=True)
+    Nu = np.zeros((Lu.size, npt, 8, 8))
+    for u, Le in enumerate(Lu):  # set-up only, once per distinct element length
         for i, x in enumerate(xs):
-            _gb.beam3243_axial(float(x), float(L[e]), 1, a1)
-            _gb.beam3243_axial(float(x), float(L[e]), 2, a2)
-            N = Nin[e, i]
+            _gb.beam3243_axial(float(x), float(Le), 1, a1)
+            _gb.beam3243_axial(float(x), float(Le), 2, a2)
+            N = Nu[u, i]
             for k in (0, 1, 4, 5):
                 N[_RX, k] = a1[k]
             N[_RL, 1], N[_RL, 5] = 1.0 - x, x
             N[_D2, 2], N[_D2, 6] = 1.0 - x, x
             N[_D3, 3], N[_D3, 7] = 1.0 - x, x
-            N[_D2P, 2], N[_D2P, 6] = -1.0 / L[e], 1.0 / L[e]
-            N[_D3P, 3], N[_D3P, 7] = -1.0 / L[e], 1.0 / L[e]
+            N[_D2P, 2], N[_D2P, 6] = -1.0 / Le, 1.0 / Le
+            N[_D3P, 3], N[_D3P, 7] = -1.0 / Le, 1.0 / Le
             N[_B] = N[_RX] - N[_RL]
             for k in (0, 1, 4, 5):
                 N[_BP, k] = a2[k]
-            N[_BP, 1] += 1.0 / L[e]
-            N[_BP, 5] -= 1.0 / L[e]
+            N[_BP, 1] += 1.0 / Le
+            N[_BP, 5] -= 1.0 / Le
+    Nin[:] = Nu[inv.ravel()]
     rx0 = np.einsum("epk,eka->epa", Nin[:, :, _RX], mesh._coords)
     j0 = np.linalg.norm(rx0, axis=2)
     if not (j0 > 0).all():
@@ -613,12 +616,8 @@ def _structural_data(model, opts: BeamOptions) -> StructuralBeam:
     eps0 = np.zeros((ne, npt, 9))
     el = StructuralBeam(np.ascontiguousarray(Nin), np.ascontiguousarray(inv_j), np.ascontiguousarray(W),
                         eps0, kmod, terms)
-    X = np.empty((8, 3))
-    g = np.empty((9, 8, 3))
-    for e in range(ne):  # reference strains (a curved reference is stress-free)
-        for i in range(npt):
-            X[:] = Nin[e, i] @ mesh._coords[e]
-            _beam_kernels._strains_structural(X, *terms, inv_j[e, i], eps0[e, i], g)
+    # reference strains (a curved reference is stress-free)
+    _beam_kernels._structural_reference(np.ascontiguousarray(mesh._coords), el.Nin, el.inv_j, *terms, eps0)
     return el
 
 

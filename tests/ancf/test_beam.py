@@ -185,6 +185,24 @@ def test_large_deflection_cantilever_structural():
     assert np.hypot(-u[0] - ref[0], u[1] - ref[1]) < 1e-3
 
 
+def test_structural_plain_strains_converge_at_second_order():
+    """Remedy off: without the assumed shear and the bubble-enhanced curvature the structural
+    beam still converges to the Reissner solution (no locking), at second order with an error
+    ~50 times larger (Exudyn's constant)."""
+    sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
+    ref = _reissner_tip(2.0, sec.EA, sec.k_y * sec.G * sec.A, sec.E * sec.I_z, (0.0, 62.5e6))
+    ns = np.array([4, 8, 16])
+    err = {}
+    for name, o in (("plain", BeamOptions(structural_strains="plain")), ("enhanced", STRUCT)):
+        e = []
+        for n in ns:
+            r = ancf.solve_static(_cantilever(n, (0, 62.5e6, 0), o, section="free"), steps=10).mesh.r[-1]
+            e.append(np.hypot(*(r[:2] - ref)))
+        err[name] = np.array(e)
+    assert_allclose(-np.polyfit(np.log(ns), np.log(err["plain"]), 1)[0], 2.0, atol=0.15)
+    assert np.all(err["plain"][1:] > 20 * err["enhanced"][1:])
+
+
 @pytest.mark.parametrize("case", ["oblique", "distributed", "moment"])
 def test_structural_against_reissner_shooting(case):
     """Other loads and a different section, against the independent Simo-Reissner solution:
