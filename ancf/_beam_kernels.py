@@ -487,27 +487,30 @@ def _term_hessian(X, typ, u, v, w, al, be, s, H):
 
 
 @nb.njit(**JIT)
-def _beam_structural(coords, Nin, inv_j, Wq, eps0, ttype, tstr, tcoef, tscaled, tu, tv, tw,
+def _beam_structural(coords, Nin, inv_j, C, Wq, eps0, ttype, tstr, tcoef, tscaled, tu, tv, tw,
                      tal, tbe, jac, f_out, k_out, u_out):
     """Structural (Reissner-type) elastic forces of Beam3243 elements (see :mod:`ancf.beam`).
 
-    ``coords`` (ne, 8, 3) nodal vectors; at the axial points ``p`` of element ``e`` the input
-    vectors are ``X_v = sum_k Nin[e, p, v, k] coords[e, k]`` (8 inputs, see ``_N_IN``),
-    ``inv_j`` (ne, np) the inverse reference stretch ``1 / |r0_x|``, ``Wq`` (ne, np, 9) the
-    weights times the section stiffnesses of each strain (zero where a strain is not sampled),
-    ``eps0`` (ne, np, 9) the reference strains; the strain term table ``t*``
-    (:func:`_strains_structural`). Energy ``sum Wq_c (eps_c - eps0_c)^2 / 2``; force ``f_out`` (ne, 24), exact Hessian
-    ``k_out`` (ne, 24, 24) when ``jac``, energy ``u_out`` (ne,)."""
+    ``coords`` (ne, 8, 3) nodal vectors; at the points ``p`` of element ``e`` the input vectors
+    are ``X_v = sum_k Nin[e, p, v, k] coords[e, k]`` (8 inputs, see ``_N_IN``), ``inv_j``
+    (ne, np) the inverse reference stretch ``1 / |r0_x|``; the strain term table ``t*``
+    (:func:`_strains_structural`) gives the point strains ``eps[p, c]``. The energy uses the
+    assumed strains ``e_kc = sum_p C[c, k, p] eps[p, c]`` at the samples ``k``:
+    ``sum Wq[e, k, c] (e_kc - eps0[e, k, c])^2 / 2`` (``Wq`` weights times section
+    stiffnesses, zero where unused). Force ``f_out`` (ne, 24), exact Hessian ``k_out``
+    (ne, 24, 24) when ``jac``, energy ``u_out`` (ne,)."""
     ne = coords.shape[0]
     npt = Nin.shape[1]
+    nk = C.shape[1]
     nc = Wq.shape[2]
-    X = np.empty((_N_IN, 3))
-    eps = np.empty(nc)
+    Xs = np.empty((npt, _N_IN, 3))
+    eps = np.empty((npt, nc))
     g = np.empty((nc, _N_IN, 3))
-    Bk = np.empty((nc, 24))
+    Bp = np.empty((npt, nc, 24))
+    Bt = np.empty(24)
     Hin = np.empty((_N_IN, 3, _N_IN, 3))
     T1 = np.empty((_N_IN, 3, 8, 3))
-    sig = np.empty(nc)
+    sig = np.empty((npt, nc))
     for e in range(ne):
         for i in range(24):
             f_out[e, i] = 0.0
@@ -522,41 +525,64 @@ def _beam_structural(coords, Nin, inv_j, Wq, eps0, ttype, tstr, tcoef, tscaled, 
                     s = 0.0
                     for k in range(8):
                         s += N[v, k] * coords[e, k, a]
-                    X[v, a] = s
-            _strains_structural(X, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, inv_j[e, p], eps, g)
+                    Xs[p, v, a] = s
+            _strains_structural(Xs[p], ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, inv_j[e, p],
+                                eps[p], g)
             for c in range(nc):
-                de = eps[c] - eps0[e, p, c]
-                sig[c] = Wq[e, p, c] * de
-                U += 0.5 * sig[c] * de
+                sig[p, c] = 0.0
                 for k in range(8):
                     for a in range(3):
                         s = 0.0
                         for v in range(_N_IN):
                             s += N[v, k] * g[c, v, a]
-                        Bk[c, 3 * k + a] = s
-                for i in range(24):
-                    f_out[e, i] += sig[c] * Bk[c, i]
-            if not jac:
-                continue
-            for c in range(nc):
-                wk = Wq[e, p, c]
-                if wk == 0.0:
+                        Bp[p, c, 3 * k + a] = s
+        for c in range(nc):
+            for k in range(nk):
+                w = Wq[e, k, c]
+                if w == 0.0:
                     continue
+                et = 0.0
                 for i in range(24):
-                    bi = wk * Bk[c, i]
-                    if bi != 0.0:
-                        for j in range(24):
-                            k_out[e, i, j] += bi * Bk[c, j]
+                    Bt[i] = 0.0
+                for p in range(npt):
+                    cp = C[c, k, p]
+                    if cp != 0.0:
+                        et += cp * eps[p, c]
+                        for i in range(24):
+                            Bt[i] += cp * Bp[p, c, i]
+                de = et - eps0[e, k, c]
+                st = w * de
+                U += 0.5 * st * de
+                for i in range(24):
+                    f_out[e, i] += st * Bt[i]
+                for p in range(npt):
+                    sig[p, c] += st * C[c, k, p]
+                if jac:
+                    for i in range(24):
+                        bi = w * Bt[i]
+                        if bi != 0.0:
+                            for j in range(24):
+                                k_out[e, i, j] += bi * Bt[j]
+        if not jac:
+            u_out[e] = U
+            continue
+        for p in range(npt):
+            N = Nin[e, p]
+            X = Xs[p]
             # geometric part: Hessians of the terms in the input space, then mapped
             for v in range(_N_IN):
                 for a in range(3):
                     for u in range(_N_IN):
                         for b in range(3):
                             Hin[v, a, u, b] = 0.0
+            nz = False
             for t in range(ttype.size):
-                s0 = sig[tstr[t]] * tcoef[t] * (inv_j[e, p] if tscaled[t] else 1.0)
+                s0 = sig[p, tstr[t]] * tcoef[t] * (inv_j[e, p] if tscaled[t] else 1.0)
                 if s0 != 0.0:
+                    nz = True
                     _term_hessian(X, ttype[t], tu[t], tv[t], tw[t], tal[t], tbe[t], s0, Hin)
+            if not nz:
+                continue
             for v in range(_N_IN):
                 for a in range(3):
                     for l in range(8):

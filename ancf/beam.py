@@ -469,9 +469,12 @@ class BeamOptions:
     section_points: int = 3
     formulation: str = "structural"
     structural_strains: str = "enhanced"
+    structural_axial: str = "assumed"
     section_penalty: float = 1.0
 
     def __post_init__(self):
+        if self.structural_axial not in ("assumed", "gauss"):
+            raise ParameterError(f"structural_axial must be 'assumed' or 'gauss', got {self.structural_axial!r}")
         if self.structural_strains not in ("enhanced", "plain"):
             raise ParameterError(f"structural_strains must be 'enhanced' or 'plain', got {self.structural_strains!r}")
         if self.formulation not in ("continuum", "structural"):
@@ -524,6 +527,7 @@ class StructuralBeam:
 
     Nin: NDArray[np.float64]
     inv_j: NDArray[np.float64]
+    C: NDArray[np.float64]
     W: NDArray[np.float64]
     eps0: NDArray[np.float64]
     kmod: NDArray[np.float64]
@@ -610,14 +614,32 @@ def _structural_data(model, opts: BeamOptions) -> StructuralBeam:
     if not (j0 > 0).all():
         raise MeshError("the beam's reference slope r_x vanishes at a quadrature point")
     inv_j = 1.0 / j0
+    ng = xg.size
+    # assumed strains at the samples k (0..ng-1 the Gauss points, ng, ng + 1 the nodes) from
+    # the point strains: C[c, k, p]; the section strains at the nodes, the others at the Gauss
+    # points; the axial strain (``axial="assumed"``) is the quadratic through its nodal values
+    # with the element mean of the Gauss rule
+    C = np.zeros((9, npt, npt))
+    for c in range(9):
+        C[c] = np.eye(npt)
+    if opts.structural_axial == "assumed":
+        Ca = np.zeros((npt, npt))
+        for k, x in enumerate(xg):
+            bub = 6.0 * x * (1.0 - x)
+            Ca[k, ng] = (1.0 - x) - 0.5 * bub
+            Ca[k, ng + 1] = x - 0.5 * bub
+            Ca[k, :ng] = bub * wg
+        C[0] = Ca
     W = np.zeros((ne, npt, 9))
-    W[:, : xg.size, :6] = (wg[None, :] * L[:, None] * j0[:, : xg.size])[:, :, None] * kmod[None, None, :6]
-    W[:, xg.size :, 6:] = (0.5 * L[:, None] * j0[:, xg.size :])[:, :, None] * kmod[None, None, 6:]
-    eps0 = np.zeros((ne, npt, 9))
-    el = StructuralBeam(np.ascontiguousarray(Nin), np.ascontiguousarray(inv_j), np.ascontiguousarray(W),
-                        eps0, kmod, terms)
-    # reference strains (a curved reference is stress-free)
-    _beam_kernels._structural_reference(np.ascontiguousarray(mesh._coords), el.Nin, el.inv_j, *terms, eps0)
+    W[:, :ng, :6] = (wg[None, :] * L[:, None] * j0[:, :ng])[:, :, None] * kmod[None, None, :6]
+    W[:, ng:, 6:] = (0.5 * L[:, None] * j0[:, ng:])[:, :, None] * kmod[None, None, 6:]
+    eps_p = np.zeros((ne, npt, 9))
+    # point strains of the reference, then its assumed strains (a curved reference is stress-free)
+    _beam_kernels._structural_reference(np.ascontiguousarray(mesh._coords), Nin, np.ascontiguousarray(inv_j),
+                                        *terms, eps_p)
+    eps0 = np.einsum("ckp,epc->ekc", C, eps_p)
+    el = StructuralBeam(np.ascontiguousarray(Nin), np.ascontiguousarray(inv_j), np.ascontiguousarray(C),
+                        np.ascontiguousarray(W), np.ascontiguousarray(eps0), kmod, terms)
     return el
 
 
@@ -701,7 +723,7 @@ def _element_forces(el, coords, jac: bool):
     k = np.empty((ne, 24, 24)) if jac else np.empty((1, 24, 24))
     u = np.empty(ne)
     if isinstance(el, StructuralBeam):
-        _beam_kernels._beam_structural(np.ascontiguousarray(coords), el.Nin, el.inv_j, el.W, el.eps0,
+        _beam_kernels._beam_structural(np.ascontiguousarray(coords), el.Nin, el.inv_j, el.C, el.W, el.eps0,
                                        *el.terms, bool(jac), f, k, u)
         return f, (k if jac else None), u
     _beam_kernels._beam_elastic(np.ascontiguousarray(coords), el.Hv, el.Wv, el.Hc, el.Wc, el.Hs,

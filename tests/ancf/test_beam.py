@@ -74,7 +74,8 @@ def _random_state(model, scale, seed=0):
 
 @pytest.mark.parametrize("opts", [CONT, BeamOptions(formulation="continuum", poisson="none"),
                                   BeamOptions(formulation="continuum", shear="continuum"), STRUCT,
-                                  BeamOptions(formulation="structural", structural_strains="plain")])
+                                  BeamOptions(formulation="structural", structural_strains="plain"),
+                                  BeamOptions(formulation="structural", structural_axial="gauss")])
 def test_tangent_equals_finite_differences(opts):
     sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
     curve = ancf.CableMesh(np.array([0.0, 0.7, 1.5]), np.array([[0, 0, 0], [0.7, 0.1, 0.0], [1.4, 0.3, 0.2]]),
@@ -201,6 +202,28 @@ def test_structural_plain_strains_converge_at_second_order():
         err[name] = np.array(e)
     assert_allclose(-np.polyfit(np.log(ns), np.log(err["plain"]), 1)[0], 2.0, atol=0.15)
     assert np.all(err["plain"][1:] > 20 * err["enhanced"][1:])
+
+
+def test_slender_beam_membrane_locking_remedy():
+    """L/h = 1000, tip load P L^2 / EI = 3 (the elastica regime, Bisshopp & Drucker 1945;
+    reference: the Reissner shooting solution of the same section). The assumed axial strain
+    (nodal values and element mean) removes the membrane locking of the 3-point rule."""
+    h = 1e-3
+    sec = ancf.Section.rectangle(h, h, E=2e11, nu=0.3, rho=7800)
+    P = 3 * sec.E * sec.I_z
+    ref = _reissner_tip(1.0, sec.EA, sec.k_y * sec.G * sec.A, sec.E * sec.I_z, (0.0, P))
+    assert_allclose(ref, [1 - 0.254420, 0.603253], atol=2e-6)
+    err = {}
+    for ax in ("assumed", "gauss"):
+        e = []
+        for n in (4, 8, 16):
+            m = ancf.Model(BeamMesh.straight(1.0, n), sec, beam=BeamOptions(structural_axial=ax))
+            r = ancf.solve_static(m.clamp(0, section="free").point_force(-1, (0, P, 0)), steps=10).mesh.r[-1]
+            e.append(np.hypot(*(r[:2] - ref)))
+        err[ax] = np.array(e)
+    assert err["assumed"][1] < 1e-4
+    assert -np.polyfit(np.log([4, 8, 16]), np.log(err["assumed"]), 1)[0] > 3.0
+    assert np.all(err["gauss"][1:] > 30 * err["assumed"][1:])  # measured 34, 87 at 8, 16
 
 
 @pytest.mark.parametrize("case", ["oblique", "distributed", "moment"])
@@ -389,6 +412,8 @@ def test_mesh_helpers_and_bad_input():
         BeamMesh(np.array([0.0, 1.0, 1.0]), *(np.zeros((3, 3)),) * 4)
     with pytest.raises(ParameterError, match="poisson"):
         BeamOptions(poisson="maybe")
+    with pytest.raises(ParameterError, match="structural_axial"):
+        BeamOptions(structural_axial="reduced")
     with pytest.raises(ParameterError, match="formulation"):
         BeamOptions(formulation="shell")
     with pytest.raises(ParameterError, match="-1.0"):
