@@ -32,7 +32,11 @@ reference stretch ``j = |r0_x|``, the strains per reference arc length are
   the nodes, a penalty ``section_penalty`` times ``E A``, ``E A``, ``G A``;
 
 energy ``1/2 int (EA G1^2 + k_y GA G2^2 + k_z GA G3^2 + GJ K1^2 + EI_y K2^2 + EI_z K3^2) ds``
-relative to the reference (a curved reference is stress-free), 3-point Gauss rule. The
+relative to the reference (a curved reference is stress-free), 3-point Gauss rule, with the
+axial strain replaced by the quadratic through its nodal values and its element mean (an
+assumed strain: one axial constraint per node and per element, free of membrane locking;
+``structural_axial="gauss"``: the strain at the Gauss points, which locks for slender
+elements). The
 enhancement makes the section rotation ``theta_lin + (phi - phi_lin)`` (``phi`` the
 centreline's slope angle): the tip-load Timoshenko solution (cubic deflection, quadratic
 rotation, constant shear) is exact with one element, the thin limit is the cubic Euler-Bernoulli
@@ -417,6 +421,9 @@ class BeamOptions:
         Structural only: the assumed shear from the nodal slopes and the bending curvature
         enhanced by the slope bubble (default), or shear from ``r_x`` and curvature from
         the section vectors alone.
+    structural_axial : {"assumed", "gauss"}
+        Structural only: the axial strain as the quadratic through its nodal values and its
+        element mean (default, no membrane locking), or at the Gauss points.
     section_penalty : float
         Structural only: stiffness factor of the section's stretches (``E A``) and shear
         (``G A``) at the nodes (default 1; the strains do not depend on them to first order).

@@ -7,6 +7,8 @@ Cases (static, dead tip force, clamped at node 0):
   shear factors, tip force 62.5e6 N along y; paper (1024 el) (0.15097103, 0.71056837);
 - ``oblique``: L = 1.5 m, 0.06 m (y) x 0.15 m, E = 2.1e11, nu = 0.29, k_y = 0.75, a tip force
   2.5 E I_z / L^2 at 0.5 rad from y towards -x (a compressive axial part);
+- ``slender``: L = 1 m, 1 mm square steel section (L/h = 1000), tip force 3 E I / L^2 (the
+  elastica regime, where membrane and shear locking show);
 - ``princeton``: the Princeton beam (Dowell & Traybar), L = 0.508, 12.3777 mm (y) x 3.2024 mm,
   Al, k = 1, J = 0.198 (I_y + I_z), F = 8.896 N at 45 deg out of the stiff plane (3D:
   bending about both axes and twist).
@@ -41,6 +43,9 @@ def case_data(name):
     constant J (None: Saint-Venant's of the rectangle) and tip force (3,) of a case."""
     if name == "tip":
         return dict(L=2.0, b=0.5, h=0.1, E=2.07e11, nu=0.3, k=None, J=None, F=np.array([0.0, 62.5e6, 0.0]))
+    if name == "slender":
+        h, E = 1e-3, 2e11
+        return dict(L=1.0, b=h, h=h, E=E, nu=0.3, k=None, J=None, F=np.array([0.0, 3 * E * h**4 / 12, 0.0]))
     if name == "oblique":
         b, h, E = 0.06, 0.15, 2.1e11
         f = 2.5 * E * h * b**3 / 12 / 1.5**2
@@ -155,7 +160,7 @@ def reissner_tip(c):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--case", choices=["tip", "oblique", "princeton"], default="tip",
+    p.add_argument("--case", choices=["tip", "oblique", "slender", "princeton"], default="tip",
                    help="load case (default tip, the paper's)")
     p.add_argument("--elements", type=int, nargs="+", default=[8, 32, 128],
                    help="element counts to compare (default 8 32 128)")
