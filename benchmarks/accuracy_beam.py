@@ -25,8 +25,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-import ancf  # noqa: E402
-from ancf.beam import BeamMesh, BeamOptions  # noqa: E402
+import ancf
+from ancf.beam import BeamMesh, BeamOptions
 
 VARIANTS = {
     "structural": BeamOptions(),
@@ -214,9 +214,9 @@ def main(argv=None):
             u = safe(cantilever, ne, 62.5e6, o, 10, clamp, size=3)
             lg = np.array([-u[0], u[1]])
             ob, di = safe(other_loads, ne, o, clamp, size=(2, 2))
-            row = dict(ne=ne, linear=lin, large=lg, oblique=ob, distributed=di, circle=safe(circle, ne, o, clamp),
-                       bt=safe(bending_torsion, ne, o, clamp, size=3), eigen=eigen_thick(ne, o),
-                       chrono=safe(chrono, ne, o, clamp, size=4), princeton=safe(princeton45, ne, o, clamp))
+            row = {"ne": ne, "linear": lin, "large": lg, "oblique": ob, "distributed": di, "circle": safe(circle, ne, o, clamp),
+                       "bt": safe(bending_torsion, ne, o, clamp, size=3), "eigen": eigen_thick(ne, o),
+                       "chrono": safe(chrono, ne, o, clamp, size=4), "princeton": safe(princeton45, ne, o, clamp)}
             rows.append(row)
             print(f"ne {ne:4d} | linear uy/Timoshenko-1 {lin / timo - 1:+.3e} | large (ux, uy) ({lg[0]:.7f}, "
                   f"{lg[1]:.7f}) err {np.linalg.norm(lg - big):.2e} | oblique err {np.linalg.norm(ob - refs[0]):.2e}"
@@ -236,7 +236,7 @@ def main(argv=None):
             fin = rows[-1][k]
             orders[k + " (vs finest)"] = order(ns[:-1], [np.linalg.norm(r[k] - fin) for r in rows[:-1]])
         print("orders: " + ", ".join(f"{k} {v:.2f}" for k, v in orders.items()))
-        results[name] = dict(rows=rows, orders=orders)
+        results[name] = {"rows": rows, "orders": orders}
     return results
 
 

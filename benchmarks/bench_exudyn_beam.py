@@ -32,8 +32,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-import ancf  # noqa: E402
-from ancf.beam import BeamMesh, BeamOptions  # noqa: E402
+import ancf
+from ancf.beam import BeamMesh, BeamOptions
 
 PAPER = np.array([0.15097103, 0.71056837])
 
@@ -42,18 +42,18 @@ def case_data(name):
     """Length, section (width along y, height along z), E, nu, shear factor k, torsion
     constant J (None: Saint-Venant's of the rectangle) and tip force (3,) of a case."""
     if name == "tip":
-        return dict(L=2.0, b=0.5, h=0.1, E=2.07e11, nu=0.3, k=None, J=None, F=np.array([0.0, 62.5e6, 0.0]))
+        return {"L": 2.0, "b": 0.5, "h": 0.1, "E": 2.07e11, "nu": 0.3, "k": None, "J": None, "F": np.array([0.0, 62.5e6, 0.0])}
     if name == "slender":
         h, E = 1e-3, 2e11
-        return dict(L=1.0, b=h, h=h, E=E, nu=0.3, k=None, J=None, F=np.array([0.0, 3 * E * h**4 / 12, 0.0]))
+        return {"L": 1.0, "b": h, "h": h, "E": E, "nu": 0.3, "k": None, "J": None, "F": np.array([0.0, 3 * E * h**4 / 12, 0.0])}
     if name == "oblique":
         b, h, E = 0.06, 0.15, 2.1e11
         f = 2.5 * E * h * b**3 / 12 / 1.5**2
-        return dict(L=1.5, b=b, h=h, E=E, nu=0.29, k=0.75, J=None, F=f * np.array([-np.sin(0.5), np.cos(0.5), 0.0]))
+        return {"L": 1.5, "b": b, "h": h, "E": E, "nu": 0.29, "k": 0.75, "J": None, "F": f * np.array([-np.sin(0.5), np.cos(0.5), 0.0])}
     b, h = 12.3777e-3, 3.2024e-3
     beta = np.radians(45.0)
-    return dict(L=0.508, b=b, h=h, E=71.7e9, nu=0.31, k=1.0, J=0.198 * (b * h**3 + h * b**3) / 12,
-                F=8.896 * np.array([0.0, -np.cos(beta), np.sin(beta)]))
+    return {"L": 0.508, "b": b, "h": h, "E": 71.7e9, "nu": 0.31, "k": 1.0, "J": 0.198 * (b * h**3 + h * b**3) / 12,
+                "F": 8.896 * np.array([0.0, -np.cos(beta), np.sin(beta)])}
 
 
 def section(c):
@@ -88,9 +88,15 @@ def exudyn_beam(c, n, steps):
     EI_z) with the same data as ours (Exudyn TestModels/ANCFBeamTest.py); (tip displacement,
     seconds, coordinates)."""
     import exudyn as exu
-    from exudyn.itemInterface import (CoordinateConstraint, Force, MarkerNodeCoordinate,
-                                      MarkerNodePosition, NodePointGround, NodePointSlope23,
-                                      ObjectANCFBeam)
+    from exudyn.itemInterface import (
+        CoordinateConstraint,
+        Force,
+        MarkerNodeCoordinate,
+        MarkerNodePosition,
+        NodePointGround,
+        NodePointSlope23,
+        ObjectANCFBeam,
+    )
 
     sec = section(c)
     E, L, F = c["E"], c["L"], c["F"]
@@ -219,8 +225,8 @@ def main(argv=None):
         ee = float(np.linalg.norm(ue - ref_o))
         print(f"{n:5d} {no:5d}/{nx:5d} {eo:10.3e} {ex:10.3e} {ee:10.3e} ({n_eq:4d} el) "
               f"{to:10.4f} {tx:10.4f} {to / tx:6.2f} {te / tx:13.2f}")
-        out[n] = dict(err_ancf=eo, err_exudyn=ex, err_ancf_equal_coords=ee, t_ancf=to, t_exudyn=tx,
-                      t_ancf_equal_coords=te)
+        out[n] = {"err_ancf": eo, "err_exudyn": ex, "err_ancf_equal_coords": ee, "t_ancf": to, "t_exudyn": tx,
+                      "t_ancf_equal_coords": te}
     return out
 
 

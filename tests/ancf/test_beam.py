@@ -82,7 +82,7 @@ def test_tangent_equals_finite_differences(opts):
                            np.array([[1.0, 0.1, 0], [1, 0.2, 0.1], [1.0, 0.3, 0.3]]))
     model = ancf.Model(BeamMesh.from_curve(curve), sec, beam=opts)
     q = _random_state(model, 0.05)
-    f, k, u = beam_element_forces(model, q)
+    f, k, _u = beam_element_forces(model, q)
     ed = model.system().edofs
     h = 1e-6
     for e in range(2):
@@ -299,7 +299,7 @@ def test_bending_and_torsion_3d():
     s = s.replace(J=0.5768 * (s.I_y + s.I_z), k_y=0.8331, k_z=0.7961)
     for opts, tol in ((CONT, 4e-2), (STRUCT, 3e-3)):
         m = ancf.Model(BeamMesh.straight(2.0, 32), s, beam=opts).clamp(0).end_moment(-1, (0.5e6, 2e6, 0.0))
-        u, res = _tip(m, steps=2)
+        u, _res = _tip(m, steps=2)
         assert_allclose(abs(u[2]), 1.8117e-2, rtol=2e-4)
         assert_allclose(abs(u[1]), 1.8625e-4, rtol=tol)
         assert_allclose(abs(u[0]), 1.0943e-4, rtol=tol)
@@ -390,7 +390,7 @@ def test_mass_and_gravity_exact():
     assert_allclose(S.dead.F.reshape(-1, 4, 3)[:, 0, 2].sum(), -s.rho * s.A * 2.0 * 9.81, rtol=1e-12)
     # the public full-space functions agree with the System
     q = _random_state(m, 0.02, seed=7)
-    f, K = ancf.elastic_forces(m, q)
+    f, _K = ancf.elastic_forces(m, q)
     r = S.residual(S.project(q), 0.0)
     assert_allclose(S.reduce(f), r, rtol=0, atol=1e-9 * abs(r).max())
     assert_allclose(ancf.strain_energy(m, q), S.strain_energy(S.project(q)), rtol=1e-12)
