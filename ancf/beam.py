@@ -378,7 +378,8 @@ def _clamp_rows(model, i: int) -> list:
     unit reference section vectors. Free: ``|r_x|`` and the section's stretches and in-plane
     shear, so the clamp does not restrain the Poisson contraction (with every gradient fixed
     the axial pull of Chrono's check converges only as ``1/n``: 0.957, 0.978, 0.989 of
-    ``F L / (E A)`` at 4, 8, 16 elements)."""
+    ``F L / (E A)`` at 4, 8, 16 elements). For the structural formulation the slope rows are
+    left out: ``r_x`` is free, so the beam can shear at the wall (Timoshenko's clamp)."""
     mesh = model.mesh
     k = mesh.dofs_per_node
     q = mesh.q
