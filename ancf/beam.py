@@ -1,4 +1,4 @@
-"""Fully parameterised ANCF beams: ``Beam3243`` meshes and their continuum-mechanics forces.
+"""Fully parameterised ANCF beams: ``Beam3243`` meshes, their structural and continuum elastic forces.
 
 A :class:`BeamMesh` is a chain of two-node :class:`~ancf.elements.Beam3243` elements with the
 nodal vectors ``r``, ``r_x``, ``r_y``, ``r_z`` (24 coordinates per element). The position of a
@@ -13,12 +13,48 @@ z`` (Gerstmayr & Shabana, ECCOMAS Multibody Dynamics 2005; Chrono's
 :meth:`~ancf.Model.system` is then a :class:`BeamSystem`, and ``solve_static``,
 ``solve_dynamic`` and ``eigen`` take it unchanged.
 
-Elastic force (general continuum mechanics, St. Venant-Kirchhoff; Shabana, *Computational
-Continuum Mechanics*, 2008, ch. 7): ``F = (dr/dX)(dr0/dX)^-1``, ``E = (F^T F - I) / 2``,
-``U = int_V E : D : E / 2 dV`` with the isotropic ``D``; force ``dU/dq`` and exact tangent
-``d2U/dq2`` (material plus geometric part) from :func:`ancf._beam_kernels._beam_elastic`.
-A curved reference is stress-free (``F = I`` there). Locking remedies (see
-``docs/beam.md`` for numbers):
+Two elastic forces, chosen by :class:`BeamOptions` ``formulation`` (numbers in
+``docs/beam.md``):
+
+**Structural (default, ``formulation="structural"``)**: a Simo-Reissner-type beam on the 3243
+kinematics (Reissner 1972, ZAMP 23:795; Simo 1985, CMAME 49:55; with ANCF section vectors as
+in Nachbagauer, Gruber & Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004), integrated along
+the axis only (no section quadrature, no Poisson locking: a beam has no transverse stress).
+With the section directors ``a = r_y / |r_y|``, ``c = r_z / |r_z|``, ``n = a x c`` and the
+reference stretch ``j = |r0_x|``, the strains per reference arc length are
+
+- axial ``Gamma_1 = r_x . n / j`` and shear ``Gamma_2 = r_l . a / j``, ``Gamma_3 = r_l . c / j``,
+  ``r_l`` the linear interpolation of the nodal slopes (an assumed shear strain);
+- torsion ``K_1 = (c . a' - a . c') / (2 j)`` and bending
+  ``K_2 = (n . c' - (b . c)') / j``, ``K_3 = (-n . a' + (b . a)') / j``, the section
+  curvature plus the rotation of the centreline's slope bubble ``b = r_x - r_l``;
+- section stretches ``(|r_y|^2 - 1) / 2``, ``(|r_z|^2 - 1) / 2`` and shear ``r_y . r_z`` at
+  the nodes, a penalty ``section_penalty`` times ``E A``, ``E A``, ``G A``;
+
+energy ``1/2 int (EA G1^2 + k_y GA G2^2 + k_z GA G3^2 + GJ K1^2 + EI_y K2^2 + EI_z K3^2) ds``
+relative to the reference (a curved reference is stress-free), 3-point Gauss rule, with the
+axial strain replaced by the quadratic through its nodal values and its element mean (an
+assumed strain: one axial constraint per node and per element, free of membrane locking;
+``structural_axial="gauss"``: the strain at the Gauss points, which locks for slender
+elements). The
+enhancement makes the section rotation ``theta_lin + (phi - phi_lin)`` (``phi`` the
+centreline's slope angle): the tip-load Timoshenko solution (cubic deflection, quadratic
+rotation, constant shear) is exact with one element, the thin limit is the cubic Euler-Bernoulli
+element (curvature linear per element, the end-moment circle converges at fourth order), and
+large deflections converge at second order with an error about 100 times below Exudyn's
+``ObjectANCFBeam``. The clamp of beam theory fixes ``r``, ``r_y``, ``r_z`` and leaves the slope
+``r_x`` free (``Model.clamp(i, section="free")``): with every gradient fixed the beam cannot
+shear at the wall (first-order convergence). ``structural_strains="plain"``: the shear from
+``r_x`` and the curvature from the section vectors only (Exudyn-like, second order with the
+larger constant). Exact tangent from :func:`ancf._beam_kernels._beam_structural`.
+
+**Continuum (``formulation="continuum"``)**: general continuum mechanics, St. Venant-Kirchhoff
+(Shabana, *Computational Continuum Mechanics*, 2008, ch. 7): ``F = (dr/dX)(dr0/dX)^-1``,
+``E = (F^T F - I) / 2``, ``U = int_V E : D : E / 2 dV`` with the isotropic ``D``; force
+``dU/dq`` and exact tangent ``d2U/dq2`` (material plus geometric part) from
+:func:`ancf._beam_kernels._beam_elastic`. At finite strain this is a different model from a
+Reissner beam (the large-deflection cantilever: ux 4.5 % above the Reissner value). Locking
+remedies (see ``docs/beam.md`` for numbers):
 
 - **Poisson locking** (``poisson="split"``, default): the linear cross-section field cannot
   show the thickness change of bending, so the full ``D`` makes bending too stiff by up to
@@ -26,7 +62,7 @@ A curved reference is stress-free (``F = I`` there). Locking remedies (see
   0.75 of beam theory at any element count). The normal block of ``D`` is split into ``diag(E)``,
   integrated over the volume, and the Poisson part ``D_v = D_nn - diag(E)``, integrated on
   the centreline only (the split of Chrono's 3243 and 3333, after Nachbagauer, Gruber &
-  Gerstmayr 2013, J. Comput. Nonlinear Dyn. 8:021004). ``poisson="none"``: full ``D``.
+  Gerstmayr 2013). ``poisson="none"``: full ``D``.
 - **Shear and cross-section locking / torsion** (``shear="timoshenko"``, default): the
   transverse shear strains ``gamma_xy``, ``gamma_xz`` are split into their centreline value,
   integrated on the centreline (reduced 2-point Gauss rule along the axis, stabilised by a
@@ -36,7 +72,7 @@ A curved reference is stress-free (``F = I`` there). Locking remedies (see
   Saint-Venant ``G J`` instead of the warping-free ``G I_p``. ``shear="continuum"``: plain
   continuum shear (``k = k_t = 1``, full axial rule).
 
-Sections: the volume integral uses ``n x n`` Gauss points over the equivalent rectangle of the
+Continuum sections: the volume integral uses ``n x n`` Gauss points over the equivalent rectangle of the
 section (``b_y = sqrt(12 I_z / A)``, ``b_z = sqrt(12 I_y / A)``, so ``A``, ``I_y``, ``I_z``
 are exact; exact for a rectangle). ``I_y = int z^2 dA``, ``I_z = int y^2 dA``.
 """
@@ -404,7 +440,8 @@ def _clamp_rows(model, i: int) -> list:
     unit reference section vectors. Free: ``|r_x|`` and the section's stretches and in-plane
     shear, so the clamp does not restrain the Poisson contraction (with every gradient fixed
     the axial pull of Chrono's check converges only as ``1/n``: 0.957, 0.978, 0.989 of
-    ``F L / (E A)`` at 4, 8, 16 elements)."""
+    ``F L / (E A)`` at 4, 8, 16 elements). For the structural formulation the slope rows are
+    left out: ``r_x`` is free, so the beam can shear at the wall (Timoshenko's clamp)."""
     mesh = model.mesh
     k = mesh.dofs_per_node
     q = mesh.q
@@ -418,7 +455,8 @@ def _clamp_rows(model, i: int) -> list:
     n1 /= np.linalg.norm(n1)
     n2 = np.cross(t0, n1)
     dx, dy, dz = (np.arange(3) + i * k + 3 * v for v in (1, 2, 3))
-    for nv in (n1, n2):
+    structural = getattr(model.beam_options, "formulation", "continuum") == "structural"
+    for nv in (n1, n2) if not structural else ():  # a structural beam shears at the clamp
         rows.append((dx, nv, 0.0))
     rows.append((dy, t0, float(t0 @ mesh.r_y[i])))
     rows.append((dz, t0, float(t0 @ mesh.r_z[i])))
@@ -432,13 +470,33 @@ def _clamp_rows(model, i: int) -> list:
 class BeamOptions:
     """Formulation options of a beam :class:`ancf.Model` (``Model(..., beam=BeamOptions())``).
 
+    The default is the structural formulation; ``BeamOptions(formulation="continuum")`` is
+    the St. Venant-Kirchhoff continuum.
+
     Parameters
     ----------
+    formulation : {"structural", "continuum"}
+        Elastic force (see :mod:`ancf.beam`): the Simo-Reissner-type structural beam
+        (default: a beam model, converges to Reissner's solution, ~100 times more accurate
+        per coordinate than Exudyn's ObjectANCFBeam on the large-deflection cantilever), or
+        the St. Venant-Kirchhoff continuum with the locking remedies below.
+    structural_strains : {"enhanced", "plain"}
+        Structural only: the assumed shear from the nodal slopes and the bending curvature
+        enhanced by the slope bubble (default), or shear from ``r_x`` and curvature from
+        the section vectors alone.
+    structural_axial : {"assumed", "gauss"}
+        Structural only: the axial strain as the quadratic through its nodal values and its
+        element mean (default, no membrane locking), or at the Gauss points.
+    section_penalty : float
+        Structural only: stiffness factor of the section's stretches (``E A``) and shear
+        (``G A``) at the nodes (default 1; the strains do not depend on them to first order).
     poisson : {"split", "none"}
-        Poisson-locking remedy (see :mod:`ancf.beam`): the elasticity split, or none.
+        Continuum only: Poisson-locking remedy, the elasticity split, or none.
     shear : {"timoshenko", "continuum"}
-        Transverse shear on the centreline with ``k_y``, ``k_z`` and the torsion factor
-        ``k_t = J / (I_y + I_z)``, or plain continuum shear.
+        Shear factors ``k_y``, ``k_z`` and the Saint-Venant torsion constant ``J`` of the
+        section, or ``k = 1`` and ``G I_p`` (continuum: also plain continuum shear at the
+        volume points instead of the centreline shear with the torsion factor
+        ``k_t = J / (I_y + I_z)``).
     axial_points : int
         Gauss points along the axis for the volume terms (default 3).
     shear_points : int
@@ -452,19 +510,25 @@ class BeamOptions:
         nodal positions fixed); ``theta`` gives it a bending-scale stiffness (no locking for
         slender elements) and turns to the full rule for stocky ones. ``None``: the plain rule.
     section_points : int
-        Gauss points per direction over the equivalent rectangle (default 3: exact).
+        Continuum: Gauss points per direction over the equivalent rectangle (default 3: exact).
+
+    Notes
+    -----
+    ``axial_points`` applies to both formulations; ``shear_points``, ``shear_blend``,
+    ``section_points`` and ``poisson`` to the continuum only.
 
     Examples
     --------
     >>> import ancf
     >>> sec = ancf.Section.rectangle(0.2, 0.4, E=2.07e11, nu=0.3, rho=1.0)
     >>> tips = []
-    >>> for opts in (BeamOptions(), BeamOptions(poisson="none")):
+    >>> for opts in (BeamOptions(), BeamOptions(formulation="continuum"),
+    ...              BeamOptions(formulation="continuum", poisson="none")):
     ...     m = ancf.Model(BeamMesh.straight(2.0, 8), sec, beam=opts).clamp(0)
     ...     res = ancf.solve_static(m.end_moment(-1, (0.0, 2e6, 0.0)), steps=1)
     ...     tips.append(round(float(-res.mesh.r[-1, 2] / (2e6 * 4 / (2 * sec.E * sec.I_y))), 3))
-    >>> tips  # tip deflection / beam theory: Poisson locking without the split
-    [1.0, 0.743]
+    >>> tips  # tip deflection / beam theory: Poisson locking of the continuum without the split
+    [1.0, 1.0, 0.743]
     """
 
     poisson: str = "split"
@@ -473,8 +537,21 @@ class BeamOptions:
     shear_points: int = 2
     shear_blend: float | None = 0.3
     section_points: int = 3
+    formulation: str = "structural"
+    structural_strains: str = "enhanced"
+    structural_axial: str = "assumed"
+    section_penalty: float = 1.0
 
     def __post_init__(self):
+        if self.structural_axial not in ("assumed", "gauss"):
+            raise ParameterError(f"structural_axial must be 'assumed' or 'gauss', got {self.structural_axial!r}")
+        if self.structural_strains not in ("enhanced", "plain"):
+            raise ParameterError(f"structural_strains must be 'enhanced' or 'plain', got {self.structural_strains!r}")
+        if self.formulation not in ("continuum", "structural"):
+            raise ParameterError(f"formulation must be 'continuum' or 'structural', got {self.formulation!r}")
+        if (isinstance(self.section_penalty, bool) or not isinstance(self.section_penalty, (int, float))
+                or not np.isfinite(self.section_penalty) or self.section_penalty <= 0):
+            raise ParameterError(f"section_penalty must be a positive number, got {self.section_penalty!r}")
         if self.poisson not in ("split", "none"):
             raise ParameterError(f"poisson must be 'split' or 'none', got {self.poisson!r}")
         if self.shear not in ("timoshenko", "continuum"):
@@ -508,6 +585,132 @@ class ElasticBeam:
     split: bool
     damping_axial: float = 0.0
     damping_bending: float = 0.0
+
+
+@dataclass(frozen=True)
+class StructuralBeam:
+    """Element data of the structural (Reissner-type) elastic force
+    (:func:`ancf._beam_kernels._beam_structural`): input-vector coefficients ``Nin``
+    (ne, np, 8, 8), inverse reference stretches ``inv_j`` and weights ``W`` (ne, np),
+    reference strains ``eps0`` (ne, np, 9), section stiffnesses ``kmod`` (9,) and the strain
+    term table ``terms`` (see :func:`_structural_terms`)."""
+
+    Nin: NDArray[np.float64]
+    inv_j: NDArray[np.float64]
+    C: NDArray[np.float64]
+    W: NDArray[np.float64]
+    eps0: NDArray[np.float64]
+    kmod: NDArray[np.float64]
+    terms: tuple
+    damping_axial: float = 0.0
+    damping_bending: float = 0.0
+
+
+# input vectors of the structural strains (ancf._beam_kernels._N_IN)
+_RX, _RL, _D2, _D3, _D2P, _D3P, _B, _BP = range(8)
+
+
+def _structural_terms(assumed_shear: bool, enhanced: bool) -> tuple:
+    """Term table ``(type, strain, coef, scaled, u, v, w)`` of the 9 structural strains:
+    type 0 ``coef X_u . X_v``, type 1 ``coef X_u . (X_v x X_w)``; ``scaled`` terms carry one
+    ``x`` derivative and are divided by the reference stretch ``|r0_x|``. Strains (up to
+    constants, which cancel against the reference): 0 axial, 1-2 shear, 3 torsion, 4-5
+    bending, 6-8 section stretches and section shear (see :mod:`ancf.beam`)."""
+    # (type, strain, coef, scaled, u, v, w, power of 1/|d2|, power of 1/|d3|)
+    t = [(1, 0, 1.0, 1, _RX, _D2, _D3, 1, 1)]
+    rs = _RL if assumed_shear else _RX
+    t += [(0, 1, 1.0, 1, rs, _D2, 0, 1, 0), (0, 2, 1.0, 1, rs, _D3, 0, 0, 1)]
+    t += [(0, 3, 0.5, 1, _D3, _D2P, 0, 1, 1), (0, 3, -0.5, 1, _D2, _D3P, 0, 1, 1)]
+    t += [(1, 4, 1.0, 1, _D2, _D3, _D3P, 1, 2), (1, 5, -1.0, 1, _D2, _D3, _D2P, 2, 1)]
+    if enhanced:
+        t += [(0, 4, -1.0, 1, _BP, _D3, 0, 0, 1), (0, 4, -1.0, 1, _B, _D3P, 0, 0, 1),
+              (0, 5, 1.0, 1, _BP, _D2, 0, 1, 0), (0, 5, 1.0, 1, _B, _D2P, 0, 1, 0)]
+    t += [(0, 6, 0.5, 0, _D2, _D2, 0, 0, 0), (0, 7, 0.5, 0, _D3, _D3, 0, 0, 0),
+          (0, 8, 1.0, 0, _D2, _D3, 0, 0, 0)]
+    cols = list(zip(*t))
+    return (np.array(cols[0], dtype=np.int64), np.array(cols[1], dtype=np.int64),
+            np.array(cols[2], dtype=float), np.array(cols[3], dtype=np.bool_),
+            np.array(cols[4], dtype=np.int64), np.array(cols[5], dtype=np.int64),
+            np.array(cols[6], dtype=np.int64), np.array(cols[7], dtype=float),
+            np.array(cols[8], dtype=float))
+
+
+def _structural_data(model, opts: BeamOptions) -> StructuralBeam:
+    mesh = model.mesh
+    sec = model.section
+    E = sec.E
+    if sec.G is None and sec.nu is None:
+        raise ParameterError("a beam section needs Poisson's ratio nu (or G)")
+    G = sec.G if sec.G is not None else E / (2.0 * (1.0 + sec.nu))
+    A, Iy, Iz = sec.A, sec.I_y, sec.I_z
+    timo = opts.shear == "timoshenko"
+    ky, kz = (sec.k_y, sec.k_z) if timo else (1.0, 1.0)
+    J = sec.J if (timo and sec.J is not None) else Iy + Iz
+    p = float(opts.section_penalty)
+    kmod = np.array([E * A, ky * G * A, kz * G * A, G * J, E * Iy, E * Iz, p * E * A, p * E * A, p * G * A])
+    enh = opts.structural_strains == "enhanced"
+    terms = _structural_terms(assumed_shear=enh, enhanced=enh)
+    L = mesh.element_lengths
+    ne = L.size
+    xg, wg = _gauss01(opts.axial_points)
+    # the bending/shear/axial strains at the Gauss points, the section strains at the nodes
+    xs = np.concatenate([xg, [0.0, 1.0]])
+    npt = xs.size
+    Nin = np.zeros((ne, npt, 8, 8))
+    a1 = np.empty(8)
+    a2 = np.empty(8)
+    Lu, inv = np.unique(L, return_inverse=True)
+    Nu = np.zeros((Lu.size, npt, 8, 8))
+    for u, Le in enumerate(Lu):  # set-up only, once per distinct element length
+        for i, x in enumerate(xs):
+            _gb.beam3243_axial(float(x), float(Le), 1, a1)
+            _gb.beam3243_axial(float(x), float(Le), 2, a2)
+            N = Nu[u, i]
+            for k in (0, 1, 4, 5):
+                N[_RX, k] = a1[k]
+            N[_RL, 1], N[_RL, 5] = 1.0 - x, x
+            N[_D2, 2], N[_D2, 6] = 1.0 - x, x
+            N[_D3, 3], N[_D3, 7] = 1.0 - x, x
+            N[_D2P, 2], N[_D2P, 6] = -1.0 / Le, 1.0 / Le
+            N[_D3P, 3], N[_D3P, 7] = -1.0 / Le, 1.0 / Le
+            N[_B] = N[_RX] - N[_RL]
+            for k in (0, 1, 4, 5):
+                N[_BP, k] = a2[k]
+            N[_BP, 1] += 1.0 / Le
+            N[_BP, 5] -= 1.0 / Le
+    Nin[:] = Nu[inv.ravel()]
+    rx0 = np.einsum("epk,eka->epa", Nin[:, :, _RX], mesh._coords)
+    j0 = np.linalg.norm(rx0, axis=2)
+    if not (j0 > 0).all():
+        raise MeshError("the beam's reference slope r_x vanishes at a quadrature point")
+    inv_j = 1.0 / j0
+    ng = xg.size
+    # assumed strains at the samples k (0..ng-1 the Gauss points, ng, ng + 1 the nodes) from
+    # the point strains: C[c, k, p]; the section strains at the nodes, the others at the Gauss
+    # points; the axial strain (``axial="assumed"``) is the quadratic through its nodal values
+    # with the element mean of the Gauss rule
+    C = np.zeros((9, npt, npt))
+    for c in range(9):
+        C[c] = np.eye(npt)
+    if opts.structural_axial == "assumed":
+        Ca = np.zeros((npt, npt))
+        for k, x in enumerate(xg):
+            bub = 6.0 * x * (1.0 - x)
+            Ca[k, ng] = (1.0 - x) - 0.5 * bub
+            Ca[k, ng + 1] = x - 0.5 * bub
+            Ca[k, :ng] = bub * wg
+        C[0] = Ca
+    W = np.zeros((ne, npt, 9))
+    W[:, :ng, :6] = (wg[None, :] * L[:, None] * j0[:, :ng])[:, :, None] * kmod[None, None, :6]
+    W[:, ng:, 6:] = (0.5 * L[:, None] * j0[:, ng:])[:, :, None] * kmod[None, None, 6:]
+    eps_p = np.zeros((ne, npt, 9))
+    # point strains of the reference, then its assumed strains (a curved reference is stress-free)
+    _beam_kernels._structural_reference(np.ascontiguousarray(mesh._coords), Nin, np.ascontiguousarray(inv_j),
+                                        *terms, eps_p)
+    eps0 = np.einsum("ckp,epc->ekc", C, eps_p)
+    el = StructuralBeam(np.ascontiguousarray(Nin), np.ascontiguousarray(inv_j), np.ascontiguousarray(C),
+                        np.ascontiguousarray(W), np.ascontiguousarray(eps0), kmod, terms)
+    return el
 
 
 def _gauss01(n: int):
@@ -584,11 +787,15 @@ def _elastic_data(model, opts: BeamOptions) -> ElasticBeam:
                        np.ascontiguousarray(Wsz), float(E), float(G), Dv, float(ky), float(kz), float(kt), opts.poisson == "split")
 
 
-def _element_forces(el: ElasticBeam, coords, jac: bool):
+def _element_forces(el, coords, jac: bool):
     ne = coords.shape[0]
     f = np.empty((ne, 24))
     k = np.empty((ne, 24, 24)) if jac else np.empty((1, 24, 24))
     u = np.empty(ne)
+    if isinstance(el, StructuralBeam):
+        _beam_kernels._beam_structural(np.ascontiguousarray(coords), el.Nin, el.inv_j, el.C, el.W, el.eps0,
+                                       *el.terms, bool(jac), f, k, u)
+        return f, (k if jac else None), u
     _beam_kernels._beam_elastic(np.ascontiguousarray(coords), el.Hv, el.Wv, el.Hc, el.Wc, el.Hs,
                                 el.Ws, el.Wsz, el.E, el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split, bool(jac),
                                 f, k, u)
@@ -638,7 +845,8 @@ class BeamSystem(System):
         self._set_reduction(model)
         mesh = model.mesh
         self.options = model.beam_options
-        self.elastic = _elastic_data(model, self.options)
+        self.elastic = (_structural_data(model, self.options) if self.options.formulation == "structural"
+                        else _elastic_data(model, self.options))
         self.joints = model.kink_joints
         self.dead = DeadLoads(forces._dead_loads(model))
         k = mesh.dofs_per_node
@@ -673,8 +881,10 @@ class BeamSystem(System):
         if len(m):
             sec = self.model.section
             ip = sec.I_y + sec.I_z
-            _beam_kernels._section_moments(q, m.dofs, m.moments, sec.I_z / ip, sec.I_y / ip,
-                                           float(lam), bool(jac), fm, km)
+            # a structural beam carries the torque by the rotation of its directors alone: an
+            # equal share, no work on the section shear (ancf.beam.StructuralBeam)
+            al, be = (0.5, 0.5) if isinstance(self.elastic, StructuralBeam) else (sec.I_z / ip, sec.I_y / ip)
+            _beam_kernels._section_moments(q, m.dofs, m.moments, al, be, float(lam), bool(jac), fm, km)
             np.add.at(f, m.dofs.ravel(), fm.ravel())
         r = self.reduce(f)
         ab = None
