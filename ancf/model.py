@@ -618,7 +618,7 @@ class Model:
         self._system = None
 
     # ------------------------------------------------------------------ boundary conditions
-    def clamp(self, node: int, section: str = "fixed") -> Model:
+    def clamp(self, node: int, section: str | None = None) -> Model:
         """Clamp a node: position and slope **direction** fixed at their reference values.
 
         The length of the slope ``|r_x|`` stays free (the axial strain at the clamp is not
@@ -627,13 +627,20 @@ class Model:
         vectors ``n_1, n_2`` normal to ``t0``. For ``Cable5``, ``r_xx`` stays free
         (``section`` does not apply to cables).
 
-        For a beam (:class:`ancf.BeamMesh`) ``section="fixed"`` (default) fixes all
-        gradients ``r_x``, ``r_y``, ``r_z``; ``section="free"`` fixes ``r``, the direction
-        of ``r_x`` and the rotation of the cross-section only, leaving the axial stretch and
-        the section's stretches and in-plane shear free (the clamp of beam theory, no
-        Poisson restraint; see :func:`ancf.beam._clamp_rows`).
+        For a beam (:class:`ancf.BeamMesh`) ``section="fixed"`` fixes all gradients ``r_x``,
+        ``r_y``, ``r_z``; ``section="free"`` fixes ``r`` and the rotation of the cross-section
+        only, leaving the section's stretches and in-plane shear free (no Poisson restraint)
+        and, for the continuum formulation, the direction of ``r_x`` fixed, for the
+        structural formulation ``r_x`` free: the beam shears at the wall, Timoshenko's clamp
+        (see :func:`ancf.beam._clamp_rows`). The default (``None``) is ``"free"`` for the
+        structural formulation (fixing ``r_x`` there forbids the shear strain at the wall and
+        costs an order of convergence: a tip-loaded cantilever converges as ``h`` instead of
+        ``h^2``) and ``"fixed"`` for the continuum one.
         """
         i = self.node(node)
+        if section is None:
+            structural = getattr(self.beam_options, "formulation", None) == "structural"
+            section = "free" if self.mesh.element.section_vectors and structural else "fixed"
         if self.mesh.element.section_vectors and section == "free":  # a beam (ancf.beam)
             from ancf.beam import _clamp_rows
 

@@ -164,6 +164,20 @@ def test_structural_linear_cantilever_is_exact():
         assert_allclose(u[1], timo, rtol=1e-6)
 
 
+def test_structural_default_clamp_is_timoshenkos():
+    """``clamp(0)`` on a structural beam is the clamp of beam theory (the section fixed, the
+    beam free to shear at the wall): Timoshenko's tip deflection at 2 elements, while the clamp
+    of every gradient (``section="fixed"``) forbids the wall's shear strain and is stiffer."""
+    sec = ancf.Section.rectangle(0.5, 0.1, E=2.07e11, nu=0.3, rho=7800)
+    timo = 62500 * 8 / (3 * sec.E * sec.I_z) + 62500 * 2 / (sec.k_y * sec.G * sec.A)
+    u, _ = _tip(ancf.Model(BeamMesh.straight(2.0, 2), sec, beam=STRUCT).clamp(0)
+                .point_force(-1, (0, 62500.0, 0)))
+    assert_allclose(u[1], timo, rtol=1e-6)
+    u_all, _ = _tip(ancf.Model(BeamMesh.straight(2.0, 2), sec, beam=STRUCT)
+                    .clamp(0, section="fixed").point_force(-1, (0, 62500.0, 0)))
+    assert u_all[1] < timo * (1 - 1e-3)
+
+
 def test_large_deflection_cantilever_structural():
     """Nachbagauer et al. (2011), F = 62.5e6 N, 1024 elements: (0.15097103, 0.71056837), the
     Simo-Reissner solution of the same section resultants (shooting: 0.1509711, 0.7105686).
