@@ -62,3 +62,10 @@ def test_readme_contact_and_cad_claims(tour):
     assert sorted(f.name for f in ns["files"]) == ["left_rail.stl", "rails.dxf", "rails.igs",
                                                      "rails.stp", "right_rail.stl"]
     assert abs(ns["f"].Fx) > 0.0 and abs(ns["f"].Fx) <= 0.3 * nc.N[0]
+
+
+def test_readme_beam_claims(tour):
+    sec = tour["sec_b"]
+    P, L = 62500.0, 2.0
+    timoshenko = P * L**3 / (3 * sec.E * sec.I_z) + P * L / (sec.k_y * sec.G * sec.A)
+    np.testing.assert_allclose(tour["tip"][1], timoshenko, rtol=1e-6)
