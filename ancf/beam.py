@@ -831,7 +831,7 @@ class BeamSystem(System):
     >>> model = ancf.Model(BeamMesh.straight(1.0, 4), sec).clamp(0)
     >>> s = model.system()
     >>> s.n, bool(abs(s.residual(s.project(model.mesh.q))).max() < 1e-12 * sec.EA)
-    (48, True)
+    (54, True)
     """
 
     fused = False

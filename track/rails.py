@@ -924,8 +924,8 @@ class RailCurve:
             :class:`ancf.BeamMesh` (``Beam3243``, ``order=3`` only) whose centreline is that
             cubic cable mesh and whose cross-section vectors at each node are the rail's
             profile frame there: ``r_y = j_p``, the track frame's lateral axis :math:`j` (with
-            cant) orthonormalised against the mesh's unit tangent ``T``, and ``r_z = k_p = T
-            \times j_p`` (:func:`zero_yaw_frame`; unit vectors, so the reference is
+            cant) orthonormalised against the mesh's unit tangent ``T``, and
+            ``r_z = k_p = T x j_p`` (:func:`zero_yaw_frame`; unit vectors, so the reference is
             stress-free). At a kink (a linear cant ramp's end, a grade kink under cant) the
             two joint nodes carry the one-sided tangents and frames; ``ancf.Model`` holds
             them together rigidly (``[r_x, r_y, r_z]`` tied linearly, torsion included).
