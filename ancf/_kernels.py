@@ -1019,59 +1019,78 @@ def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lord
 def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
             diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, n_steps, dt, am, af, beta,
             gamma, tol_abs, max_iter, stride, D_out, V_out, U_out, it_out, da, db, modified,
-            jac_out, hist_out):
+            jac_cost, ab, ipiv, state, s0, n_total, hist_out):
     """Generalised-alpha time loop (Chung & Hulbert 1993) with Newton iterations per step.
 
     Free coordinates ``d``, velocities ``v`` and accelerations ``a`` (n_free,) are advanced in
-    place over ``n_steps`` steps of ``dt``; the balance ``M a_{n+1-am} + r(q_{n+1-af},
-    v_{n+1-af}) = 0`` with ``r`` the full residual of :func:`_system_eval` (elastic, damping,
-    kink joints, end moments, dead loads at full value) is solved with the iteration matrix
-    ``(1 - am)/(beta dt^2) M + (1 - af) (K + gamma/(beta dt) C)`` factorised by
-    :func:`_band_lu` (partial pivoting: the end-moment stiffness is not symmetric), exact at
-    every iteration (``modified`` false) or kept from an earlier iteration and refreshed only
-    when the iteration contracts slowly (update ratio > 0.25) or takes more than 6
-    iterations (``modified`` true). States every ``stride`` steps (and the last) go to
-    ``D_out``, ``V_out`` (rows 1...) with the strain energy in ``U_out``; ``it_out``
-    (n_steps,) gets the iterations; ``jac_out[0]`` the number of Jacobian evaluations;
-    ``hist_out`` (max_iter,) the residual norms ``|M a + r|`` of the iterations of the last
-    step (NaN after the last iteration done). Returns 0, ``-(step + 1)`` for a step that did
-    not converge, or ``step + 1`` for a singular iteration matrix.
+    place over ``n_steps`` steps of ``dt`` (global steps ``s0 ... s0 + n_steps - 1`` of a run
+    of ``n_total``, so that a run can be advanced in pieces); the balance ``M a_{n+1-am} +
+    r(q_{n+1-af}, v_{n+1-af}) = 0`` with ``r`` the full residual of :func:`_system_eval`
+    (elastic, damping, kink joints, end moments, dead loads at full value) is solved with the
+    iteration matrix ``S = (1 - am)/(beta dt^2) M + (1 - af) (K + gamma/(beta dt) C)``
+    factorised by :func:`_band_lu` (partial pivoting: the end-moment stiffness is not
+    symmetric) into ``ab`` (2 kl + ku + 1, n_free; Fortran order) and ``ipiv`` (n_free,).
+    A step converges when the update ``|du|_inf <= tol_abs``.
+
+    ``modified`` false: a new ``S`` at every iteration. ``modified`` true: ``S`` is kept across
+    iterations and steps and formed anew at the next iterate when
+
+    - within a step, the contraction rate ``theta = |du_k|_inf / |du_{k-1}|_inf`` predicts
+      more iterations to reach ``tol_abs``, ``log(tol_abs / |du_k|) / log(theta)``, than
+      ``jac_cost + 1`` (the cost of a refresh in residual iterations plus one iteration with
+      it) or than the iterations left before ``max_iter``, or ``theta >= 1``;
+    - between steps, the iterations spent beyond those of the step that formed ``S``
+      (``it_ref``), summed over the steps since, reach ``jac_cost`` (pay for a refresh once
+      the extra iterations cost as much as one: at most twice the cost of the best fixed
+      refresh schedule in hindsight, the rent-or-buy rule).
+
+    ``state`` (5,) float carries across calls: a factorisation in ``ab`` exists (0/1),
+    ``it_ref`` (-1: not measured yet; for ``S`` formed mid-step it is the next step's count), the summed extra iterations, the number of ``S`` evaluations, the next output
+    row. States after every ``stride``-th global step (and the last of the run) go to
+    ``D_out``, ``V_out`` at that row with the strain energy in ``U_out``; ``it_out``
+    (n_total,) gets the iterations per step; ``hist_out`` (max_iter,) the residual norms
+    ``|M a + r|`` of the iterations of the last step (NaN after the last iteration done).
+    Returns 0, ``-(step + 1)`` for a global step that did not converge, or ``step + 1`` for a
+    singular iteration matrix.
     """
     n = d.size
     nq = q_p.size
     off = kl + ku
     q = np.empty(nq)
     r = np.empty(n)
-    ab = np.zeros((n, Mb.shape[0])).T  # Fortran order: band columns contiguous
-    ipiv = np.empty(n, dtype=np.int64)
     d_pred = np.empty(n)
     dn = np.empty(n)
     d_mid = np.empty(n)
-    a_new = np.empty(n)
     acc = np.empty(n)
     res = np.empty(n)
+    v_mid = np.empty(n)
     bdt2 = beta * dt * dt
     c_m = (1.0 - am) / bdt2
     cfac = gamma / (beta * dt)
-    v_mid = np.empty(n)
-    have_lu = False
-    row = 1
-    njac = 0
+    have_lu = state[0] != 0.0
+    it_ref = state[1]
+    excess = state[2]
+    njac = int(state[3])
+    row = int(state[4])
     no_jac = n_steps < 0  # a run-time flag, not a literal (see _static_newton)
-    for step in range(n_steps):
+    log_tol = np.log(tol_abs) if tol_abs > 0.0 else -np.inf
+    status = 0
+    for ls in range(n_steps):
+        step = s0 + ls
         for i in range(n):
             d_pred[i] = d[i] + dt * v[i] + dt * dt * (0.5 - beta) * a[i]
             dn[i] = d_pred[i] + bdt2 * a[i]
         ok = False
         prev = 0.0
+        fresh_at = -1  # iteration of this step that formed S (-1: kept from an earlier step)
         for i in range(max_iter):
             hist_out[i] = np.nan
         for it in range(max_iter):
             for i in range(n):
-                a_new[i] = (dn[i] - d_pred[i]) / bdt2
+                a_new = (dn[i] - d_pred[i]) / bdt2
                 d_mid[i] = (1.0 - af) * dn[i] + af * d[i]
-                acc[i] = (1.0 - am) * a_new[i] + am * a[i]
-                v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new[i])) + af * v[i]
+                acc[i] = (1.0 - am) * a_new + am * a[i]
+                v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new)) + af * v[i]
             refresh = (not modified) or (not have_lu)
             _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa,
                          Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, refresh,
@@ -1092,9 +1111,12 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                     for i in range(lo, hi):
                         ab[off + i - j, j] = (1.0 - af) * ab[off + i - j, j] + c_m * Mb[off + i - j, j]
                 njac += 1
+                have_lu = False
                 if _band_lu(ab, kl, ku, ipiv) != 0:
-                    return step + 1
+                    status = step + 1
+                    break
                 have_lu = True
+                fresh_at = it
             rn = 0.0
             for i in range(n):
                 rn += res[i] * res[i]
@@ -1109,19 +1131,44 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                 break
             if dmax <= tol_abs:
                 ok = True
-                it_out[step] = it + 1
                 break
-            if modified and it > 0 and (dmax > 0.25 * prev or it >= 6):
-                have_lu = False  # slow contraction: fresh Jacobian at the next iterate
+            if modified and it > 0 and it > fresh_at:
+                # the rate of this matrix: refresh when finishing with it is predicted to
+                # cost more than a refresh and one iteration, or not to finish in max_iter
+                theta = dmax / prev
+                if theta >= 1.0:
+                    have_lu = False
+                else:
+                    more = (log_tol - np.log(dmax)) / np.log(theta)
+                    if more > jac_cost + 1.0 or it + 1 + more > max_iter:
+                        have_lu = False
             prev = dmax
+        if status != 0:
+            break
         if not ok:
-            return -(step + 1)
+            status = -(step + 1)
+            break
+        nit = it + 1
+        it_out[step] = nit
+        if modified:
+            if fresh_at == 0:
+                it_ref = nit
+                excess = 0.0
+            elif fresh_at > 0:  # formed mid-step: the next step measures the reference
+                it_ref = -1.0
+                excess = 0.0
+            elif it_ref < 0.0:
+                it_ref = nit
+            else:
+                excess += max(0.0, nit - it_ref)
+                if excess >= jac_cost:
+                    have_lu = False
         for i in range(n):
             an = (dn[i] - d_pred[i]) / bdt2
             v[i] += dt * ((1.0 - gamma) * a[i] + gamma * an)
             a[i] = an
             d[i] = dn[i]
-        if (step + 1) % stride == 0 or step == n_steps - 1:
+        if (step + 1) % stride == 0 or step == n_total - 1:
             for i in range(n):
                 D_out[row, i] = d[i]
                 V_out[row, i] = v[i]
@@ -1130,8 +1177,12 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                                       jk, md, mM, F_r, no_jac, kl, ku, q, r, ab, v_mid[:0], 0.0,
                                       0.0, 0.0)
             row += 1
-    jac_out[0] = njac
-    return 0
+    state[0] = 1.0 if have_lu else 0.0
+    state[1] = it_ref
+    state[2] = excess
+    state[3] = njac
+    state[4] = row
+    return status
 
 
 @nb.njit(**JIT)
@@ -1224,3 +1275,127 @@ def _kink_joints(q, jd, R0, kj, jac, f_out, k_out):
                     k_out[j, r_, 3 + c_] = hab
                     k_out[j, 3 + c_, r_] = hab
     return U
+
+
+# --------------------------------------------------------------- time-loop residual kernels
+@nb.njit(**JIT)
+def _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl):
+    """Shape-function derivative tables of every element at its own length, for
+    :func:`_cable_residual`: ``A1`` (ne, na, nf) ``N'`` at the axial samples ``xa``, ``B1``,
+    ``B2`` (ne, nb, nf) ``N'``, ``N''`` at the bending points ``xb``; weights ``wa`` (ne, na)
+    ``= Ga[e, p, p] L_e`` (a diagonal axial rule) and ``wbl`` (ne, nb) ``= wb L_e``."""
+    nf = A1.shape[2]
+    buf = np.empty(nf)
+    for e in range(lens.size):
+        L = lens[e]
+        for p in range(xa.size):
+            _shape(kernel, xa[p], L, 1, buf)
+            for i in range(nf):
+                A1[e, p, i] = buf[i]
+            wa[e, p] = Ga[e, p, p] * L
+        for p in range(xb.size):
+            _shape(kernel, xb[p], L, 1, buf)
+            for i in range(nf):
+                B1[e, p, i] = buf[i]
+            _shape(kernel, xb[p], L, 2, buf)
+            for i in range(nf):
+                B2[e, p, i] = buf[i]
+            wbl[e, p] = wb[p] * L
+
+
+@nb.njit(**JIT)
+def _cable_residual(d, q_p, indptr, indices, data, edofs, A1, B1, B2, wa, wbl, EA, EI, eps0,
+                    kap0, F_r, q_out, r_out, f):
+    """Reduced residual ``T^T f_int(q) - F_r`` at ``q = q_p + T d`` for a cable with a
+    diagonal axial rule and no other force contribution: the residual of
+    :func:`_system_eval` (``lam = 1``, no tangent) without its per-call set-up (tables from
+    :func:`_cable_rule_tables`, no allocation, no energy).
+
+    The element forces are those of :func:`_cable_element`: axial ``sum_p wa_p EA d_p
+    N'_p^T t_p`` with ``d_p = |r'_p| - 1 - eps0_p``, ``t_p = r'_p / |r'_p|``; bending
+    ``sum_p wbl_p EI (N'^T dK/da + N''^T dK/db)^T (K - K0)`` with ``K = (a x b) / |a|^2``,
+    ``a = r'``, ``b = r''``: ``dU/da = EI [(b x e)/s - 2 (c . e) a / s^2]``, ``dU/db = EI (e x
+    a)/s``, ``c = a x b``, ``s = |a|^2``, ``e = K - K0``. ``f`` (nf, 3) is a work array.
+    Arithmetic per element: ``na (13 nf + 11) + nb (24 nf + 59)`` floating-point operations
+    (a square root or a division counted as one) plus ``2`` per nonzero of ``T`` in the
+    gather and the scatter (benchmarks/bench_flops.py).
+    """
+    for i in range(q_p.size):
+        s = q_p[i]
+        for p in range(indptr[i], indptr[i + 1]):
+            s += data[p] * d[indices[p]]
+        q_out[i] = s
+    for j in range(r_out.size):
+        r_out[j] = -F_r[j]
+    ne, na, nf = A1.shape
+    nb = B1.shape[1]
+    for e in range(ne):
+        for i in range(nf):
+            f[i, 0] = 0.0
+            f[i, 1] = 0.0
+            f[i, 2] = 0.0
+        for p in range(na):
+            a0 = 0.0
+            a1 = 0.0
+            a2 = 0.0
+            for i in range(nf):
+                n = A1[e, p, i]
+                g = 3 * i
+                a0 += n * q_out[edofs[e, g]]
+                a1 += n * q_out[edofs[e, g + 1]]
+                a2 += n * q_out[edofs[e, g + 2]]
+            nrm = np.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
+            s = wa[e, p] * EA * (nrm - 1.0 - eps0[e, p]) / nrm
+            for i in range(nf):
+                t = s * A1[e, p, i]
+                f[i, 0] += t * a0
+                f[i, 1] += t * a1
+                f[i, 2] += t * a2
+        for p in range(nb):
+            a0 = 0.0
+            a1 = 0.0
+            a2 = 0.0
+            b0 = 0.0
+            b1 = 0.0
+            b2 = 0.0
+            for i in range(nf):
+                n1 = B1[e, p, i]
+                n2 = B2[e, p, i]
+                g = 3 * i
+                x0 = q_out[edofs[e, g]]
+                x1 = q_out[edofs[e, g + 1]]
+                x2 = q_out[edofs[e, g + 2]]
+                a0 += n1 * x0
+                a1 += n1 * x1
+                a2 += n1 * x2
+                b0 += n2 * x0
+                b1 += n2 * x1
+                b2 += n2 * x2
+            ss = a0 * a0 + a1 * a1 + a2 * a2
+            c0 = a1 * b2 - a2 * b1
+            c1 = a2 * b0 - a0 * b2
+            c2 = a0 * b1 - a1 * b0
+            d0 = c0 / ss - kap0[e, p, 0]
+            d1 = c1 / ss - kap0[e, p, 1]
+            d2 = c2 / ss - kap0[e, p, 2]
+            cd = c0 * d0 + c1 * d1 + c2 * d2
+            wk = wbl[e, p] * EI / ss
+            wc = 2.0 * cd / ss
+            ga0 = wk * ((b1 * d2 - b2 * d1) - wc * a0)
+            ga1 = wk * ((b2 * d0 - b0 * d2) - wc * a1)
+            ga2 = wk * ((b0 * d1 - b1 * d0) - wc * a2)
+            gb0 = wk * (d1 * a2 - d2 * a1)
+            gb1 = wk * (d2 * a0 - d0 * a2)
+            gb2 = wk * (d0 * a1 - d1 * a0)
+            for i in range(nf):
+                n1 = B1[e, p, i]
+                n2 = B2[e, p, i]
+                f[i, 0] += n1 * ga0 + n2 * gb0
+                f[i, 1] += n1 * ga1 + n2 * gb1
+                f[i, 2] += n1 * ga2 + n2 * gb2
+        for i in range(nf):
+            for c in range(3):
+                g = edofs[e, 3 * i + c]
+                v = f[i, c]
+                for p in range(indptr[g], indptr[g + 1]):
+                    r_out[indices[p]] += data[p] * v

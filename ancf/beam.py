@@ -648,68 +648,92 @@ class BeamSystem(System):
         return False, d, hist, None
 
     def ga_run(self, d, v, a, Mb, n_steps, dt, am, af, beta, gamma, tol_abs, max_iter, stride,
-               D_out, V_out, U_out, it_out, modified, jac_out, hist_out) -> int:
+               D_out, V_out, U_out, it_out, modified, jac_cost, ab, ipiv, state, s0, n_total,
+               hist_out) -> int:
         """Generalised-alpha time loop (Chung & Hulbert 1993), the beam counterpart of
-        :func:`ancf._kernels._ga_run` with the same arguments and return codes (0, ``-(step
-        + 1)`` no convergence, ``step + 1`` singular matrix); full Newton per step (the
-        ``modified`` request reuses the factorisation within a step until it contracts
-        slowly). The loop over time steps is Python; each iteration is one vectorised
-        :meth:`evaluate` plus a banded LU."""
+        :func:`ancf._kernels._ga_run` with the same arguments, refresh rules of the modified
+        Newton iteration, carried ``state`` and return codes (0, ``-(step + 1)`` no
+        convergence, ``step + 1`` singular matrix). The loop over time steps is Python; each
+        iteration is one vectorised :meth:`evaluate` plus a banded LU."""
         n = d.size
         bdt2 = beta * dt * dt
         c_m = (1.0 - am) / bdt2
-        row = 1
-        njac = 0
-        for step in range(n_steps):
+        have_lu, it_ref, excess, njac, row = bool(state[0]), state[1], state[2], int(state[3]), int(state[4])
+        log_tol = np.log(tol_abs) if tol_abs > 0.0 else -np.inf
+        status = 0
+        for step in range(s0, s0 + n_steps):
             d_pred = d + dt * v + dt * dt * (0.5 - beta) * a
             dn = d_pred + bdt2 * a
             hist_out[:] = np.nan
             ok = False
-            lu = None
             prev = 0.0
+            fresh_at = -1
             for it in range(max_iter):
                 a_new = (dn - d_pred) / bdt2
                 d_mid = (1.0 - af) * dn + af * d
                 acc = (1.0 - am) * a_new + am * a
-                refresh = (not modified) or lu is None
+                refresh = (not modified) or not have_lu
                 r, K, _, _ = self.evaluate(d_mid, 1.0, jac=refresh)
                 res = r.copy()
                 _beam_kernels._banded_matvec(Mb, self.kl, self.ku, acc, res)
                 res += r
                 if refresh:
-                    S = np.asfortranarray((1.0 - af) * K + c_m * Mb)
-                    ipiv = np.empty(n, dtype=np.int64)
-                    if _kernels._band_lu(S, self.kl, self.ku, ipiv) != 0:
-                        return step + 1
-                    lu = (S, ipiv)
+                    ab[:] = (1.0 - af) * K + c_m * Mb
                     njac += 1
+                    have_lu = False
+                    if _kernels._band_lu(ab, self.kl, self.ku, ipiv) != 0:
+                        status = step + 1
+                        break
+                    have_lu = True
+                    fresh_at = it
                 hist_out[it] = float(np.linalg.norm(res))
                 dx = -res
-                _kernels._band_lu_solve(lu[0], self.kl, self.ku, lu[1], dx)
+                _kernels._band_lu_solve(ab, self.kl, self.ku, ipiv, dx)
                 dn = dn + dx
                 dmax = float(np.abs(dx).max()) if n else 0.0
                 if not np.isfinite(dmax):
                     break
                 if dmax <= tol_abs:
                     ok = True
-                    it_out[step] = it + 1
                     break
-                if modified and it > 0 and (dmax > 0.25 * prev or it >= 6):
-                    lu = None
+                if modified and it > 0 and it > fresh_at:
+                    theta = dmax / prev
+                    if theta >= 1.0:
+                        have_lu = False
+                    else:
+                        more = (log_tol - np.log(dmax)) / np.log(theta)
+                        if more > jac_cost + 1.0 or it + 1 + more > max_iter:
+                            have_lu = False
                 prev = dmax
+            if status != 0:
+                break
             if not ok:
-                return -(step + 1)
+                status = -(step + 1)
+                break
+            nit = it + 1
+            it_out[step] = nit
+            if modified:
+                if fresh_at == 0:
+                    it_ref, excess = nit, 0.0
+                elif fresh_at > 0:
+                    it_ref, excess = -1.0, 0.0
+                elif it_ref < 0.0:
+                    it_ref = nit
+                else:
+                    excess += max(0.0, nit - it_ref)
+                    if excess >= jac_cost:
+                        have_lu = False
             an = (dn - d_pred) / bdt2
             v += dt * ((1.0 - gamma) * a + gamma * an)
             a[:] = an
             d[:] = dn
-            if (step + 1) % stride == 0 or step == n_steps - 1:
+            if (step + 1) % stride == 0 or step == n_total - 1:
                 D_out[row] = d
                 V_out[row] = v
                 U_out[row] = self.evaluate(d, 0.0, jac=False)[2]
                 row += 1
-        jac_out[0] = njac
-        return 0
+        state[:] = (1.0 if have_lu else 0.0, it_ref, excess, njac, row)
+        return status
 
     def element_mass(self) -> NDArray[np.float64]:
         """Consistent element mass ``rho int_V S^T S dV`` (ne, 24, 24), exact for the

@@ -18,6 +18,7 @@ large ones.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -366,6 +367,12 @@ def eigen(
 
 
 # ------------------------------------------------------------------------------ dynamics
+#: Cost of forming and factorising the iteration matrix, in residual iterations (residual,
+#: mass product and banded back-substitution): 3.5 at 8 and 4.5 at 128 cable elements
+#: (benchmarks/bench_exudyn_dynamic.py --flops); the modified-Newton refresh rules of
+#: solve_dynamic weigh extra iterations against it.
+_JAC_COST = 4.0
+
 @dataclass
 class DynamicResult:
     """Result of :func:`solve_dynamic` (states at the output times).
@@ -422,6 +429,8 @@ def solve_dynamic(
     max_iter: int = 20,
     newton: str = "modified",
     max_steps: int = 10_000_000,
+    callback: Callable[[float, NDArray[np.float64], NDArray[np.float64]], object] | None = None,
+    callback_stride: int = 1,
 ) -> DynamicResult:
     """Time integration with the generalised-alpha method (Chung & Hulbert 1993).
 
@@ -466,17 +475,35 @@ def solve_dynamic(
     max_iter : int
     newton : {"modified", "full"}
         ``"modified"`` (default): keep the factorised iteration matrix across iterations and
-        steps and refresh it at the next iterate when the iteration contracts slowly: an
-        update ``|du_k|_inf > 0.25 |du_{k-1}|_inf`` (contraction rate above 1/4) or a 7th
-        iteration in a step (fewer Jacobians, more but cheaper iterations; Exudyn's modified
-        Newton with restarts). ``"full"``: the exact iteration matrix at every iteration.
-        Both stop when the update ``|du|_inf <= tol * L``; with a contraction rate ``<= 1/4``
-        the remaining error is at most a third of the last update (docs/mechanics.md relates
-        this to Exudyn's residual-based relative tolerance).
+        steps (fewer matrix evaluations, more but cheaper iterations; the simplified Newton
+        iteration of Hairer & Wanner, *Solving ODEs II*, 2nd ed., sec. IV.8, and Exudyn's
+        modified Newton) and form it anew at the next iterate when, with ``theta =
+        |du_k|_inf / |du_{k-1}|_inf`` its measured contraction rate,
+
+        - within a step: ``theta >= 1``, or the predicted iterations left,
+          ``log(tol L / |du_k|) / log(theta)``, exceed ``c + 1`` (``c`` the cost of forming
+          and factorising the matrix in residual iterations, ``_JAC_COST`` = 4) or the
+          iterations left before ``max_iter``;
+        - between steps: the iterations spent beyond those of the step that formed the
+          matrix, summed over the steps since, reach ``c`` (a converged step alone never
+          triggers a refresh).
+
+        ``"full"``: the exact iteration matrix at every iteration. Both stop when the update
+        ``|du|_inf <= tol * L`` (docs/mechanics.md relates this to Exudyn's residual-based
+        relative tolerance).
     max_steps : int
         Largest number of time steps ``ceil(t_end / dt)`` accepted (default 10 000 000); a run
         needing more is refused before anything is allocated. Raise it deliberately for long
         runs (and use ``stride`` to keep the stored states small).
+
+    callback : callable, optional
+        ``callback(t, q, v)`` with the time [s] and the full coordinates and velocities
+        ``(n_dofs,)`` (fresh arrays), called after every ``callback_stride``-th step and after
+        the last one; its return value is ignored. The run is advanced in pieces of
+        ``callback_stride`` steps in between, the iteration matrix kept across them. With a
+        large ``stride`` a long run streams its states without storing them.
+    callback_stride : int
+        Steps between two callback calls (default 1).
 
     Returns
     -------
@@ -499,6 +526,9 @@ def solve_dynamic(
     max_iter = _count("max_iter", max_iter)
     tol = _real("tol", tol)
     max_steps = _count("max_steps", max_steps)
+    callback_stride = _count("callback_stride", callback_stride)
+    if callback is not None and not callable(callback):
+        raise ParameterError(f"callback must be callable, got {type(callback).__name__}")
     if newton not in ("full", "modified"):
         raise ParameterError(f"newton must be 'full' or 'modified', got {_plain(newton)!r}")
     system = as_system(model)
@@ -536,24 +566,39 @@ def solve_dynamic(
     U = np.empty(len(rows))
     D[0], Vd[0], U[0] = d, vd, U0
     iters = np.zeros(n_steps, dtype=np.int64)
-    njac = np.zeros(1, dtype=np.int64)
     hist = np.full(max_iter, np.nan)
     e = system.elastic
     dd, vv, aa = d.copy(), vd.copy(), ad.copy()
-    try:
-        if not getattr(system, "fused", True):  # a beam system steps itself (ancf.beam)
-            status = system.ga_run(dd, vv, aa, Mb, n_steps, float(dt), am, af, beta, gamma,
-                                   tol * system.length, int(max_iter), int(stride), D, Vd, U,
-                                   iters, newton == "modified", njac, hist)
-        else:
-            status = _kernels._ga_run(
-            dd, vv, aa, Mb, system.kl, system.ku, *system._args(), n_steps, float(dt), am, af,
-            beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
-            e.damping_axial, e.damping_bending, newton == "modified", njac, hist,
-        )
-    except ZeroDivisionError:
-        raise ConvergenceError("generalised-alpha: a slope collapsed to zero length "
-                               "(time step too large for the motion?)") from None
+    fused = getattr(system, "fused", True)  # a beam system steps itself (ancf.beam)
+    ab = system.band()  # the iteration matrix and its LU, kept across steps (and pieces)
+    ipiv = np.zeros(system.n, dtype=np.int64)
+    state = np.array([0.0, -1.0, 0.0, 0.0, 1.0])  # has LU, it_ref, extra its, jacobians, row
+    modified = newton == "modified"
+    every = n_steps if callback is None else callback_stride
+    s0 = 0
+    while s0 < n_steps:
+        k = min(every, n_steps - s0)
+        try:
+            if not fused:
+                status = system.ga_run(dd, vv, aa, Mb, k, float(dt), am, af, beta, gamma,
+                                       tol * system.length, int(max_iter), int(stride), D, Vd, U,
+                                       iters, modified, _JAC_COST, ab, ipiv, state, s0, n_steps,
+                                       hist)
+            else:
+                status = _kernels._ga_run(
+                    dd, vv, aa, Mb, system.kl, system.ku, *system._args(), k, float(dt), am, af,
+                    beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
+                    e.damping_axial, e.damping_bending, modified, _JAC_COST, ab, ipiv, state, s0,
+                    n_steps, hist)
+        except ZeroDivisionError:
+            raise ConvergenceError("generalised-alpha: a slope collapsed to zero length "
+                                   "(time step too large for the motion?)") from None
+        if status != 0:
+            break
+        s0 += k
+        if callback is not None:
+            t_now = t_end if s0 == n_steps else s0 * dt
+            callback(t_now, system.expand(dd), np.asarray(red.T @ vv))
     if status != 0:
         step = abs(int(status))
         h = [float(x) for x in hist if np.isfinite(x)] or [float("nan")]
@@ -573,4 +618,4 @@ def solve_dynamic(
     ts = np.array(rows, dtype=float) * dt
     ts[-1] = t_end
     return DynamicResult(t=ts, q=Q, v=V, kinetic=EK, strain=U, potential=EV, iterations=iters,
-                         jacobians=int(njac[0]), dt=dt, reference=model.mesh)
+                         jacobians=int(state[3]), dt=dt, reference=model.mesh)

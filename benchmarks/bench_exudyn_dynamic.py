@@ -26,9 +26,14 @@ Exudyn uses EigenSparse. Newton tolerance ``--tol`` (default 1e-6): Exudyn stops
 residual (relative ``tol``, absolute ``tol`` times the weight rho A L g), ancf-rail on the
 update (``|du|_inf <= tol * L``). The ratio reported is ancf-rail's default (modified)
 against the FASTER of Exudyn's two settings. Accuracy: the probe's position at ``t_end``
-against a converged reference (ancf-rail, full Newton, the same step, Newton tolerance
-``--ref-tol``, default 1e-12), for both codes: the difference of the time integration with
-equal steps is then the error of the Newton stopping rule alone. Wall time of the time
+against each code's converged reference of the same discretisation (the same elements and
+step; ancf-rail: full Newton, Newton tolerance ``--ref-tol``, default 1e-12; Exudyn: full
+Newton, ``--exudyn-ref-tol``, default 1e-10, raised tenfold while its Newton fails): with equal steps this is the error of the
+Newton stopping rule alone. (The two codes' element formulations differ, Exudyn's axial
+strain on 5 Gauss points, ancf-rail's blended rule, ``ancf.forces``; the difference of their
+references is printed as ``model diff`` and is not an error of either.) With
+``--match-accuracy`` ancf-rail's tolerance starts at ``--ancf-tol`` and is lowered tenfold
+until its error is at most Exudyn's; the tolerance used is printed. Wall time of the time
 integration only, best of ``--repeat``; ancf-rail keeps only the first and last states
 (``stride``). The first ancf-rail run (numba JIT or cache load) is reported as the cold start.
 
@@ -123,6 +128,14 @@ def main(argv=None):
                          "(default: --tol); lower it to reach Exudyn's accuracy")
     ap.add_argument("--ref-tol", type=float, default=1e-12,
                     help="Newton tolerance of the ancf-rail reference run (default 1e-12)")
+    ap.add_argument("--exudyn-ref-tol", type=float, default=1e-10,
+                    help="Newton tolerance of the Exudyn reference run, full Newton "
+                         "(default 1e-10)")
+    ap.add_argument("--match-accuracy", action="store_true",
+                    help="lower ancf-rail's tolerance tenfold from --ancf-tol until its error "
+                         "is at most Exudyn's (default off)")
+    ap.add_argument("--no-full", action="store_true",
+                    help="skip the full-Newton timings of both codes (default: run them)")
     ap.add_argument("--repeat", type=int, default=2,
                     help="timed repetitions, the best is reported (default 2)")
     xm.add_fast_option(ap)
@@ -141,41 +154,65 @@ def main(argv=None):
     print(f"ancf-rail cold start (first run, 4 elements, 10 steps, incl. numba JIT/cache "
           f"load): {time.perf_counter() - t0:.3f} s")
     print("Wall time [s] (Newton iterations per step; Jacobian evaluations of the run); "
-          "err = |probe - reference| [m] at t_end")
-    hdr = (f"{'case':>8} {'n_el':>5} | {'ancf modified':>21} {'ancf full':>13} | "
+          "err = |probe - own converged reference| [m] at t_end")
+    hdr = (f"{'case':>8} {'n_el':>5} {'ancf tol':>8} | {'ancf modified':>21} {'ancf full':>13} | "
            f"{'exudyn modified':>21} {'exudyn full':>13} | {'ratio':>5} | "
-           f"{'err ancf':>9} {'err exudyn':>10}")
+           f"{'err ancf':>9} {'err exudyn':>10} {'model diff':>10}")
     print(hdr)
     print("-" * len(hdr))
     for case in args.cases:
         for n in args.sizes:
+            _, p_ref, _ = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, args.ref_tol,
+                                   newton="full")
+            p_xref, xtol = None, args.exudyn_ref_tol
+            while p_xref is None and xtol < args.tol:  # Exudyn's full Newton may stall
+                _, p_xref, _, _ = exudyn_run(case, n, args.t_end, args.dt, args.rho_inf, xtol,
+                                             False)
+                xtol *= 10.0
+            if p_xref is None:
+                print(f"(no converged Exudyn reference for {case} {n}: full Newton failed "
+                      f"from tol {args.exudyn_ref_tol:g} to {args.tol:g})")
+            elif xtol > 10.0 * args.exudyn_ref_tol:
+                print(f"(Exudyn reference for {case} {n} at tol {xtol / 10.0:g})")
             t = dict.fromkeys(("am", "af", "xm", "xf"), np.inf)
+            p_x = p_xf = None
+            its_m = jac_m = its_f = -1
             for _ in range(args.repeat):
-                s, p_a, res_m = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, atol)
-                t["am"] = min(t["am"], s)
-                s, _, res_f = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, atol,
-                                       newton="full")
-                t["af"] = min(t["af"], s)
                 s, p_x, its_m, jac_m = exudyn_run(case, n, args.t_end, args.dt, args.rho_inf,
                                                   args.tol, True)
                 t["xm"] = min(t["xm"], s)
-                s, p_xf, its_f, _ = exudyn_run(case, n, args.t_end, args.dt, args.rho_inf,
-                                               args.tol, False)
-                t["xf"] = min(t["xf"], s)
-            _, p_ref, _ = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, args.ref_tol,
-                                   newton="full")
+                if not args.no_full:
+                    s, p_xf, its_f, _ = exudyn_run(case, n, args.t_end, args.dt, args.rho_inf,
+                                                   args.tol, False)
+                    t["xf"] = min(t["xf"], s)
             # Exudyn's faster setting and its accuracy
             fast_m = t["xm"] <= t["xf"]
             p_fast = p_x if fast_m else p_xf
             best = min(t["xm"], t["xf"])
-            err_a = np.linalg.norm(p_a - p_ref)
-            err_x = np.nan if p_fast is None else np.linalg.norm(p_fast - p_ref)
+            err_x = (np.nan if p_fast is None or p_xref is None
+                     else np.linalg.norm(p_fast - p_xref))
+            tol_a = atol
+            while True:
+                for _ in range(args.repeat):
+                    s, p_a, res_m = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, tol_a)
+                    t["am"] = min(t["am"], s)
+                err_a = np.linalg.norm(p_a - p_ref)
+                if not args.match_accuracy or not err_a > err_x or tol_a < 1e3 * args.ref_tol:
+                    break
+                tol_a /= 10.0
+                t["am"] = np.inf
+            if not args.no_full:
+                for _ in range(args.repeat):
+                    s, _, res_f = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, tol_a,
+                                           newton="full")
+                    t["af"] = min(t["af"], s)
+            diff = np.nan if p_xref is None else np.linalg.norm(p_ref - p_xref)
             am = f"{t['am']:7.3f} ({res_m.iterations.mean():4.2f}; {res_m.jacobians:5d})"
-            af = f"{t['af']:7.3f} ({res_f.iterations.mean():4.2f})"
+            af = "-" if args.no_full else f"{t['af']:7.3f} ({res_f.iterations.mean():4.2f})"
             xmod = f"{t['xm']:7.3f} ({its_m / ns:4.2f}; {jac_m:5d})"
-            xf = f"{t['xf']:7.3f} ({its_f / ns:4.2f})"
-            print(f"{case:>8} {n:5d} | {am:>21} {af:>13} | {xmod:>21} {xf:>13} | "
-                  f"{t['am'] / best:5.2f} | {err_a:9.2e} {err_x:10.2e}", flush=True)
+            xf = "-" if args.no_full else f"{t['xf']:7.3f} ({its_f / ns:4.2f})"
+            print(f"{case:>8} {n:5d} {tol_a:8.0e} | {am:>21} {af:>13} | {xmod:>21} {xf:>13} | "
+                  f"{t['am'] / best:5.2f} | {err_a:9.2e} {err_x:10.2e} {diff:10.2e}", flush=True)
     print("(ratio = ancf-rail default (modified Newton) / the faster of Exudyn's full and "
           "modified Newton; err of Exudyn at that faster setting)")
     return 0
