@@ -1074,6 +1074,19 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     row = int(state[4])
     no_jac = n_steps < 0  # a run-time flag, not a literal (see _static_newton)
     log_tol = np.log(tol_abs) if tol_abs > 0.0 else -np.inf
+    # a cable with a diagonal axial rule and no other force: the iterations between tangent
+    # evaluations take the set-up-free residual kernel (tables computed once here)
+    fast = diag and not (da > 0.0 or db > 0.0) and jd.shape[0] == 0 and md.shape[0] == 0
+    ne = edofs.shape[0] if fast else 0
+    nf = lorders.size
+    A1 = np.empty((ne, xa.size, nf))
+    B1 = np.empty((ne, xb.size, nf))
+    B2 = np.empty((ne, xb.size, nf))
+    wa = np.empty((ne, xa.size))
+    wbl = np.empty((ne, xb.size))
+    fw = np.empty((nf, 3))
+    if fast:
+        _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl)
     status = 0
     for ls in range(n_steps):
         step = s0 + ls
@@ -1092,9 +1105,13 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                 acc[i] = (1.0 - am) * a_new + am * a[i]
                 v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new)) + af * v[i]
             refresh = (not modified) or (not have_lu)
-            _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa,
-                         Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, refresh,
-                         kl, ku, q, r, ab, v_mid, da, db, cfac)
+            if fast and not refresh:
+                _cable_residual(d_mid, q_p, indptr, indices, data, edofs, A1, B1, B2, wa, wbl,
+                                EA, EI, eps0, kap0, F_r, q, r, fw)
+            else:
+                _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
+                             xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
+                             refresh, kl, ku, q, r, ab, v_mid, da, db, cfac)
             # res = M acc + r ; S = c_m M + (1 - af) K
             for i in range(n):
                 res[i] = r[i]

@@ -28,7 +28,8 @@ update (``|du|_inf <= tol * L``). The ratio reported is ancf-rail's default (mod
 against the FASTER of Exudyn's two settings. Accuracy: the probe's position at ``t_end``
 against each code's converged reference of the same discretisation (the same elements and
 step; ancf-rail: full Newton, Newton tolerance ``--ref-tol``, default 1e-12; Exudyn: full
-Newton, ``--exudyn-ref-tol``, default 1e-10, raised tenfold while its Newton fails): with equal steps this is the error of the
+Newton, ``--exudyn-ref-tol``, default 1e-10; where it fails, modified Newton, then both
+at tenfold larger tolerances): with equal steps this is the error of the
 Newton stopping rule alone. (The two codes' element formulations differ, Exudyn's axial
 strain on 5 Gauss points, ancf-rail's blended rule, ``ancf.forces``; the difference of their
 references is printed as ``model diff`` and is not an error of either.) With
@@ -165,13 +166,15 @@ def main(argv=None):
             _, p_ref, _ = ancf_run(case, n, args.t_end, args.dt, args.rho_inf, args.ref_tol,
                                    newton="full")
             p_xref, xtol = None, args.exudyn_ref_tol
-            while p_xref is None and xtol < args.tol:  # Exudyn's full Newton may stall
-                _, p_xref, _, _ = exudyn_run(case, n, args.t_end, args.dt, args.rho_inf, xtol,
-                                             False)
+            while p_xref is None and xtol < args.tol:  # Exudyn's Newton may stall
+                for modified in (False, True):
+                    if p_xref is None:
+                        _, p_xref, _, _ = exudyn_run(case, n, args.t_end, args.dt,
+                                                     args.rho_inf, xtol, modified)
                 xtol *= 10.0
             if p_xref is None:
                 print(f"(no converged Exudyn reference for {case} {n}: full Newton failed "
-                      f"from tol {args.exudyn_ref_tol:g} to {args.tol:g})")
+                      f"and modified Newton from tol {args.exudyn_ref_tol:g} to {args.tol:g})")
             elif xtol > 10.0 * args.exudyn_ref_tol:
                 print(f"(Exudyn reference for {case} {n} at tol {xtol / 10.0:g})")
             t = dict.fromkeys(("am", "af", "xm", "xf"), np.inf)

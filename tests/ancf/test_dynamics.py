@@ -305,3 +305,80 @@ def test_too_many_steps_refused_before_allocating():
     assert_allclose(res.t, [0.0, 0.004, 0.008, 0.011], rtol=0, atol=1e-15)
     with pytest.raises(ParameterError, match="max_steps"):
         ancf.solve_dynamic(model, t_end=0.01, dt=1e-3, max_steps=0)
+
+
+def test_callback_streams_the_states_the_run_would_store():
+    """callback(t, q, v) every 3rd step (and at the end) sees exactly the states a run storing
+    every step keeps (the pieces carry the iteration matrix, so the runs are identical), with
+    the times k * dt; it sees fresh arrays; bad callbacks are refused."""
+    model = _pendulum(n=4, E=1e7)
+    full = ancf.solve_dynamic(model, 0.02, 1e-3, stride=1)
+    seen = []
+    res = ancf.solve_dynamic(model, 0.02, 1e-3, stride=1000, callback_stride=3,
+                             callback=lambda t, q, v: seen.append((t, q, v)))
+    ts = np.array([t for t, _, _ in seen])
+    steps = np.r_[np.arange(3, 20, 3), 20]
+    assert_allclose(ts, steps * 1e-3, rtol=1e-14)
+    assert_allclose(np.array([q for _, q, _ in seen]), full.q[steps], rtol=0, atol=1e-15)
+    assert_allclose(np.array([v for _, _, v in seen]), full.v[steps], rtol=0, atol=1e-12)
+    assert seen[0][1] is not seen[1][1]
+    assert res.t.size == 2 and res.jacobians == full.jacobians
+    with pytest.raises(ParameterError, match="callback"):
+        ancf.solve_dynamic(model, 0.01, 1e-3, callback=3)
+    with pytest.raises(ParameterError, match="callback_stride"):
+        ancf.solve_dynamic(model, 0.01, 1e-3, callback=print, callback_stride=0)
+
+
+@pytest.mark.parametrize("order", [3, 5])
+def test_time_loop_residual_kernel_equals_system_residual(order):
+    """The set-up-free residual of the modified-Newton iterations (ancf._kernels._cable_residual)
+    equals System.residual (the general kernel) on a prestrained curved cable at a random
+    configuration, to round-off."""
+    from ancf import _kernels
+
+    rng = np.random.default_rng(3)
+    mesh = ancf.CableMesh.straight(2.0, 5, order=order)
+    curved = mesh.with_q(mesh.q + 0.05 * rng.standard_normal(mesh.q.size))
+    model = ancf.Model(curved, ancf.Section(E=2e9, A=1e-3, I=1e-7, rho=1000.0),
+                       relative_strain=True).pin(0).gravity((0.0, -9.81, 0.0))
+    s = ancf.System(model)
+    e = s.elastic
+    assert e.diagonal
+    d = s.project(mesh.q + 0.05 * rng.standard_normal(mesh.q.size))
+    ne, na, nb, nf = s.edofs.shape[0], e.xa.size, e.xb.size, e.lorders.size
+    A1, B1, B2 = np.empty((ne, na, nf)), np.empty((ne, nb, nf)), np.empty((ne, nb, nf))
+    wa, wbl = np.empty((ne, na)), np.empty((ne, nb))
+    _kernels._cable_rule_tables(e.kernel, s.lens, e.xa, e.Ga, e.xb, e.wb, A1, B1, B2, wa, wbl)
+    q, r = np.empty(s.q_p.size), np.empty(s.n)
+    _kernels._cable_residual(d, s.q_p, s.indptr, s.indices, s.data, s.edofs, A1, B1, B2, wa, wbl,
+                             e.EA, e.EI, e.eps0, e.kap0, s.F_dead_r, q, r, np.empty((nf, 3)))
+    ref = s.residual(d)
+    assert np.abs(ref).max() > 1e3  # far from equilibrium: a real comparison
+    assert_allclose(r, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+    assert_allclose(q, s.expand(d), rtol=0, atol=1e-15)
+
+
+def test_fast_and_general_residual_paths_give_the_same_motion():
+    """A pendulum with a zero end moment runs every residual through the general kernel; without
+    it the modified-Newton iterations use the set-up-free kernel: the same motion to the
+    Newton tolerance."""
+    a = ancf.solve_dynamic(_pendulum(n=6, E=1e7), 0.1, 1e-3, stride=20, tol=1e-12)
+    b = ancf.solve_dynamic(_pendulum(n=6, E=1e7).end_moment(-1, (0.0, 0.0, 0.0)), 0.1, 1e-3,
+                           stride=20, tol=1e-12)
+    assert a.jacobians < a.iterations.sum() / 2  # modified Newton: mostly residual iterations
+    assert_allclose(a.q, b.q, rtol=0, atol=1e-10)
+
+
+@pytest.mark.parametrize("tol", [1e-6, 1e-8])
+def test_modified_newton_error_is_bounded_by_the_tolerance(tol):
+    """Berzeri-Shabana pendulum (8 elements, 0.3 s): the modified-Newton run at ``tol`` stays
+    within 10 tol L of a full-Newton run at 1e-12 (per-step errors below tol L, accumulated
+    over 300 steps), forming the iteration matrix in at most a quarter of the steps."""
+    s = ancf.Section(E=0.7e6, A=0.0018, I=1.215e-8, rho=5540.0)
+    model = ancf.Model(ancf.CableMesh.straight(1.2, 8), s).pin(0).gravity((0.0, -9.81, 0.0))
+    ref = ancf.solve_dynamic(model, 0.3, 1e-3, stride=300, tol=1e-12, newton="full")
+    mod = ancf.solve_dynamic(model, 0.3, 1e-3, stride=300, tol=tol)
+    err = np.abs(mod.q[-1] - ref.q[-1]).max()
+    assert err < 10 * tol * 1.2, err
+    assert err > 1e-3 * tol  # the tolerance matters: not a converged run in disguise
+    assert mod.jacobians < 0.25 * mod.iterations.size
