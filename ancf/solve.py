@@ -285,13 +285,26 @@ def solve_static(
 
 
 # ------------------------------------------------------------------------------ eigen
+def _band_to_dense(ab: NDArray[np.float64], kl: int, ku: int) -> NDArray[np.float64]:
+    """The dense (n, n) matrix of LAPACK band storage ``ab`` (``A[i, j]`` at
+    ``ab[kl + ku + i - j, j]``)."""
+    nr, n = ab.shape
+    rows = np.arange(kl, nr)[:, None]
+    j = np.broadcast_to(np.arange(n), (rows.size, n))
+    i = j + rows - (kl + ku)
+    ok = (i >= 0) & (i < n)
+    out = np.zeros((n, n))
+    out[i[ok], j[ok]] = ab[kl:][ok]
+    return out
+
+
 def eigen(
     model,
     n: int = 6,
     q: ArrayLike | None = None,
     *,
     loaded: bool = False,
-    dense_limit: int = 600,
+    dense_limit: int = 300,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Natural frequencies and mode shapes, ``K phi = omega^2 M phi`` in the free coordinates.
 
@@ -307,8 +320,9 @@ def eigen(
     loaded : bool
         Include the load stiffness of configuration-dependent loads (end moments) at full load.
     dense_limit : int
-        Up to this many free coordinates use a dense LAPACK solve (all modes), above it
-        ``scipy.sparse.linalg.eigsh`` in shift-invert mode about ``sigma`` slightly below 0.
+        Up to this many free coordinates use a dense LAPACK solve (default 300), above it
+        ``scipy.sparse.linalg.eigsh`` in shift-invert mode about ``sigma`` slightly below 0
+        (faster from about 300 free coordinates on: benchmarks/bench_eigen.py).
 
     Returns
     -------
@@ -333,11 +347,12 @@ def eigen(
     d = system.project(qv)
     _, Kb, _, _ = system.evaluate(d, 1.0 if loaded else 0.0, jac=True)
     Mb = system.mass_band()
-    K = system.band_to_sparse(Kb)
-    M = system.band_to_sparse(Mb)
-    K = 0.5 * (K + K.T)
     if system.n <= dense_limit:
-        Kd, Md = K.toarray(), M.toarray()
+        # dense matrices straight from the band storage (no sparse-matrix round trip, which
+        # cost more than the eigensolver itself on small models)
+        Kd = _band_to_dense(Kb, system.kl, system.ku)
+        Md = _band_to_dense(Mb, system.kl, system.ku)
+        Kd = 0.5 * (Kd + Kd.T)
         # dense shift-invert: eigenpairs of M phi = mu (K + s M) phi, mu = 1 / (lambda + s),
         # keeps the small eigenvalues accurate relative to themselves (the stiff axial modes
         # make K badly conditioned); plain eigh(K, M) when K + s M is not definite (unstable)
@@ -352,6 +367,9 @@ def eigen(
     else:
         from scipy.sparse.linalg import eigsh
 
+        K = system.band_to_sparse(Kb)
+        M = system.band_to_sparse(Mb)
+        K = 0.5 * (K + K.T)
         scale = abs(K.diagonal()).max() / abs(M.diagonal()).max()
         sigma = -1e-6 * scale * 1e-6
         lam, phi = eigsh(K, k=int(n), M=M, sigma=sigma, which="LM")
