@@ -1087,6 +1087,10 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     fw = np.empty((nf, 3))
     if fast:
         _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl)
+    m_start, m_rows, m_vals = _band_nonzeros(Mb, kl, ku)
+    mpiv = 0  # largest pivot offset of the factorisation in ab
+    for i in range(n):
+        mpiv = max(mpiv, ipiv[i] - i)
     status = 0
     for ls in range(n_steps):
         step = s0 + ls
@@ -1116,11 +1120,9 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             for i in range(n):
                 res[i] = r[i]
             for j in range(n):
-                lo = max(0, j - ku)
-                hi = min(n, j + kl + 1)
                 aj = acc[j]
-                for i in range(lo, hi):
-                    res[i] += Mb[off + i - j, j] * aj
+                for p in range(m_start[j], m_start[j + 1]):
+                    res[m_rows[p]] += m_vals[p] * aj
             if refresh:
                 for j in range(n):
                     lo = max(0, j - ku)
@@ -1134,12 +1136,15 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                     break
                 have_lu = True
                 fresh_at = it
+                mpiv = 0
+                for i in range(n):
+                    mpiv = max(mpiv, ipiv[i] - i)
             rn = 0.0
             for i in range(n):
                 rn += res[i] * res[i]
                 res[i] = -res[i]
             hist_out[it] = np.sqrt(rn)
-            _band_lu_solve(ab, kl, ku, ipiv, res)
+            _band_lu_solve_cols(ab, kl, ku, ipiv, mpiv, res)
             dmax = 0.0
             for i in range(n):
                 dn[i] += res[i]
@@ -1416,3 +1421,57 @@ def _cable_residual(d, q_p, indptr, indices, data, edofs, A1, B1, B2, wa, wbl, E
                 v = f[i, c]
                 for p in range(indptr[g], indptr[g + 1]):
                     r_out[indices[p]] += data[p] * v
+
+
+@nb.njit(**JIT)
+def _band_lu_solve_cols(ab, kl, ku, ipiv, m, b):
+    """Solve ``A x = b`` with the factors of :func:`_band_lu`, ``b`` (n,) becoming ``x``: the
+    same operations as :func:`_band_lu_solve`, ordered by columns in both sweeps (the band
+    storage is Fortran-ordered: a column of ``L`` or ``U`` is contiguous), with ``m`` the
+    largest pivot offset ``max(ipiv[k] - k)`` computed once per factorisation."""
+    n = b.size
+    kv = kl + ku
+    for k in range(n):
+        p = ipiv[k]
+        if p != k:
+            t = b[k]
+            b[k] = b[p]
+            b[p] = t
+        bk = b[k]
+        if bk != 0.0:
+            for i in range(k + 1, min(n, k + kl + 1)):
+                b[i] -= ab[kv + i - k, k] * bk
+    for k in range(n - 1, -1, -1):
+        bk = b[k] / ab[kv, k]
+        b[k] = bk
+        if bk != 0.0:
+            for i in range(max(0, k - ku - m), k):
+                b[i] -= ab[kv + i - k, k] * bk
+
+
+@nb.njit(**JIT)
+def _band_nonzeros(ab, kl, ku):
+    """The nonzeros of the band matrix ``ab`` (LAPACK storage) by columns: ``(start (n + 1,),
+    rows (nnz,), values (nnz,))`` (a consistent mass matrix ``M_1 (x) I_3`` has a third of its
+    band nonzero: the three directions do not couple)."""
+    n = ab.shape[1]
+    off = kl + ku
+    nnz = 0
+    for j in range(n):
+        for i in range(max(0, j - ku), min(n, j + kl + 1)):
+            if ab[off + i - j, j] != 0.0:
+                nnz += 1
+    start = np.empty(n + 1, dtype=np.int64)
+    rows = np.empty(nnz, dtype=np.int64)
+    vals = np.empty(nnz)
+    p = 0
+    for j in range(n):
+        start[j] = p
+        for i in range(max(0, j - ku), min(n, j + kl + 1)):
+            v = ab[off + i - j, j]
+            if v != 0.0:
+                rows[p] = i
+                vals[p] = v
+                p += 1
+    start[n] = p
+    return start, rows, vals
