@@ -385,10 +385,10 @@ def eigen(
 
 
 # ------------------------------------------------------------------------------ dynamics
-#: Cost of forming and factorising the iteration matrix, in residual iterations (residual,
-#: mass product and banded back-substitution): 3.5 at 8 and 4.5 at 128 cable elements
-#: (benchmarks/bench_exudyn_dynamic.py --flops); the modified-Newton refresh rules of
-#: solve_dynamic weigh extra iterations against it.
+#: Cost charged for forming and factorising the iteration matrix, in residual iterations
+#: (residual, mass product, banded back-substitution), by the modified-Newton refresh rules
+#: of solve_dynamic. Measured 6-10 for cables of 8-512 elements (benchmarks/bench_flops.py);
+#: smaller on purpose since a refresh also shortens the steps after it (docs/mechanics.md).
 _JAC_COST = 4.0
 
 @dataclass
@@ -467,9 +467,9 @@ def solve_dynamic(
     alpha x_n``. Second-order accurate; ``rho_inf = 1`` has no numerical dissipation
     (trapezoidal rule with midpoint forces), smaller values damp the high frequencies. The
     initial acceleration is consistent, ``a_0 = M^-1 (F - f(q_0))``. Each step runs Newton
-    iterations with the iteration matrix (kept from an earlier iterate unless ``newton="full"``) ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
-    gamma/(beta dt) C)`` (the ``q``-dependence of ``C`` left out) until the update is below
-    ``tol * L``. The whole loop, end moments (configuration-dependent, non-symmetric tangent)
+    iterations with the iteration matrix ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
+    gamma/(beta dt) C)`` (the ``q``-dependence of ``C`` left out; kept from an earlier iterate
+    unless ``newton="full"``) until the update is below ``tol * L``. The whole loop, end moments (configuration-dependent, non-symmetric tangent)
     included, runs in one numba kernel with a banded LU with partial pivoting
     (:func:`ancf._kernels._ga_run`).
 
@@ -534,6 +534,22 @@ def solve_dynamic(
         When a step's Newton iteration does not converge; the message names the step and
         time, ``.residual`` is the last absolute residual norm ``|M a + T^T (f - F)|`` (free
         coordinates) and ``.history`` the residual norms of that step's iterations.
+
+    Examples
+    --------
+    A pinned pendulum falling for 0.1 s; the tip position streamed every 10 steps, only the
+    first and last states stored:
+
+    >>> import ancf
+    >>> sec = ancf.Section(E=1e7, A=2.5e-3, I=5.2e-7, rho=4000.0)
+    >>> model = ancf.Model(ancf.CableMesh.straight(1.0, 4), sec).pin(0).gravity((0.0, -9.81, 0.0))
+    >>> tips = []
+    >>> res = ancf.solve_dynamic(model, 0.1, 1e-3, stride=100, callback_stride=10,
+    ...                          callback=lambda t, q, v: tips.append(q[-6:-3]))
+    >>> len(tips), res.t.size
+    (10, 2)
+    >>> bool(tips[-1][1] < tips[0][1] < 0.0)  # the tip falls
+    True
     """
     t_end = _real("t_end", t_end)
     dt = _real("dt", dt)
