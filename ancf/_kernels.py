@@ -1030,7 +1030,8 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     iteration matrix ``S = (1 - am)/(beta dt^2) M + (1 - af) (K + gamma/(beta dt) C)``
     factorised by :func:`_band_lu` (partial pivoting: the end-moment stiffness is not
     symmetric) into ``ab`` (2 kl + ku + 1, n_free; Fortran order) and ``ipiv`` (n_free,).
-    A step converges when the update ``|du|_inf <= tol_abs``.
+    A step converges when the update ``|du|_inf <= tol_abs``; with ``modified`` a step that
+    does not converge in ``max_iter`` is retried once from the predictor with full Newton.
 
     ``modified`` false: a new ``S`` at every iteration. ``modified`` true: ``S`` is kept across
     iterations and steps and formed anew at the next iterate when
@@ -1098,82 +1099,96 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             d_pred[i] = d[i] + dt * v[i] + dt * dt * (0.5 - beta) * a[i]
             dn[i] = d_pred[i] + bdt2 * a[i]
         ok = False
-        prev = 0.0
+        used = 0  # iterations of the step (both attempts)
         fresh_at = -1  # iteration of this step that formed S (-1: kept from an earlier step)
-        for i in range(max_iter):
-            hist_out[i] = np.nan
-        for it in range(max_iter):
-            for i in range(n):
-                a_new = (dn[i] - d_pred[i]) / bdt2
-                d_mid[i] = (1.0 - af) * dn[i] + af * d[i]
-                acc[i] = (1.0 - am) * a_new + am * a[i]
-                v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new)) + af * v[i]
-            refresh = (not modified) or (not have_lu)
-            if fast and not refresh:
-                _cable_residual(d_mid, q_p, indptr, indices, data, edofs, A1, B1, B2, wa, wbl,
-                                EA, EI, eps0, kap0, F_r, q, r, fw)
-            else:
-                _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
-                             xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
-                             refresh, kl, ku, q, r, ab, v_mid, da, db, cfac)
-            # res = M acc + r ; S = c_m M + (1 - af) K
-            for i in range(n):
-                res[i] = r[i]
-            for j in range(n):
-                aj = acc[j]
-                for p in range(m_start[j], m_start[j + 1]):
-                    res[m_rows[p]] += m_vals[p] * aj
-            if refresh:
-                for j in range(n):
-                    lo = max(0, j - ku)
-                    hi = min(n, j + kl + 1)
-                    for i in range(lo, hi):
-                        ab[off + i - j, j] = (1.0 - af) * ab[off + i - j, j] + c_m * Mb[off + i - j, j]
-                njac += 1
-                have_lu = False
-                if _band_lu(ab, kl, ku, ipiv) != 0:
-                    status = step + 1
-                    break
-                have_lu = True
-                fresh_at = it
-                mpiv = 0
+        # a step the kept matrix does not bring to convergence is retried from the predictor
+        # with full Newton (a new matrix at every iteration) before the run gives up
+        for attempt in range(2 if modified else 1):
+            exact = (not modified) or attempt == 1
+            if attempt == 1:
                 for i in range(n):
-                    mpiv = max(mpiv, ipiv[i] - i)
-            rn = 0.0
-            for i in range(n):
-                rn += res[i] * res[i]
-                res[i] = -res[i]
-            hist_out[it] = np.sqrt(rn)
-            _band_lu_solve_cols(ab, kl, ku, ipiv, mpiv, res)
-            dmax = 0.0
-            for i in range(n):
-                dn[i] += res[i]
-                dmax = max(dmax, abs(res[i]))
-            if not np.isfinite(dmax):
-                break
-            if dmax <= tol_abs:
-                ok = True
-                break
-            if modified and it > 0 and it > fresh_at:
-                # the rate of this matrix: refresh when finishing with it is predicted to
-                # cost more than a refresh and one iteration, or not to finish in max_iter
-                theta = dmax / prev
-                if theta >= 1.0:
-                    have_lu = False
+                    dn[i] = d_pred[i] + bdt2 * a[i]
+            prev = 0.0
+            for i in range(max_iter):
+                hist_out[i] = np.nan
+            for it in range(max_iter):
+                for i in range(n):
+                    a_new = (dn[i] - d_pred[i]) / bdt2
+                    d_mid[i] = (1.0 - af) * dn[i] + af * d[i]
+                    acc[i] = (1.0 - am) * a_new + am * a[i]
+                    v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new)) + af * v[i]
+                refresh = exact or (not have_lu)
+                if fast and not refresh:
+                    _cable_residual(d_mid, q_p, indptr, indices, data, edofs, A1, B1, B2, wa, wbl,
+                                    EA, EI, eps0, kap0, F_r, q, r, fw)
                 else:
-                    more = (log_tol - np.log(dmax)) / np.log(theta)
-                    if more > jac_cost + 1.0 or it + 1 + more > max_iter:
+                    _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
+                                 xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
+                                 refresh, kl, ku, q, r, ab, v_mid, da, db, cfac)
+                # res = M acc + r ; S = c_m M + (1 - af) K
+                for i in range(n):
+                    res[i] = r[i]
+                for j in range(n):
+                    aj = acc[j]
+                    for p in range(m_start[j], m_start[j + 1]):
+                        res[m_rows[p]] += m_vals[p] * aj
+                if refresh:
+                    for j in range(n):
+                        lo = max(0, j - ku)
+                        hi = min(n, j + kl + 1)
+                        for i in range(lo, hi):
+                            ab[off + i - j, j] = (1.0 - af) * ab[off + i - j, j] + c_m * Mb[off + i - j, j]
+                    njac += 1
+                    have_lu = False
+                    if _band_lu(ab, kl, ku, ipiv) != 0:
+                        status = step + 1
+                        break
+                    have_lu = True
+                    fresh_at = it
+                    mpiv = 0
+                    for i in range(n):
+                        mpiv = max(mpiv, ipiv[i] - i)
+                rn = 0.0
+                for i in range(n):
+                    rn += res[i] * res[i]
+                    res[i] = -res[i]
+                hist_out[it] = np.sqrt(rn)
+                _band_lu_solve_cols(ab, kl, ku, ipiv, mpiv, res)
+                dmax = 0.0
+                for i in range(n):
+                    dn[i] += res[i]
+                    dmax = max(dmax, abs(res[i]))
+                if not np.isfinite(dmax):
+                    break
+                if dmax <= tol_abs:
+                    ok = True
+                    break
+                if not exact and it > 0 and it > fresh_at:
+                    # the rate of this matrix: refresh when finishing with it is predicted to
+                    # cost more than a refresh and one iteration, or not to finish in max_iter
+                    theta = dmax / prev
+                    if theta >= 1.0:
                         have_lu = False
-            prev = dmax
+                    else:
+                        more = (log_tol - np.log(dmax)) / np.log(theta)
+                        if more > jac_cost + 1.0 or it + 1 + more > max_iter:
+                            have_lu = False
+                prev = dmax
+            used += it + 1
+            if ok or status != 0:
+                break
         if status != 0:
             break
         if not ok:
             status = -(step + 1)
             break
         nit = it + 1
-        it_out[step] = nit
+        it_out[step] = used
         if modified:
-            if fresh_at == 0:
+            if attempt == 1:  # retried with full Newton: measure the reference anew
+                it_ref = -1.0
+                excess = 0.0
+            elif fresh_at == 0:
                 it_ref = nit
                 excess = 0.0
             elif fresh_at > 0:  # formed mid-step: the next step measures the reference

@@ -663,57 +663,65 @@ class BeamSystem(System):
         status = 0
         for step in range(s0, s0 + n_steps):
             d_pred = d + dt * v + dt * dt * (0.5 - beta) * a
-            dn = d_pred + bdt2 * a
-            hist_out[:] = np.nan
             ok = False
-            prev = 0.0
+            used = 0
             fresh_at = -1
-            for it in range(max_iter):
-                a_new = (dn - d_pred) / bdt2
-                d_mid = (1.0 - af) * dn + af * d
-                acc = (1.0 - am) * a_new + am * a
-                refresh = (not modified) or not have_lu
-                r, K, _, _ = self.evaluate(d_mid, 1.0, jac=refresh)
-                res = r.copy()
-                _beam_kernels._banded_matvec(Mb, self.kl, self.ku, acc, res)
-                res += r
-                if refresh:
-                    ab[:] = (1.0 - af) * K + c_m * Mb
-                    njac += 1
-                    have_lu = False
-                    if _kernels._band_lu(ab, self.kl, self.ku, ipiv) != 0:
-                        status = step + 1
-                        break
-                    have_lu = True
-                    fresh_at = it
-                hist_out[it] = float(np.linalg.norm(res))
-                dx = -res
-                _kernels._band_lu_solve(ab, self.kl, self.ku, ipiv, dx)
-                dn = dn + dx
-                dmax = float(np.abs(dx).max()) if n else 0.0
-                if not np.isfinite(dmax):
-                    break
-                if dmax <= tol_abs:
-                    ok = True
-                    break
-                if modified and it > 0 and it > fresh_at:
-                    theta = dmax / prev
-                    if theta >= 1.0:
+            for attempt in range(2 if modified else 1):  # retry a failed step with full Newton
+                exact = (not modified) or attempt == 1
+                dn = d_pred + bdt2 * a
+                hist_out[:] = np.nan
+                prev = 0.0
+                for it in range(max_iter):
+                    a_new = (dn - d_pred) / bdt2
+                    d_mid = (1.0 - af) * dn + af * d
+                    acc = (1.0 - am) * a_new + am * a
+                    refresh = exact or not have_lu
+                    r, K, _, _ = self.evaluate(d_mid, 1.0, jac=refresh)
+                    res = r.copy()
+                    _beam_kernels._banded_matvec(Mb, self.kl, self.ku, acc, res)
+                    res += r
+                    if refresh:
+                        ab[:] = (1.0 - af) * K + c_m * Mb
+                        njac += 1
                         have_lu = False
-                    else:
-                        more = (log_tol - np.log(dmax)) / np.log(theta)
-                        if more > jac_cost + 1.0 or it + 1 + more > max_iter:
+                        if _kernels._band_lu(ab, self.kl, self.ku, ipiv) != 0:
+                            status = step + 1
+                            break
+                        have_lu = True
+                        fresh_at = it
+                    hist_out[it] = float(np.linalg.norm(res))
+                    dx = -res
+                    _kernels._band_lu_solve(ab, self.kl, self.ku, ipiv, dx)
+                    dn = dn + dx
+                    dmax = float(np.abs(dx).max()) if n else 0.0
+                    if not np.isfinite(dmax):
+                        break
+                    if dmax <= tol_abs:
+                        ok = True
+                        break
+                    if not exact and it > 0 and it > fresh_at:
+                        theta = dmax / prev
+                        if theta >= 1.0:
                             have_lu = False
-                prev = dmax
+                        else:
+                            more = (log_tol - np.log(dmax)) / np.log(theta)
+                            if more > jac_cost + 1.0 or it + 1 + more > max_iter:
+                                have_lu = False
+                    prev = dmax
+                used += it + 1
+                if ok or status != 0:
+                    break
             if status != 0:
                 break
             if not ok:
                 status = -(step + 1)
                 break
             nit = it + 1
-            it_out[step] = nit
+            it_out[step] = used
             if modified:
-                if fresh_at == 0:
+                if attempt == 1:
+                    it_ref, excess = -1.0, 0.0
+                elif fresh_at == 0:
                     it_ref, excess = nit, 0.0
                 elif fresh_at > 0:
                     it_ref, excess = -1.0, 0.0

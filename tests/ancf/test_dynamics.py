@@ -382,3 +382,17 @@ def test_modified_newton_error_is_bounded_by_the_tolerance(tol):
     assert err < 10 * tol * 1.2, err
     assert err > 1e-3 * tol  # the tolerance matters: not a converged run in disguise
     assert mod.jacobians < 0.25 * mod.iterations.size
+
+
+def test_modified_newton_retries_a_failed_step_with_full_newton():
+    """max_iter = 3 at tol 1e-10: full Newton converges in every step of the Berzeri-Shabana
+    pendulum; the kept matrix does not always, and those steps are retried from the predictor
+    with full Newton (their iterations counted over both attempts, > 3), ending at the
+    full-Newton states."""
+    s = ancf.Section(E=0.7e6, A=0.0018, I=1.215e-8, rho=5540.0)
+    model = ancf.Model(ancf.CableMesh.straight(1.2, 8), s).pin(0).gravity((0.0, -9.81, 0.0))
+    full = ancf.solve_dynamic(model, 0.3, 1e-3, tol=1e-10, max_iter=3, newton="full", stride=300)
+    mod = ancf.solve_dynamic(model, 0.3, 1e-3, tol=1e-10, max_iter=3, stride=300)
+    assert full.iterations.max() <= 3
+    assert (mod.iterations > 3).any()
+    assert_allclose(mod.q[-1], full.q[-1], rtol=0, atol=1e-8)
