@@ -1490,3 +1490,22 @@ def _band_nonzeros(ab, kl, ku):
                 p += 1
     start[n] = p
     return start, rows, vals
+
+
+@nb.njit(**JIT)
+def _band_half_quadratic(ab, kl, ku, X, out):
+    """``out[r] = 1/2 X[r] . A X[r]`` for the rows of ``X`` (m, n) and a band matrix ``ab``
+    (LAPACK storage): the kinetic energies of stored velocities."""
+    n = ab.shape[1]
+    off = kl + ku
+    for r in range(X.shape[0]):
+        s = 0.0
+        for j in range(n):
+            xj = X[r, j]
+            if xj == 0.0:
+                continue
+            t = 0.0
+            for i in range(max(0, j - ku), min(n, j + kl + 1)):
+                t += ab[off + i - j, j] * X[r, i]
+            s += t * xj
+        out[r] = 0.5 * s

@@ -298,20 +298,6 @@ def _band_to_dense(ab: NDArray[np.float64], kl: int, ku: int) -> NDArray[np.floa
     return out
 
 
-def _band_rows_product(ab: NDArray[np.float64], kl: int, ku: int,
-                       X: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``(A X^T)^T`` for a band matrix ``ab`` (LAPACK storage) and rows ``X`` (m, n): one
-    vectorised product per diagonal."""
-    n = ab.shape[1]
-    Y = np.zeros_like(X)
-    for row in range(kl, ab.shape[0]):
-        o = row - kl - ku  # the diagonal i - j = o
-        lo, hi = max(0, -o), min(n, n - o)
-        if lo < hi:
-            Y[:, lo + o:hi + o] += ab[row, lo:hi] * X[:, lo:hi]
-    return Y
-
-
 def eigen(
     model,
     n: int = 6,
@@ -660,7 +646,8 @@ def solve_dynamic(
     T = red.T
     Q = np.asarray((T @ D.T).T) + red.q_p
     V = np.asarray((T @ Vd.T).T)
-    EK = 0.5 * np.einsum("ij,ij->i", Vd, _band_rows_product(Mb, system.kl, system.ku, Vd))
+    EK = np.empty(len(rows))
+    _kernels._band_half_quadratic(Mb, system.kl, system.ku, Vd, EK)
     EV = -(Q @ system.dead.F)
     ts = np.array(rows, dtype=float) * dt
     ts[-1] = t_end
