@@ -26,6 +26,18 @@ from dataclasses import dataclass
 import numpy as np
 
 
+#: The clock of every timing here (``time.perf_counter``, wall time); the benchmarks' ``--clock
+#: cpu`` sets ``time.process_time`` (this process's CPU time: on shared, loaded cores it is
+#: not inflated by the other processes; Exudyn and numba run single-threaded here).
+CLOCK = time.perf_counter
+
+
+def set_clock(name: str) -> None:
+    """Select the clock: ``"wall"`` (default) or ``"cpu"``."""
+    global CLOCK
+    CLOCK = time.process_time if name == "cpu" else time.perf_counter
+
+
 def load_exudyn():
     """Import and return the ``exudyn`` module, or ``None`` when it is not installed.
 
@@ -43,6 +55,13 @@ def add_fast_option(parser) -> None:
     """The ``--exudyn-fast`` switch shared by the Exudyn benchmarks."""
     parser.add_argument("--exudyn-fast", action="store_true",
                         help="use Exudyn's fast build without range checks (exudynCPPfast)")
+
+
+def add_clock_option(parser) -> None:
+    """The ``--clock`` choice (see :data:`CLOCK`)."""
+    parser.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                        help="wall time or this process's CPU time (steadier on loaded "
+                             "cores; default wall)")
 
 
 def start(fast: bool):
@@ -191,9 +210,9 @@ def solve_static(model, steps, tol, force_scale, max_iterations=25, sparse=True,
     st.newton.relativeTolerance = float(tol)
     st.newton.absoluteTolerance = float(tol * force_scale)
     st.newton.maxIterations = int(max_iterations)
-    t0 = time.perf_counter()
+    t0 = CLOCK()
     ok = model.mbs.SolveStatic(s)
-    seconds = time.perf_counter() - t0
+    seconds = CLOCK() - t0
     return seconds, bool(ok), _iterations(model, "staticSolver")[0]
 
 
@@ -231,8 +250,8 @@ def solve_dynamic(model, t_end, dt, force_scale, spectral_radius=0.9, tol=1e-6,
     ti.newton.useModifiedNewton = bool(modified_newton)
     ti.newton.relativeTolerance = float(tol)
     ti.newton.absoluteTolerance = float(tol * force_scale)
-    t0 = time.perf_counter()
+    t0 = CLOCK()
     ok = model.mbs.SolveDynamic(s)
-    seconds = time.perf_counter() - t0
+    seconds = CLOCK() - t0
     return (seconds, bool(ok)) + _iterations(model, "dynamicSolver")
 

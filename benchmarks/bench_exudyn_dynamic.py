@@ -89,9 +89,9 @@ def ancf_run(case, n, t_end, dt, rho_inf, tol, newton=None):
     n_steps = round(t_end / dt)
     # stride = n_steps: keep the first and the last state only (Exudyn writes no output either)
     kw = {} if newton is None else {"newton": newton}
-    t0 = time.perf_counter()
+    t0 = xm.CLOCK()
     res = ancf.solve_dynamic(model, t_end, dt, rho_inf=rho_inf, tol=tol, stride=n_steps, **kw)
-    seconds = time.perf_counter() - t0
+    seconds = xm.CLOCK() - t0
     k = probe_node(case, n)
     probe = np.asarray(res.q[-1])[6 * k:6 * k + 3]
     return seconds, probe, res
@@ -140,8 +140,10 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=2,
                     help="timed repetitions, the best is reported (default 2)")
     xm.add_fast_option(ap)
+    xm.add_clock_option(ap)
     args = ap.parse_args(argv)
     atol = args.tol if args.ancf_tol is None else args.ancf_tol
+    xm.set_clock(args.clock)
     exudyn, variant = xm.start(args.exudyn_fast)
     if exudyn is None:
         return 0
@@ -154,7 +156,7 @@ def main(argv=None):
     ancf_run("stiff", 4, 10 * args.dt, args.dt, args.rho_inf, args.tol)
     print(f"ancf-rail cold start (first run, 4 elements, 10 steps, incl. numba JIT/cache "
           f"load): {time.perf_counter() - t0:.3f} s")
-    print("Wall time [s] (Newton iterations per step; Jacobian evaluations of the run); "
+    print(f"{'Wall' if args.clock == 'wall' else 'CPU'} time [s] (Newton iterations per step; Jacobian evaluations of the run); "
           "err = |probe - own converged reference| [m] at t_end")
     hdr = (f"{'case':>8} {'n_el':>5} {'ancf tol':>8} | {'ancf modified':>21} {'ancf full':>13} | "
            f"{'exudyn modified':>21} {'exudyn full':>13} | {'ratio':>5} | "

@@ -76,9 +76,9 @@ def time_ancf(n, steps, tol, repeat):
     best, res = np.inf, None
     for _ in range(repeat):
         model = ancf_cantilever(n, L1, E1, A1, I1, RHO1, (0.0, -P1, 0.0))
-        t0 = time.perf_counter()
+        t0 = xm.CLOCK()
         res = ancf.solve_static(model, steps=steps, tol=tol)
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, xm.CLOCK() - t0)
     return best, res
 
 
@@ -189,7 +189,9 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=3, help="best of this many solves")
     ap.add_argument("--no-locking", action="store_true", help="skip the locking sweep")
     xm.add_fast_option(ap)
+    xm.add_clock_option(ap)
     args = ap.parse_args(argv)
+    xm.set_clock(args.clock)
     exudyn, variant = xm.start(args.exudyn_fast)
     if exudyn is None:
         return 0
