@@ -1042,12 +1042,15 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
       it) or than the iterations left before ``max_iter``, or ``theta >= 1``;
     - between steps, the iterations spent beyond those of the step that formed ``S``
       (``it_ref``), summed over the steps since, reach ``jac_cost`` (pay for a refresh once
-      the extra iterations cost as much as one: at most twice the cost of the best fixed
-      refresh schedule in hindsight, the rent-or-buy rule).
+      the extra iterations have cost as much as one: the rent-or-buy rule).
 
-    ``state`` (5,) float carries across calls: a factorisation in ``ab`` exists (0/1),
-    ``it_ref`` (-1: not measured yet; for ``S`` formed mid-step it is the next step's count), the summed extra iterations, the number of ``S`` evaluations, the next output
-    row. States after every ``stride``-th global step (and the last of the run) go to
+    Without end moments ``S`` is symmetric and factorised by :func:`_band_chol` while it is
+    positive definite (``ipiv`` then unused), by the pivoted LU from the first ``S`` that is
+    not. ``state`` (6,) float carries across calls: a factorisation in ``ab`` exists (0/1),
+    ``it_ref`` (-1: not measured yet; for ``S`` formed mid-step it is the next step's
+    count), the summed extra iterations, the number of ``S`` evaluations, the next output
+    row, the factorisation kind (1 Cholesky, 0 LU, -1 LU for the rest of the run). States
+    after every ``stride``-th global step (and the last of the run) go to
     ``D_out``, ``V_out`` at that row with the strain energy in ``U_out``; ``it_out``
     (n_total,) gets the iterations per step; ``hist_out`` (max_iter,) the residual norms
     ``|M a + r|`` of the iterations of the last step (NaN after the last iteration done).
@@ -1089,6 +1092,11 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     if fast:
         _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl)
     m_start, m_rows, m_vals = _band_nonzeros(Mb, kl, ku)
+    # the iteration matrix is symmetric without end moments: Cholesky while it is definite
+    # (the mass term dominates), the pivoted LU from the first matrix that is not
+    use_chol = md.shape[0] == 0 and kl == ku and state[5] >= 0.0
+    is_chol = state[5] > 0.0  # the factorisation in ab is a Cholesky factor
+    diag_copy = np.empty(n)
     mpiv = 0  # largest pivot offset of the factorisation in ab
     for i in range(n):
         mpiv = max(mpiv, ipiv[i] - i)
@@ -1140,7 +1148,16 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                             ab[off + i - j, j] = (1.0 - af) * ab[off + i - j, j] + c_m * Mb[off + i - j, j]
                     njac += 1
                     have_lu = False
-                    if _band_lu(ab, kl, ku, ipiv) != 0:
+                    is_chol = False
+                    if use_chol:
+                        for j in range(n):
+                            diag_copy[j] = ab[off, j]
+                        if _band_chol(ab, kl, ku) == 0:
+                            is_chol = True
+                        else:  # not definite: S restored for the LU, for good
+                            use_chol = False
+                            _band_sym_restore(ab, kl, ku, diag_copy)
+                    if not is_chol and _band_lu(ab, kl, ku, ipiv) != 0:
                         status = step + 1
                         break
                     have_lu = True
@@ -1153,7 +1170,10 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                     rn += res[i] * res[i]
                     res[i] = -res[i]
                 hist_out[it] = np.sqrt(rn)
-                _band_lu_solve_cols(ab, kl, ku, ipiv, mpiv, res)
+                if is_chol:
+                    _band_chol_solve(ab, kl, ku, res)
+                else:
+                    _band_lu_solve_cols(ab, kl, ku, ipiv, mpiv, res)
                 dmax = 0.0
                 for i in range(n):
                     dn[i] += res[i]
@@ -1217,6 +1237,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     state[0] = 1.0 if have_lu else 0.0
     state[1] = it_ref
     state[2] = excess
+    state[5] = (1.0 if is_chol else 0.0) if use_chol else -1.0
     state[3] = njac
     state[4] = row
     return status
@@ -1509,3 +1530,62 @@ def _band_half_quadratic(ab, kl, ku, X, out):
                 t += ab[off + i - j, j] * X[r, i]
             s += t * xj
         out[r] = 0.5 * s
+
+
+@nb.njit(**JIT)
+def _band_chol(ab, kl, ku):
+    """Cholesky factorisation ``A = U^T U`` of a symmetric band matrix (``kl == ku``), in
+    place in the upper band of LAPACK ``gbtrf`` storage (``U[i, j]`` at ``ab[kl + ku + i - j,
+    j]``, ``i <= j``; the lower band is left as it was). Column-oriented ("left-looking",
+    LAPACK ``dpbtf2`` ordering; Golub & Van Loan, *Matrix Computations*, 4th ed., 4.3.6):
+    ``n ku^2`` operations against ``n kl (2 ku + 1)`` for :func:`_band_lu`. Returns 0, or
+    ``j + 1`` when the pivot of column ``j`` is not positive (``A`` not positive definite;
+    the columns from ``j`` on are then unchanged except its diagonal)."""
+    n = ab.shape[1]
+    kv = kl + ku
+    for j in range(n):
+        i0 = max(0, j - ku)
+        for i in range(i0, j):
+            s = ab[kv + i - j, j]
+            for k in range(max(i0, i - ku), i):
+                s -= ab[kv + k - i, i] * ab[kv + k - j, j]
+            ab[kv + i - j, j] = s / ab[kv, i]
+        s = ab[kv, j]
+        for k in range(i0, j):
+            u = ab[kv + k - j, j]
+            s -= u * u
+        if not s > 0.0:
+            return j + 1
+        ab[kv, j] = np.sqrt(s)
+    return 0
+
+
+@nb.njit(**JIT)
+def _band_chol_solve(ab, kl, ku, b):
+    """Solve ``A x = b`` with the factor ``U`` of :func:`_band_chol`; ``b`` (n,) becomes ``x``
+    (``U^T y = b`` by column dot products, ``U x = y`` by column updates)."""
+    n = b.size
+    kv = kl + ku
+    for j in range(n):
+        s = b[j]
+        for k in range(max(0, j - ku), j):
+            s -= ab[kv + k - j, j] * b[k]
+        b[j] = s / ab[kv, j]
+    for j in range(n - 1, -1, -1):
+        xj = b[j] / ab[kv, j]
+        b[j] = xj
+        if xj != 0.0:
+            for k in range(max(0, j - ku), j):
+                b[k] -= ab[kv + k - j, j] * xj
+
+
+@nb.njit(**JIT)
+def _band_sym_restore(ab, kl, ku, diag):
+    """Undo a failed :func:`_band_chol` of a symmetric band matrix: the diagonal from its copy
+    ``diag`` (n,), the upper band from the untouched lower band."""
+    n = ab.shape[1]
+    kv = kl + ku
+    for j in range(n):
+        ab[kv, j] = diag[j]
+        for i in range(max(0, j - ku), j):
+            ab[kv + i - j, j] = ab[kv + j - i, i]

@@ -740,7 +740,8 @@ class BeamSystem(System):
                 V_out[row] = v
                 U_out[row] = self.evaluate(d, 0.0, jac=False)[2]
                 row += 1
-        state[:] = (1.0 if have_lu else 0.0, it_ref, excess, njac, row)
+        state[:5] = (1.0 if have_lu else 0.0, it_ref, excess, njac, row)
+        state[5] = -1.0  # the beam's factorisation is always the pivoted LU
         return status
 
     def element_mass(self) -> NDArray[np.float64]:

@@ -606,7 +606,8 @@ def solve_dynamic(
     fused = getattr(system, "fused", True)  # a beam system steps itself (ancf.beam)
     ab = system.band()  # the iteration matrix and its LU, kept across steps (and pieces)
     ipiv = np.zeros(system.n, dtype=np.int64)
-    state = np.array([0.0, -1.0, 0.0, 0.0, 1.0])  # has LU, it_ref, extra its, jacobians, row
+    # has LU, it_ref, extra iterations, matrix evaluations, next output row, Cholesky
+    state = np.array([0.0, -1.0, 0.0, 0.0, 1.0, 0.0])
     modified = newton == "modified"
     every = n_steps if callback is None else callback_stride
     s0 = 0

@@ -396,3 +396,37 @@ def test_modified_newton_retries_a_failed_step_with_full_newton():
     assert full.iterations.max() <= 3
     assert (mod.iterations > 3).any()
     assert_allclose(mod.q[-1], full.q[-1], rtol=0, atol=1e-8)
+
+
+def test_band_cholesky_solves_like_numpy_and_refuses_indefinite():
+    """The banded Cholesky factor and solve of the time loop (ancf._kernels._band_chol) against
+    numpy's dense solve on a random symmetric positive definite band matrix (band 5); an
+    indefinite one is refused with the failing column."""
+    from ancf import _kernels
+
+    rng = np.random.default_rng(7)
+    n, k = 30, 5
+    A = np.zeros((n, n))
+    for o in range(k + 1):
+        v = rng.standard_normal(n - o)
+        A += np.diag(v, o) + (np.diag(v, -o) if o else 0.0)
+    A += (np.abs(A).sum(axis=1).max() + 1.0) * np.eye(n)  # diagonally dominant: definite
+    ab = np.zeros((3 * k + 1, n), order="F")
+    for j in range(n):
+        for i in range(max(0, j - k), min(n, j + k + 1)):
+            ab[2 * k + i - j, j] = A[i, j]
+    b = rng.standard_normal(n)
+    assert _kernels._band_chol(ab, k, k) == 0
+    x = b.copy()
+    _kernels._band_chol_solve(ab, k, k, x)
+    assert_allclose(x, np.linalg.solve(A, b), rtol=1e-12, atol=1e-14)
+    # indefinite: the 9th diagonal entry made negative; the failed factorisation is undone
+    A[8, 8] = -A[8, 8]
+    ab2 = np.zeros((3 * k + 1, n), order="F")
+    for j in range(n):
+        for i in range(max(0, j - k), min(n, j + k + 1)):
+            ab2[2 * k + i - j, j] = A[i, j]
+    orig = ab2.copy(order="F")
+    assert _kernels._band_chol(ab2, k, k) == 9
+    _kernels._band_sym_restore(ab2, k, k, orig[2 * k].copy())
+    assert_allclose(ab2, orig, rtol=0, atol=0)
