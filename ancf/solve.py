@@ -4,8 +4,9 @@ All solvers take a :class:`~ancf.Model` or its :class:`~ancf.System` and work in
 coordinates ``d`` of the exact constraint elimination ``q = q_p + T d``. Residuals and tangents
 come from the System's one fused numba kernel over its force contributions, assembled straight
 into LAPACK band storage (the reduced stiffness of a chain of elements is banded) and
-factorised by a banded LU with partial pivoting in numba; the static Newton iterations and the
-whole generalised-alpha time loop run inside numba. Eigenproblems use LAPACK's dense
+factorised in numba (banded LU with partial pivoting; banded Cholesky for the symmetric
+definite iteration matrices of the time loop); the static Newton iterations and the whole
+generalised-alpha time loop run inside numba. Eigenproblems use LAPACK's dense
 symmetric solver for small models and ``scipy.sparse.linalg.eigsh`` in shift-invert mode for
 large ones.
 
