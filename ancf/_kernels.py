@@ -1536,27 +1536,35 @@ def _band_half_quadratic(ab, kl, ku, X, out):
 def _band_chol(ab, kl, ku):
     """Cholesky factorisation ``A = U^T U`` of a symmetric band matrix (``kl == ku``), in
     place in the upper band of LAPACK ``gbtrf`` storage (``U[i, j]`` at ``ab[kl + ku + i - j,
-    j]``, ``i <= j``; the lower band is left as it was). Column-oriented ("left-looking",
-    LAPACK ``dpbtf2`` ordering; Golub & Van Loan, *Matrix Computations*, 4th ed., 4.3.6):
-    ``n ku^2`` operations against ``n kl (2 ku + 1)`` for :func:`_band_lu`. Returns 0, or
-    ``j + 1`` when the pivot of column ``j`` is not positive (``A`` not positive definite;
-    the columns from ``j`` on are then unchanged except its diagonal)."""
+    j]``, ``i <= j``; the lower band is left as it was). Right-looking (LAPACK ``dpbtf2``
+    ordering; Golub & Van Loan, *Matrix Computations*, 4th ed., 4.3.6): row ``k`` of ``U``
+    is copied to a contiguous buffer and the trailing band updated column by column, so the
+    inner loop is a contiguous ``axpy``. ``n (ku^2 + ku + 1)`` operations against ``n kl (2
+    ku + 1)`` for :func:`_band_lu`. Returns 0, or ``k + 1`` when the pivot of column ``k`` is
+    not positive (``A`` not positive definite; the diagonal from ``k`` on and the upper band
+    of the columns after ``k`` then hold partial updates, see :func:`_band_sym_restore`)."""
     n = ab.shape[1]
     kv = kl + ku
-    for j in range(n):
-        i0 = max(0, j - ku)
-        for i in range(i0, j):
-            s = ab[kv + i - j, j]
-            for k in range(max(i0, i - ku), i):
-                s -= ab[kv + k - i, i] * ab[kv + k - j, j]
-            ab[kv + i - j, j] = s / ab[kv, i]
-        s = ab[kv, j]
-        for k in range(i0, j):
-            u = ab[kv + k - j, j]
-            s -= u * u
-        if not s > 0.0:
-            return j + 1
-        ab[kv, j] = np.sqrt(s)
+    u = np.empty(ku + 1)
+    for k in range(n):
+        p = ab[kv, k]
+        if not p > 0.0:
+            return k + 1
+        p = np.sqrt(p)
+        ab[kv, k] = p
+        m = min(ku, n - 1 - k)
+        for t in range(1, m + 1):  # row k of U: U[k, k + t] = A[k, k + t] / U[k, k]
+            v = ab[kv - t, k + t] / p
+            ab[kv - t, k + t] = v
+            u[t] = v
+        for t in range(1, m + 1):  # A[i, j] -= U[k, i] U[k, j], k < i <= j = k + t
+            j = k + t
+            w = u[t]
+            if w == 0.0:
+                continue
+            base = kv - j
+            for s in range(1, t + 1):
+                ab[base + k + s, j] -= u[s] * w
     return 0
 
 

@@ -13,8 +13,8 @@ straight, ``--sizes`` Cable3 elements (6 coordinates per node). For each size:
   eigensolver, mass normalisation, the expansion of the modes to all coordinates);
 - ``assembly``: ``System.evaluate`` (tangent) and ``System.mass_band`` alone;
 - the floor, on the SAME assembled reduced matrices ``K``, ``M`` (dense): ``scipy.linalg.eigh(K,
-  M, subset_by_index=(0, modes - 1))`` (LAPACK ``dsygvx``: all the work of a dense
-  generalised symmetric eigenproblem) and, for the sizes it applies to, ``scipy.sparse.linalg.eigsh``
+  M, subset_by_index=(0, modes - 1))`` with the mode shapes (LAPACK ``dsygvx``: the work of a
+  dense generalised symmetric eigenproblem) and, for the sizes it applies to, ``scipy.sparse.linalg.eigsh``
   in shift-invert mode on the sparse ``K``, ``M`` (ARPACK with a sparse LU; the faster of the two is
   the floor).
 
@@ -98,12 +98,12 @@ def main(argv=None):
         w_eigh = None
         if system.n <= args.dense_max:
             Kd, Md = Ks.toarray(), Ms.toarray()
-            t_eigh, lam = best(lambda: sla.eigh(Kd, Md, subset_by_index=(0, k - 1),
-                                                eigvals_only=True), args.repeat)
+            t_eigh, (lam, _) = best(lambda: sla.eigh(Kd, Md, subset_by_index=(0, k - 1)),
+                                    args.repeat)
             w_eigh = np.sqrt(np.abs(lam))
         sigma = -1e-12 * abs(Ks.diagonal()).max() / abs(Ms.diagonal()).max()
-        t_eigsh, lam_s = best(lambda: spla.eigsh(Ks, k=k, M=Ms, sigma=sigma, which="LM",
-                                                 return_eigenvectors=False), args.repeat)
+        t_eigsh, (lam_s, _) = best(lambda: spla.eigsh(Ks, k=k, M=Ms, sigma=sigma, which="LM"),
+                                   args.repeat)
         w_s = np.sort(np.sqrt(np.abs(lam_s)))
         floor = np.nanmin([t_eigh, t_eigsh])
         w_cmp = w_eigh if w_eigh is not None else w_s

@@ -21,12 +21,13 @@ multiply-add as two):
   bending point ``~400 + 67 nf (nf + 1) / 2`` (the 3x3 Hessian blocks and the block
   triangle), plus ``3 nd^2`` for the band assembly of an element's ``nd x nd`` tangent;
 - band LU (``_band_lu``, partial pivoting, no interchange in these models): ``n kl (2 ku +
-  1)``; band solve (``_band_lu_solve_cols``): ``2 n (kl + ku)``; mass product ``2 nnz(M)``
+  1)``; band Cholesky (``_band_chol``, the time loop's factorisation of the symmetric
+  iteration matrix): ``n (ku^2 + ku + 1)``; band solve (``_band_lu_solve_cols``): ``2 n (kl + ku)``; mass product ``2 nnz(M)``
   over the nonzeros of the reduced mass (``_band_nonzeros``: the three directions do not
   couple, a third of the band).
 
 A modified-Newton iteration is residual + mass product + solve; a full one adds the tangent
-and the LU. The counts are of the code as written (they include the blended axial rule's 8
+and the Cholesky factorisation (the time loop's; the pivoted LU is printed for comparison). The counts are of the code as written (they include the blended axial rule's 8
 samples: 5 Gauss and 3 Lobatto points). Prints the time per call, the operation count and
 the rate in GFlop/s.
 """
@@ -76,6 +77,15 @@ def _loop_lu(N, ab0, ab, kl, ku, ipiv):
             for i in range(ab.shape[0]):
                 ab[i, j] = ab0[i, j]
         K._band_lu(ab, kl, ku, ipiv)
+
+
+@nb.njit(cache=False)
+def _loop_chol(N, ab0, ab, kl, ku):
+    for _ in range(N):
+        for j in range(ab.shape[1]):
+            for i in range(ab.shape[0]):
+                ab[i, j] = ab0[i, j]
+        K._band_chol(ab, kl, ku)
 
 
 @nb.njit(cache=False)
@@ -144,6 +154,7 @@ def main(argv=None):
     rng = np.random.default_rng(0)
     print(f"{args.case} cable; time per call [us], operations [kflop], rate [GFlop/s]")
     hdr = (f"{'n_el':>5} {'n':>5} | {'residual':>20} | {'tangent':>20} | {'band LU':>20} | "
+           f"{'band Cholesky':>20} | "
            f"{'solve':>20} | {'modified it':>20} | {'full it':>20}")
     print(hdr)
     print("-" * len(hdr))
@@ -162,25 +173,34 @@ def main(argv=None):
                       B2, wa, wbl, e.EA, e.EI, e.eps0, e.kap0, s.F_dead_r, q, r, fw)
         ab = s.band()
         t_tan = timed(_loop_tangent, N, d, s._args(), s.kl, s.ku, q, r, ab, np.zeros(0))
-        S = ab + 1e6 * s.mass_band()  # an iteration matrix: mass-dominated, like c_m M + K
+        # the iteration matrix (1 - am)/(beta dt^2) M + (1 - af) K of solve_dynamic at the
+        # unstressed reference (definite), dt = 1e-3, rho_inf = 0.9
+        _, Kb, _, _ = s.evaluate(s.project(model.mesh.q), 1.0, True)
+        am, af = 0.8 / 1.9, 0.9 / 1.9
+        beta = 0.25 * (1.0 - am + af) ** 2
+        S = np.asfortranarray((1.0 - af) * Kb + (1.0 - am) / (beta * 1e-6) * s.mass_band())
+        assert K._band_chol(S.copy(order="F"), s.kl, s.ku) == 0
         ab2 = s.band()
         ipiv = np.zeros(s.n, dtype=np.int64)
-        t_lu = timed(_loop_lu, N, S, ab2, s.kl, s.ku, ipiv) - timed(_loop_copy, N, S, ab2)
+        t_copy = timed(_loop_copy, N, S, ab2)
+        t_ch = timed(_loop_chol, N, S, ab2, s.kl, s.ku) - t_copy
+        t_lu = timed(_loop_lu, N, S, ab2, s.kl, s.ku, ipiv) - t_copy
         b = rng.standard_normal(s.n)
         t_so = timed(_loop_solve, N, ab2, s.kl, s.ku, ipiv, b)
         start, rows, vals = K._band_nonzeros(s.mass_band(), s.kl, s.ku)
         t_m = timed(_loop_mass, N, start, rows, vals, b, np.zeros(s.n))
         c_res, c_tan, c_lu, c_so, c_m = counts(s, vals.size)
         t_mod = t_res + t_m + t_so
-        t_full = t_tan + t_lu + t_m + t_so
+        c_ch = s.n * (s.ku * s.ku + s.ku + 1)
+        t_full = t_tan + t_ch + t_m + t_so
         c_mod = c_res + c_m + c_so
-        c_full = c_tan + c_lu + c_m + c_so
+        c_full = c_tan + c_ch + c_m + c_so
 
         def cell(t, c):
             return f"{1e6 * t:7.2f} {c / 1e3:6.1f} {c / t / 1e9:5.2f}"
 
         print(f"{n:5d} {s.n:5d} | {cell(t_res, c_res)} | {cell(t_tan, c_tan)} | "
-              f"{cell(t_lu, c_lu)} | {cell(t_so, c_so)} | {cell(t_mod, c_mod)} | "
+              f"{cell(t_lu, c_lu)} | {cell(t_ch, c_ch)} | {cell(t_so, c_so)} | {cell(t_mod, c_mod)} | "
               f"{cell(t_full, c_full)}", flush=True)
     print("(each cell: microseconds per call, kflop per call, GFlop/s; an iteration adds the "
           "mass product)")
