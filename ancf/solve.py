@@ -388,7 +388,7 @@ def eigen(
 # ------------------------------------------------------------------------------ dynamics
 #: Cost charged for forming and factorising the iteration matrix, in residual iterations
 #: (residual, mass product, banded back-substitution), by the modified-Newton refresh rules
-#: of solve_dynamic. Measured 6-10 for cables of 8-512 elements (benchmarks/bench_flops.py);
+#: of solve_dynamic. Measured 6-8 for cables of 8-512 elements (benchmarks/bench_flops.py);
 #: smaller on purpose since a refresh also shortens the steps after it (docs/mechanics.md).
 _JAC_COST = 4.0
 
