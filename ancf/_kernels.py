@@ -16,23 +16,55 @@ from ancf._generated import cable5 as _g5
 
 # Leaf kernels called from many kernels get one explicit signature: without it numba compiles
 # one specialisation per literal ``der`` a caller passes (0, 1, 2 and a variable: 4 copies).
+# They evaluate the generated monomial tables (``SHAPE_TABLE``, ``LENGTH_ORDERS``): a short
+# loop over the functions compiles in a quarter of the time of the generated expressions and
+# agrees with them to rounding (tests/ancf/test_elements.py).
 _SHAPE_SIG = "void(float64, float64, int64, float64[::1])"
-_shape3 = nb.njit(_SHAPE_SIG, **JIT)(_g3.cable3_shape)
-_shape5 = nb.njit(_SHAPE_SIG, **JIT)(_g5.cable5_shape)
+_TABLE3 = np.array(_g3.SHAPE_TABLE)
+_ORDERS3 = np.array(_g3.LENGTH_ORDERS, dtype=np.int64)
+_TABLE5 = np.array(_g5.SHAPE_TABLE)
+_ORDERS5 = np.array(_g5.LENGTH_ORDERS, dtype=np.int64)
 
 
-@nb.njit(**JIT)
-def _locate(x0, xp):
-    """Index of the element whose start ``x0[e] <= xp`` is largest (clipped to 0)."""
-    lo = 0
-    hi = x0.size - 1
-    while lo < hi:
-        mid = (lo + hi + 1) >> 1
-        if x0[mid] <= xp:
-            lo = mid
-        else:
-            hi = mid - 1
-    return lo
+@nb.njit(_SHAPE_SIG, **JIT)
+def _shape3(xi, L, der, out):
+    """Cable3 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``:
+    ``L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j``."""
+    if der >= 4:
+        for i in range(4):
+            out[i] = 0.0
+        return
+    inv = 1.0
+    for t in range(der):
+        inv /= L
+    x2 = xi * xi
+    x3 = x2 * xi
+    for i in range(4):
+        k = _ORDERS3[i]
+        out[i] = ((_TABLE3[der, i, 0] + xi * _TABLE3[der, i, 1] + x2 * _TABLE3[der, i, 2]
+                   + x3 * _TABLE3[der, i, 3]) * inv * (1.0 if k == 0 else L))
+
+
+@nb.njit(_SHAPE_SIG, **JIT)
+def _shape5(xi, L, der, out):
+    """Cable5 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``:
+    ``L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j``."""
+    if der >= 6:
+        for i in range(6):
+            out[i] = 0.0
+        return
+    inv = 1.0
+    for t in range(der):
+        inv /= L
+    x2 = xi * xi
+    x3 = x2 * xi
+    x4 = x2 * x2
+    x5 = x4 * xi
+    for i in range(6):
+        k = _ORDERS5[i]
+        out[i] = ((_TABLE5[der, i, 0] + xi * _TABLE5[der, i, 1] + x2 * _TABLE5[der, i, 2]
+                   + x3 * _TABLE5[der, i, 3] + x4 * _TABLE5[der, i, 4] + x5 * _TABLE5[der, i, 5])
+                  * inv * (1.0 if k == 0 else (L if k == 1 else L * L)))
 
 
 @nb.njit("void(int64, float64, float64, int64, float64[::1])", **JIT)
@@ -46,19 +78,38 @@ def _shape(kernel, xi, length, der, out):
 
 
 @nb.njit(**JIT)
-def _cable_eval(x0, lens, coords, kernel, x, der, out):
-    """Evaluate the ``der``-th derivative of a cable mesh at the parameters ``x``.
+def _cable_eval(x0, lens, coords, kernel, elem, xi, der, out):
+    """Evaluate the ``der``-th derivative of a cable mesh, ``out`` (m, 3).
 
-    ``x0`` (ne,) element start parameters, ``lens`` (ne,) element lengths, ``coords``
-    (ne, nf, 3) element nodal vectors in shape-function order, ``out`` (m, 3).
+    ``lens`` (ne,) element lengths, ``coords`` (ne, nf, 3) element nodal vectors in
+    shape-function order. With ``elem`` (m,) given (``x0`` unused), at the local coordinates
+    ``xi`` of those elements; with ``elem`` empty, at the parameters ``xi`` (m,), each in the
+    element whose start ``x0[e] <= x`` is largest (the element after a joint; ``x0`` (ne,)
+    element start parameters). One kernel for both: each kernel costs its compile time on
+    first use.
     """
     nf = coords.shape[1]
     buf = np.empty(nf)
-    for p in range(x.size):
-        xp = x[p]
-        e = _locate(x0, xp)
-        L = lens[e]
-        _shape(kernel, (xp - x0[e]) / L, L, der, buf)
+    locate = elem.size == 0
+    for p in range(xi.size):
+        if locate:
+            xp = xi[p]
+            lo = 0
+            hi = x0.size - 1
+            while lo < hi:  # bisection for the largest start <= xp (clipped to 0)
+                mid = (lo + hi + 1) >> 1
+                if x0[mid] <= xp:
+                    lo = mid
+                else:
+                    hi = mid - 1
+            e = lo
+            L = lens[e]
+            t = (xp - x0[e]) / L
+        else:
+            e = elem[p]
+            L = lens[e]
+            t = xi[p]
+        _shape(kernel, t, L, der, buf)
         s0 = 0.0
         s1 = 0.0
         s2 = 0.0
@@ -70,21 +121,6 @@ def _cable_eval(x0, lens, coords, kernel, x, der, out):
         out[p, 0] = s0
         out[p, 1] = s1
         out[p, 2] = s2
-
-
-@nb.njit(**JIT)
-def _cable_eval_elem(lens, coords, kernel, elem, xi, der, out):
-    """Evaluate the ``der``-th derivative at local coordinates ``xi`` of given elements."""
-    nf = coords.shape[1]
-    buf = np.empty(nf)
-    for p in range(xi.size):
-        e = elem[p]
-        _shape(kernel, xi[p], lens[e], der, buf)
-        for c in range(3):
-            s = 0.0
-            for i in range(nf):
-                s += buf[i] * coords[e, i, c]
-            out[p, c] = s
 
 
 @nb.njit(**JIT)
@@ -100,7 +136,8 @@ def _bezier_decompose(t, c, k, ns, out):
     nb = 0
     alphas = np.empty(k + 1)
     for i in range(k + 1):
-        out[0, i] = c[i]
+        for d in range(3):
+            out[0, i, d] = c[i, d]
     while b < m:
         i = b
         while b < m and t[b + 1] == t[b]:
@@ -116,13 +153,16 @@ def _bezier_decompose(t, c, k, ns, out):
                 s = mult + j
                 for q in range(k, s - 1, -1):
                     alpha = alphas[q - s]
-                    out[nb, q] = alpha * out[nb, q] + (1.0 - alpha) * out[nb, q - 1]
+                    for d in range(3):
+                        out[nb, q, d] = alpha * out[nb, q, d] + (1.0 - alpha) * out[nb, q - 1, d]
                 if b < m and nb + 1 < ns:
-                    out[nb + 1, save] = out[nb, k]
+                    for d in range(3):
+                        out[nb + 1, save, d] = out[nb, k, d]
         nb += 1
         if b < m and nb < ns:
             for q in range(k - mult, k + 1):
-                out[nb, q] = c[b - k + q]
+                for d in range(3):
+                    out[nb, q, d] = c[b - k + q, d]
             a = b
             b += 1
 
@@ -634,12 +674,15 @@ def _cable_tables(kernel, lorders, xa, xb):
     buf = np.empty(nf)
     for p in range(xa.size):
         _shape(kernel, xa[p], 1.0, 1, buf)
-        Ta1[p] = buf
+        for i in range(nf):
+            Ta1[p, i] = buf[i]
     for p in range(xb.size):
         _shape(kernel, xb[p], 1.0, 1, buf)
-        Tb1[p] = buf
+        for i in range(nf):
+            Tb1[p, i] = buf[i]
         _shape(kernel, xb[p], 1.0, 2, buf)
-        Tb2[p] = buf
+        for i in range(nf):
+            Tb2[p, i] = buf[i]
     sc = np.empty((3, nf))
     for i in range(nf):
         sc[2, i] = lorders[i]
@@ -664,77 +707,6 @@ def _cable_elastic(coords, lens, kernel, lorders, xa, Ga, diag, xb, wb, EA, EI, 
         u_out[e] = _cable_element(coords[e], lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI,
                                   eps0[e], kap0[e], jac, f_out[e], kk,
                                   n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
-
-
-@nb.njit(**JIT)
-def _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag, xb, wb,
-                  EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out,
-                  vd, da, db, cfac):
-    """Fused Newton step data in the free coordinates of ``q = q_p + T d``.
-
-    Writes ``q_out`` (n_dofs,), the reduced elastic force ``r_out = T^T f(q)`` (n_free,) and,
-    when ``jac``, adds ``T^T K(q) T`` to ``ab_out`` (LAPACK band storage, see
-    :func:`_reduce_banded`); returns the strain energy. No element arrays are stored. With
-    damping coefficients ``da``, ``db`` > 0 and free velocities ``vd``, the damping force
-    ``C(q) v`` is added to ``r_out`` and ``cfac * T^T C T`` to ``ab_out``.
-    """
-    damped = (da > 0.0 or db > 0.0) and vd.size > 0
-    qd = np.zeros(q_p.size if damped else 0)
-    if damped:
-        for i in range(q_p.size):
-            s = 0.0
-            for p in range(indptr[i], indptr[i + 1]):
-                s += data[p] * vd[indices[p]]
-            qd[i] = s
-    ve = np.empty((edofs.shape[1] // 3, 3))
-    for i in range(q_p.size):
-        s = q_p[i]
-        for p in range(indptr[i], indptr[i + 1]):
-            s += data[p] * d[indices[p]]
-        q_out[i] = s
-    for j in range(r_out.size):
-        r_out[j] = 0.0
-    ne = edofs.shape[0]
-    nd = edofs.shape[1]
-    nf = nd // 3
-    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
-    ce = np.empty((nf, 3))
-    fe = np.empty(nd)
-    ke = np.empty((nd, nd))
-    off = kl + ku
-    energy = 0.0
-    for e in range(ne):
-        for i in range(nf):
-            for c in range(3):
-                ce[i, c] = q_out[edofs[e, 3 * i + c]]
-        energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
-                                 kap0[e], jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
-        if damped:
-            for i in range(nf):
-                for c in range(3):
-                    ve[i, c] = qd[edofs[e, 3 * i + c]]
-            _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
-                           cfac if jac else 0.0, fe, ke, n1, n2, m33)
-        for i in range(nd):
-            g = edofs[e, i]
-            for p in range(indptr[g], indptr[g + 1]):
-                r_out[indices[p]] += data[p] * fe[i]
-        if jac:
-            for i in range(nd):
-                gi = edofs[e, i]
-                for j in range(nd):
-                    v = ke[i, j]
-                    if v == 0.0:
-                        continue
-                    gj = edofs[e, j]
-                    for p in range(indptr[gi], indptr[gi + 1]):
-                        ri = indices[p]
-                        vi = data[p] * v
-                        for s in range(indptr[gj], indptr[gj + 1]):
-                            rj = indices[s]
-                            ab_out[off + ri - rj, rj] += vi * data[s]
-    return energy
 
 
 @nb.njit(**JIT)
@@ -904,115 +876,182 @@ def _end_moments(q, mdofs, moments, lam, jac, f_out, k_out):
 @nb.njit(**JIT)
 def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
                  xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, jac, kl, ku,
-                 q_out, r_out, ab_out, vd, da, db, cfac):
+                 q_out, r_out, ab_out, vd, da, db, cfac,
+                 max_iter, tol_abs, step_abs, stall_abs, hist, info):
     """Reduced residual ``T^T (f_int(q) + C(q) v - lam F - lam Q(q))`` at ``q = q_p + T d`` and,
     when ``jac``, its band tangent ``T^T (K + cfac C - lam dQ/dq) T`` written into ``ab_out``
-    (zeroed here); returns the strain energy (elements and kink joints).
+    (zeroed here); returns the strain energy (elements and kink joints). With ``max_iter`` > 0,
+    Newton iterations on that residual instead (``ancf.solve_static``).
 
-    The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_system`,
-    with strain-rate damping ``da``, ``db`` at free velocities ``vd``), the rigid kink joints
+    The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_element`
+    per element, with strain-rate damping :func:`_cable_damping` ``da``, ``db`` at free
+    velocities ``vd``; ``vd is None`` prunes it), the rigid kink joints
     ``jd``, ``jR0``, ``jk`` (:func:`_kink_joints`), the end moments on the slope dofs ``md``
     (m, 3) with moments ``mM`` (m, 3) (:func:`_end_moments`) and the reduced dead loads
     ``F_r`` (n_free,), all scaled by the load factor ``lam`` except the elastic forces.
-    """
-    if jac:
-        for j in range(ab_out.shape[1]):
-            for i in range(ab_out.shape[0]):
-                ab_out[i, j] = 0.0
-    U = _cable_system(d, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
-                      xb, wb, EA, EI, eps0, kap0, jac, kl, ku, q_out, r_out, ab_out, vd, da, db, cfac)
-    nj = jd.shape[0]
-    if nj > 0:
-        fj = np.empty((nj, 6))
-        kj = np.empty((nj, 6, 6))
-        U += _kink_joints(q_out, jd, jR0, jk, jac, fj, kj)
-        _reduce_vector(fj, jd, indptr, indices, data, r_out)
-        if jac:
-            _reduce_banded(kj, jd, indptr, indices, data, kl, ku, ab_out)
-    nm = md.shape[0]
-    if nm > 0 and lam != 0.0:
-        fm = np.empty((nm, 3))
-        km = np.empty((nm, 3, 3))
-        _end_moments(q_out, md, mM, lam, jac, fm, km)
-        _reduce_vector(fm, md, indptr, indices, data, r_out)
-        if jac:
-            _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
-    if lam != 0.0:
-        for i in range(r_out.size):
-            r_out[i] -= lam * F_r[i]
-    return U
 
+    Newton (``max_iter`` > 0, ``jac`` true): ``d`` (n_free,) is the start and becomes the last
+    iterate; ``r_out`` and ``ab_out`` are work arrays. Converged when ``|r| <= tol_abs``
+    (``info[0]`` = 1), when an update is at most ``step_abs`` (2, the round-off floor of stiff
+    axial terms) or when the residual stalled (no halving in two iterations) with an update at
+    most ``stall_abs`` (3); 0 is a failure (no convergence in ``max_iter``, divergence, a
+    singular tangent or a non-finite value). The residual norms go to ``hist`` (max_iter + 2,),
+    their number to ``info[1]``.
 
-@nb.njit(**JIT)
-def _static_newton(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                   diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, kl, ku,
-                   tol_abs, step_abs, stall_abs, max_iter, hist):
-    """Newton iterations on the static residual at load factor ``lam`` (``ancf.solve_static``).
-
-    ``d`` (n_free,) is the start and becomes the last iterate. Converged when ``|r| <=
-    tol_abs`` (status 1), when an update is at most ``step_abs`` (status 2, the round-off floor
-    of stiff axial terms) or when the residual stalled (no halving in two iterations) with an
-    update at most ``stall_abs`` (status 3); status 0 is a failure (no convergence in
-    ``max_iter``, divergence, a singular tangent or a non-finite value). The residual norms go
-    to ``hist`` (max_iter + 2,); returns ``(status, number of norms)``.
+    One function for evaluation and iteration, with the cable's element loop written out here
+    rather than called: numba re-optimises and re-emits a callee's code in every caller it is
+    linked into, so each level of calls above the element kernel costs its compile time again.
     """
     n = d.size
-    q = np.empty(q_p.size)
-    r = np.empty(n)
-    ab = np.zeros((n, 2 * kl + ku + 1)).T  # Fortran order: band columns contiguous
-    ipiv = np.empty(n, dtype=np.int64)
-    dd = np.empty(n)
+    newton = max_iter > 0
+    ipiv = np.empty(n if newton else 0, dtype=np.int64)
+    dd = np.empty(n if newton else 0)
+    use_jac = jac
+    closing = False  # the last, residual-only evaluation after a round-off-level update
+    small = False
     nh = 0
-    # run-time flags, not the literals True/False: a literal argument makes numba compile one
-    # more specialisation of the whole _system_eval call tree per literal value
-    with_jac = max_iter >= 0
-    no_jac = max_iter < 0
-    for it in range(max_iter + 1):
-        _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                     diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, with_jac, kl, ku,
-                     q, r, ab, d[:0], 0.0, 0.0, 0.0)
+    status = 0
+    it = 0
+    U = 0.0
+    while True:
+        if use_jac:
+            for j in range(ab_out.shape[1]):
+                for i in range(ab_out.shape[0]):
+                    ab_out[i, j] = 0.0
+        # ---- the elastic cable, fused: q = q_p + T d, then element by element T^T f_e and
+        # T^T K_e T straight into the band (no element arrays stored).
+        # ``vd is None`` (the static path) is pruned before typing: the damping kernel is then
+        # neither compiled nor linked into the caller
+        damped = False
+        qd = np.zeros(0)
+        if vd is not None:
+            damped = (da > 0.0 or db > 0.0) and vd.size > 0
+            if damped:
+                qd = np.zeros(q_p.size)
+                for i in range(q_p.size):
+                    s = 0.0
+                    for p in range(indptr[i], indptr[i + 1]):
+                        s += data[p] * vd[indices[p]]
+                    qd[i] = s
+        ve = np.empty((edofs.shape[1] // 3, 3))
+        for i in range(q_p.size):
+            s = q_p[i]
+            for p in range(indptr[i], indptr[i + 1]):
+                s += data[p] * d[indices[p]]
+            q_out[i] = s
+        for j in range(r_out.size):
+            r_out[j] = 0.0
+        ne = edofs.shape[0]
+        nd = edofs.shape[1]
+        nf = nd // 3
+        n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
+        tabs, sc = _cable_tables(kernel, lorders, xa, xb)
+        ce = np.empty((nf, 3))
+        fe = np.empty(nd)
+        ke = np.empty((nd, nd))
+        off = kl + ku
+        energy = 0.0
+        for e in range(ne):
+            for i in range(nf):
+                for c in range(3):
+                    ce[i, c] = q_out[edofs[e, 3 * i + c]]
+            energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
+                                     kap0[e], use_jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
+            if vd is not None:
+                if damped:
+                    for i in range(nf):
+                        for c in range(3):
+                            ve[i, c] = qd[edofs[e, 3 * i + c]]
+                    _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
+                                   cfac if use_jac else 0.0, fe, ke, n1, n2, m33)
+            for i in range(nd):
+                g = edofs[e, i]
+                for p in range(indptr[g], indptr[g + 1]):
+                    r_out[indices[p]] += data[p] * fe[i]
+            if use_jac:
+                for i in range(nd):
+                    gi = edofs[e, i]
+                    for j in range(nd):
+                        v = ke[i, j]
+                        if v == 0.0:
+                            continue
+                        gj = edofs[e, j]
+                        for p in range(indptr[gi], indptr[gi + 1]):
+                            ri = indices[p]
+                            vi = data[p] * v
+                            for s in range(indptr[gj], indptr[gj + 1]):
+                                rj = indices[s]
+                                ab_out[off + ri - rj, rj] += vi * data[s]
+        U = energy
+        # ``jd is None`` (no kink joints) and ``md is None`` (no end moments) prune those
+        # contributions before typing, as ``vd is None`` prunes the damping
+        if jd is not None:
+            nj = jd.shape[0]
+            fj = np.empty((nj, 6))
+            kj = np.empty((nj, 6, 6))
+            U += _kink_joints(q_out, jd, jR0, jk, use_jac, fj, kj)
+            _reduce_vector(fj, jd, indptr, indices, data, r_out)
+            if use_jac:
+                _reduce_banded(kj, jd, indptr, indices, data, kl, ku, ab_out)
+        if md is not None:
+            if lam != 0.0:
+                nm = md.shape[0]
+                fm = np.empty((nm, 3))
+                km = np.empty((nm, 3, 3))
+                _end_moments(q_out, md, mM, lam, use_jac, fm, km)
+                _reduce_vector(fm, md, indptr, indices, data, r_out)
+                if use_jac:
+                    _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
+        if lam != 0.0:
+            for i in range(r_out.size):
+                r_out[i] -= lam * F_r[i]
+        if not newton:
+            break
+        # ---- Newton: check the residual, then solve and update
         res = 0.0
         for i in range(n):
-            res += r[i] * r[i]
+            res += r_out[i] * r_out[i]
         res = np.sqrt(res)
         hist[nh] = res
         nh += 1
+        if closing:
+            # the update (the error estimate of quadratic convergence) was at round-off level
+            status = 1 if res <= tol_abs else (2 if small else 3)
+            break
         if not np.isfinite(res):
-            return 0, nh
+            break
         if res <= tol_abs:
-            return 1, nh
+            status = 1
+            break
         if it == max_iter:
             break
-        if _band_lu(ab, kl, ku, ipiv) != 0:
-            return 0, nh
+        if _band_lu(ab_out, kl, ku, ipiv) != 0:
+            break
         for i in range(n):
-            dd[i] = -r[i]
-        _band_lu_solve(ab, kl, ku, ipiv, dd)
+            dd[i] = -r_out[i]
+        _band_lu_solve(ab_out, kl, ku, ipiv, dd)
         step = 0.0
+        finite = True
         for i in range(n):
             if not np.isfinite(dd[i]):
-                return 0, nh
+                finite = False
             step = max(step, abs(dd[i]))
+        if not finite:
+            break
         for i in range(n):
             d[i] += dd[i]
         stalled = nh >= 3 and hist[nh - 1] > 0.5 * hist[nh - 2] and hist[nh - 2] > 0.5 * hist[nh - 3]
         small = step <= step_abs
         if small or (stalled and step <= stall_abs):
-            # the update (the error estimate of quadratic convergence) is at round-off level
-            _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-                         diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, no_jac, kl,
-                         ku, q, r, ab, d[:0], 0.0, 0.0, 0.0)
-            res = 0.0
-            for i in range(n):
-                res += r[i] * r[i]
-            hist[nh] = np.sqrt(res)
-            nh += 1
-            if hist[nh - 1] <= tol_abs:
-                return 1, nh
-            return (2 if small else 3), nh
-        if it > 3 and res > 1e6 * hist[0]:
+            closing = True
+            use_jac = not jac  # false, as a run-time flag (a literal would specialise)
+        elif it > 3 and res > 1e6 * hist[0]:
             break
-    return 0, nh
+        it += 1
+    if newton:
+        info[0] = status
+        info[1] = nh
+    return U
 
 
 @nb.njit(**JIT)
@@ -1076,7 +1115,9 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     excess = state[2]
     njac = int(state[3])
     row = int(state[4])
-    no_jac = n_steps < 0  # a run-time flag, not a literal (see _static_newton)
+    no_jac = n_steps < 0  # a run-time flag, not a literal (see _system_eval)
+    nohist = np.empty(0)  # _system_eval evaluates only (no Newton history, no status)
+    noinfo = np.zeros(2, dtype=np.int64)
     log_tol = np.log(tol_abs) if tol_abs > 0.0 else -np.inf
     # a cable with a diagonal axial rule and no other force: the iterations between tangent
     # evaluations take the set-up-free residual kernel (tables computed once here)
@@ -1132,7 +1173,8 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                 else:
                     _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
                                  xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
-                                 refresh, kl, ku, q, r, ab, v_mid, da, db, cfac)
+                                 refresh, kl, ku, q, r, ab, v_mid, da, db, cfac, 0, 0.0, 0.0, 0.0,
+                                 nohist, noinfo)
                 # res = M acc + r ; S = c_m M + (1 - af) K
                 for i in range(n):
                     res[i] = r[i]
@@ -1232,7 +1274,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
                                       lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0,
                                       jk, md, mM, F_r, no_jac, kl, ku, q, r, ab, v_mid[:0], 0.0,
-                                      0.0, 0.0)
+                                      0.0, 0.0, 0, 0.0, 0.0, 0.0, nohist, noinfo)
             row += 1
     state[0] = 1.0 if have_lu else 0.0
     state[1] = it_ref

@@ -291,7 +291,10 @@ class Model:
         Keep a ``Cable3`` mesh C2 under load by eliminating coordinates through ``q = B d`` with
         ``B = ancf.c2_basis(mesh)`` (cubic B-spline control points). The mesh should itself be
         C2 (e.g. from ``ancf.fit(..., c2=True)``); otherwise ``model.mesh`` is its projection
-        onto that space (see ``mesh``).
+        onto that space (see ``mesh``). For a :class:`ancf.BeamMesh` the centreline is kept C2
+        the same way and the cross-section vectors keep their own coordinates
+        (:func:`ancf.c2_basis`). Nodes the mesh records as C1 only
+        (:attr:`~ancf.CableMesh.c1_nodes`) and joints are never smoothed.
     axial_quadrature, bending_quadrature : (str, int), optional
         ``("gauss" | "lobatto" | "assumed", n_points)`` for the axial and the bending term
         (``"assumed"``: the strain interpolated through ``n`` Lobatto points and integrated
@@ -344,6 +347,11 @@ class Model:
           frame) coordinate, which this element does not have. A cusp (``theta0 = pi``) is
           refused.
 
+        For a :class:`ancf.BeamMesh`, ``"rigid"`` ties all three gradients linearly,
+        ``[r_x, r_y, r_z]_right = [r_x, r_y, r_z]_left C`` with ``C`` from the reference:
+        exact, objective for any rigid motion and transmitting torsion, at kinks and collinear
+        joints alike (no penalty).
+
         ``"hinge"``: positions only, no moment is transmitted (a spherical hinge), so a
         cantilever with a hinge is a mechanism and ``eigen`` shows two extra zero modes per
         free hinge.
@@ -395,10 +403,12 @@ class Model:
         if bending_quadrature is not None:
             bending_quadrature = _quadrature_rule("bending_quadrature", bending_quadrature,
                                                   ("gauss", "lobatto"))
-        if c2 and not mesh.element.c2_reducible:
+        from ancf.bspline import _c2_centreline
+
+        if c2 and not _c2_centreline(mesh.element):
             raise ParameterError(
-                f"c2=True applies to Cable3 meshes ({mesh.element.name} is C{mesh.element.continuity} "
-                "by construction)"
+                f"c2=True applies to Cable3 and BeamMesh meshes ({mesh.element.name} is "
+                f"C{mesh.element.continuity} by construction)"
             )
         self.section = section
         self.relative_strain = bool(relative_strain)
@@ -431,12 +441,13 @@ class Model:
         from ancf import forces
 
         el = mesh.element
-        default_a = ("spline", 2) if c2 else el.axial_quadrature
+        # the C2 spline rule belongs to the cable's axial strain (a beam has its own rules)
+        default_a = ("spline", 2) if c2 and el.c2_reducible else el.axial_quadrature
         default_b = el.bending_quadrature
         self._axial_rule = tuple(axial_quadrature or default_a)
         self._bending_rule = tuple(bending_quadrature or default_b)
         spline = self._axial_rule[0] == "spline"
-        if spline and (not c2 or self._axial_rule != ("spline", 2)):
+        if spline and (not c2 or not el.c2_reducible or self._axial_rule != ("spline", 2)):
             raise ParameterError(
                 f"axial_quadrature {_plain(self._axial_rule)!r}: the spline rule is ('spline', 2) (exact on "
                 "the C1 quadratic splines of a C2 cubic) and needs c2=True"
@@ -497,6 +508,9 @@ class Model:
         """Linear slope ties ``b - (|b0| / |a0|) a = 0`` of the collinear joints; direction
         penalties (:func:`ancf._kernels._kink_joints`) at the kinks."""
         mesh = self.mesh
+        if mesh.element.section_vectors:
+            self._beam_joint_rows()
+            return
         sl = mesh.element.vector_index("r_x")
         kd, kt, kk = [], [], []
         lens = mesh.element_lengths
@@ -531,6 +545,31 @@ class Model:
             from ancf.system import KinkJoints
 
             self._kinks = KinkJoints(np.array(kd, dtype=np.int64), np.array(kt), np.array(kk))
+
+    def _beam_joint_rows(self):
+        """Rigid joints of a beam mesh: with ``G = [r_x, r_y, r_z]`` (3 x 3, the nodal
+        gradients as columns) of the two nodes of a joint, ``G_right = G_left C`` with the
+        reference ``C = G_left0^-1 G_right0``: 9 linear rows per joint, exact in the
+        reference and for every rigid motion (``Q G_left0 C = Q G_right0``), so the kink
+        transmits forces and moments about every axis, torsion included (the positions are
+        tied by :meth:`base_basis`)."""
+        mesh = self.mesh
+        el = mesh.element
+        vecs = [el.vector_index(v) for v in ("r_x",) + tuple(el.section_vectors)]
+        for i in np.asarray(mesh.joints, dtype=int).tolist():
+            GL = np.stack([mesh.q[i * mesh.dofs_per_node + 3 * v: i * mesh.dofs_per_node + 3 * v + 3]
+                           for v in vecs], axis=1)
+            GR = np.stack([mesh.q[(i + 1) * mesh.dofs_per_node + 3 * v:
+                                  (i + 1) * mesh.dofs_per_node + 3 * v + 3] for v in vecs], axis=1)
+            sv = np.linalg.svd(GL, compute_uv=False)
+            if sv[-1] <= 1e-10 * sv[0]:
+                raise ParameterError(f"joint at x = {float(mesh.x[i]):.12g}: the reference gradients "
+                                     "r_x, r_y, r_z of its first node are not independent")
+            C = np.linalg.solve(GL, GR)
+            for m, vm in enumerate(vecs):
+                for c in range(3):
+                    dofs = np.array([self._dof(i + 1, vm, c)] + [self._dof(i, vl, c) for vl in vecs])
+                    self._rows.append((dofs, np.concatenate([[1.0], -C[:, m]]), 0.0))
 
     def _c2_projection(self, mesh: CableMesh) -> CableMesh:
         """The least-squares projection ``B (B^T B)^-1 B^T q`` of the mesh onto the C2 space

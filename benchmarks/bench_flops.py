@@ -66,8 +66,11 @@ def _loop_residual(N, d, q_p, indptr, indices, data, edofs, A1, B1, B2, wa, wbl,
 
 @nb.njit(cache=False)
 def _loop_tangent(N, d, args, kl, ku, q, r, ab, vd):
+    nohist = np.empty(0)
+    noinfo = np.zeros(2, dtype=np.int64)
     for _ in range(N):
-        K._system_eval(d, 1.0, *args, N > 0, kl, ku, q, r, ab, vd, 0.0, 0.0, 0.0)
+        K._system_eval(d, 1.0, *args, N > 0, kl, ku, q, r, ab, vd, 0.0, 0.0, 0.0, 0, 0.0, 0.0,
+                       0.0, nohist, noinfo)
 
 
 @nb.njit(cache=False)

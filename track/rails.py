@@ -10,7 +10,10 @@ frame pitched about :math:`j` until its first axis is the rail's unit tangent (z
 :class:`RailSweep` is the public protocol a rail surface needs (rail point and profile frame
 with two station derivatives per station); :class:`RailCurve` (exact), :class:`AncfRailSweep`
 (a rail as an ANCF cable mesh) and :class:`BSplineRailSweep` (a rail as a B-spline) implement
-it.  :meth:`RailCurve.to_ancf` meshes a rail, never smoother than the rail at its breakpoints.
+it (and :class:`track.beam_rail.BeamRailSweep`, a rail as an ANCF beam, whose profile frame
+comes from the beam's own section vectors through the :meth:`AncfRailSweep.lateral_axis`
+hook).  :meth:`RailCurve.to_ancf` meshes a rail, never smoother than the rail at its
+breakpoints, as cables or (``element="beam"``) as beams carrying the rail's profile frames.
 
 References: Rathod & Shabana, ASME J. Comput. Nonlinear Dyn. 1(3) 264-268, 2006 (Euler-angle
 rail geometry); Marquis, Zaazaa, Sinokrot & Shabana, ASME J. Comput. Nonlinear Dyn. 5(1), 2010
@@ -41,6 +44,7 @@ __all__ = ["RailCurve", "RailPair", "RailSweep", "SweepSample", "AncfRailSweep",
 Side = Literal["left", "right"]
 Parameter = Literal["arc_length", "station"]
 Tear = Literal["raise", "close"]
+ElementKind = Literal["cable", "beam"]
 
 _GL = np.polynomial.legendre.leggauss(12)
 
@@ -893,8 +897,9 @@ class RailCurve:
 
     # ------------------------------------------------------------------ ANCF, B-spline
     def to_ancf(self, element_length: float, order: int = 3, c2: bool = True,
-                parameter: Parameter = "arc_length", tear: Tear = "raise") -> ancf.CableMesh:
-        """ANCF cable mesh interpolating the rail (see the module notes on continuity).
+                parameter: Parameter = "arc_length", tear: Tear = "raise",
+                element: ElementKind = "cable") -> ancf.CableMesh:
+        """ANCF cable (or beam) mesh interpolating the rail (see the module notes on continuity).
 
         Parameters
         ----------
@@ -914,6 +919,16 @@ class RailCurve:
             gap; ``"close"`` meshes it as a C0 joint whose two nodes both sit at the midpoint
             of the gap, so the mesh deviates from the rail by up to half the gap next to the
             joint and its position error stops converging at that level.
+        element : {"cable", "beam"}
+            ``"cable"`` (default): the cable mesh. ``"beam"``: a fully parameterised
+            :class:`ancf.BeamMesh` (``Beam3243``, ``order=3`` only) whose centreline is that
+            cubic cable mesh and whose cross-section vectors at each node are the rail's
+            profile frame there: ``r_y = j_p``, the track frame's lateral axis :math:`j` (with
+            cant) orthonormalised against the mesh's unit tangent ``T``, and ``r_z = k_p = T
+            \times j_p`` (:func:`zero_yaw_frame`; unit vectors, so the reference is
+            stress-free). At a kink (a linear cant ramp's end, a grade kink under cant) the
+            two joint nodes carry the one-sided tangents and frames; ``ancf.Model`` holds
+            them together rigidly (``[r_x, r_y, r_z]`` tied linearly, torsion included).
 
         Returns
         -------
@@ -921,13 +936,26 @@ class RailCurve:
             Built by :func:`ancf.interpolate`, so it records its continuity
             (:attr:`ancf.CableMesh.continuity`, :attr:`~ancf.CableMesh.c1_nodes`): C0 at kinks
             and tears, C1 at the rail's C1 breakpoints, C2 elsewhere (``c2=True`` or
-            ``order=5``).
+            ``order=5``). With ``element="beam"`` an :class:`ancf.BeamMesh` with the same
+            nodes and record.
 
         Raises
         ------
         ContinuityError
             The rail is torn and ``tear="raise"``.
+
+        Examples
+        --------
+        >>> from track.alignment import Alignment, Arc
+        >>> rail = RailPair(Alignment([Arc(40.0, 1 / 200.0)])).left
+        >>> beam = rail.to_ancf(10.0, element="beam")
+        >>> bool(np.abs(beam.r_y[2] - rail.profile_frame(rail.station(beam.x[2]))[:, 1]).max() < 1e-12)
+        True
         """
+        if element not in ("cable", "beam"):
+            raise TrackError(f"element {_plain(element)}: expected 'cable' or 'beam'")
+        if element == "beam":
+            return self._beam_mesh(element_length, order, c2, parameter, tear)
         if order not in (3, 5):
             raise GeometryError(f"order {_plain(order)}: expected 3 or 5")
         if tear not in ("raise", "close"):
@@ -972,6 +1000,22 @@ class RailCurve:
         cont = self.joint_continuity(parameter)
         c1 = xj[1:-1][cont[1:-1] == 1]
         return ancf.interpolate(x, *vals, c2=c2, c1_at=c1 if c1.size else None)
+
+    def _beam_mesh(self, element_length: float, order: int, c2: bool, parameter: Parameter,
+                   tear: Tear) -> ancf.BeamMesh:
+        """:meth:`to_ancf` with ``element="beam"``: the cubic cable mesh with the rail's
+        profile frames (zero yaw against the mesh's own tangent) as section vectors."""
+        if order != 3:
+            raise GeometryError(f"order {_plain(order)}: a beam mesh (Beam3243) has a cubic "
+                                "centreline, expected order=3")
+        cable = self.to_ancf(element_length, 3, c2, parameter, tear)
+        x = cable.x
+        uu = x if parameter == "station" else self.station(np.clip(x, 0.0, self.length))
+        j = self.alignment.frame(np.clip(uu, 0.0, self.alignment.length))[:, :, 1]
+        T = cable.r_x / _norm(cable.r_x)[:, None]
+        P = zero_yaw_frame((T,), (j,))[0]
+        return ancf.BeamMesh(x, cable.r, cable.r_x, P[:, :, 1], P[:, :, 2],
+                             continuity=cable.continuity, c1_nodes=cable.c1_nodes)
 
     def _one_sided(self, xj: NDArray, step: NDArray, der: int, parameter: Parameter
                    ) -> NDArray[np.float64]:
@@ -1081,10 +1125,13 @@ class RailPair:
         return np.arctan2(_norm(np.cross(tl, tr)), _dot(tl, tr))
 
     def to_ancf(self, element_length: float, order: int = 3, c2: bool = True,
-                parameter: Parameter = "arc_length", tear: Tear = "raise"
-                ) -> dict[str, ancf.CableMesh]:
-        """ANCF meshes ``{"left": ..., "right": ...}`` (:meth:`RailCurve.to_ancf`)."""
-        return {r.side: r.to_ancf(element_length, order, c2, parameter, tear) for r in self}
+                parameter: Parameter = "arc_length", tear: Tear = "raise",
+                element: ElementKind = "cable") -> dict[str, ancf.CableMesh]:
+        """ANCF meshes ``{"left": ..., "right": ...}`` (:meth:`RailCurve.to_ancf`; with
+        ``element="beam"`` :class:`ancf.BeamMesh` meshes whose cross-section frames are the rails'
+        profile frames)."""
+        return {r.side: r.to_ancf(element_length, order, c2, parameter, tear, element)
+                for r in self}
 
     def to_bspline(self, element_length: float, order: int = 3, c2: bool = True,
                    parameter: Parameter = "arc_length", tear: Tear = "raise"
@@ -1223,9 +1270,34 @@ class _CurveSweep:
             x2 = xs[2][:, None]
             r.append(c[2] * x1**2 + c[1] * x2)
             T.append(That[2] * x1**2 + That[1] * x2)
-        j = tuple(kin[f"A{k}" if k else "A"][:, :, 1] for k in range(der + 1))
-        P = zero_yaw_frame(tuple(T), j)
+        j = self.lateral_axis(uu, tuple(xs), kin)
+        P = zero_yaw_frame(tuple(T), tuple(j))
         return SweepSample.from_flat(shape, tuple(r), P)
+
+    def lateral_axis(self, u: NDArray, x: tuple[NDArray, ...], track: dict
+                     ) -> tuple[NDArray, ...]:
+        r"""The lateral axis :math:`j` that :meth:`sweep` orthonormalises against the tangent,
+        with its station derivatives: the track frame's :math:`j(u)` (a subclass for a rail
+        that carries its own section, e.g. :class:`track.beam_rail.BeamRailSweep`, overrides
+        this).
+
+        Parameters
+        ----------
+        u : (m,) float
+            Validated stations in m.
+        x : tuple of (m,) float
+            The curve parameter :math:`x(u)` and its first ``d`` station derivatives
+            (``d = len(x) - 1``, the requested sweep order).
+        track : dict
+            The track frame ``"A"`` and its station derivatives ``"A1"``, ``"A2"`` up to
+            order ``d``, each (m, 3, 3).
+
+        Returns
+        -------
+        tuple of (m, 3) float
+            :math:`j`, :math:`j_u`, :math:`j_{uu}` up to order ``d``.
+        """
+        return tuple(track[f"A{k}" if k else "A"][:, :, 1] for k in range(len(x)))
 
     def position(self, u: ArrayLike, der: int = 0) -> NDArray[np.float64]:
         """Rail point (``der=0``) or its station derivatives, shape ``u.shape + (3,)``."""

@@ -629,3 +629,150 @@ def test_ancf_rail_records_its_continuity_and_the_bspline_has_the_real_knots():
     m5 = rail.to_ancf(8.0, order=5)
     assert_allclose(m5.x[m5.joints], xj, atol=0)
     assert sorted(set(m5.continuity.tolist())) == [1, 2]
+
+
+# ----------------------------------------------------------------------------- beam rails
+def _smooth_cant_pair():
+    """Line - clothoid with a Bloss cant ramp - arc, on a grade: C1 breakpoints, no kinks."""
+    al = Alignment([Line(20.0), Spiral(60.0, 0.0, 1 / 300.0, law="bloss"), Arc(40.0, 1 / 300.0)],
+                   vertical=[Grade(120.0, 0.01)],
+                   cant=[Cant(20.0, 0.0, 0.0, 0.0, 0.0),
+                         Cant.superelevation(60.0, 0.0, 0.15, "right", law="bloss"),
+                         Cant.superelevation(40.0, 0.15, 0.15, "right")],
+                   start=(1000.0, 2000.0, 50.0))
+    return RailPair(al)
+
+
+def test_to_ancf_beam_b_splines_evaluate_like_the_mesh():
+    pair = _smooth_cant_pair()
+    meshes = pair.to_ancf(4.0, element="beam")
+    for side, mesh in meshes.items():
+        assert isinstance(mesh, ancf.BeamMesh)
+        rail = pair.rail(side)
+        cable = rail.to_ancf(4.0)
+        assert_allclose(mesh.x, cable.x, atol=0)
+        assert_allclose(mesh.r, cable.r, atol=0)
+        assert_allclose(mesh.r_x, cable.r_x, atol=0)
+        # the recorded C1 breakpoints (20 and 80 m) are double knots of the centreline
+        c1x = rail.arc_length(np.array([20.0, 80.0]))
+        assert_allclose(mesh.x[mesh.c1_nodes], c1x, atol=1e-9)
+        sp = mesh.to_bspline()
+        inner, counts = np.unique(sp["r"].t[4:-4], return_counts=True)
+        assert_allclose(inner, mesh.x[1:-1], atol=0)
+        assert (counts == 2).sum() == 2 and (counts[np.isin(inner, mesh.x[mesh.c1_nodes])] == 2).all()
+        x = np.linspace(0.0, mesh.x[-1], 977)
+        scale = np.abs(mesh.r).max()
+        assert_allclose(sp["r"](x), mesh.evaluate(x), atol=1e-12 * scale, rtol=0)
+        assert_allclose(sp["r"](x, 1), mesh.evaluate(x, 1), atol=1e-10, rtol=0)
+        for k in ("y", "z"):
+            assert_allclose(sp[f"r_{k}"](x), mesh.evaluate_gradient(x, k), atol=1e-13, rtol=0)
+        # ancf.to_bspline of the beam is its centreline, equal to the cable rail's spline
+        assert_allclose(ancf.to_bspline(mesh).c, ancf.to_bspline(cable).c, atol=1e-12 * scale)
+
+
+def test_to_ancf_beam_section_frame_is_the_profile_frame():
+    """Without c2 the nodal slopes are the rail's exact ones, so the section vectors at the
+    nodes are the exact profile frame's j_p, k_p (track frame with cant, pitched)."""
+    pair = _smooth_cant_pair()
+    for rail in pair:
+        for parameter in ("arc_length", "station"):
+            mesh = rail.to_ancf(5.0, c2=False, parameter=parameter, element="beam")
+            u = mesh.x if parameter == "station" else rail.station(mesh.x)
+            P = rail.profile_frame(u)
+            assert_allclose(mesh.r_y, P[:, :, 1], atol=1e-12)
+            assert_allclose(mesh.r_z, P[:, :, 2], atol=1e-12)
+            assert_allclose(np.cross(mesh.r_y, mesh.r_z), mesh.r_x / np.linalg.norm(mesh.r_x, axis=1)[:, None],
+                            atol=1e-12)
+
+
+def test_to_ancf_element_keyword_and_refusals():
+    pair = _smooth_cant_pair()
+    rail = pair.left
+    cable = rail.to_ancf(5.0)
+    assert not isinstance(cable, ancf.BeamMesh)
+    assert_allclose(rail.to_ancf(5.0, element="cable").q, cable.q, atol=0)
+    with pytest.raises(TrackError, match="element 'shell'"):
+        rail.to_ancf(5.0, element="shell")
+    with pytest.raises(GeometryError, match="order 5"):
+        rail.to_ancf(5.0, order=5, element="beam")
+
+
+def test_to_ancf_beam_at_kinks_has_joints_with_the_one_sided_profile_frames():
+    """The ends of a linear cant ramp are kinks of the rails: the beam has a joint there
+    whose two nodes carry the exact one-sided tangents and profile frames."""
+    kinked = RailPair(Alignment([Line(20.0), Spiral(40.0, 0.0, 1 / 300.0), Arc(20.0, 1 / 300.0)],
+                                cant=[Cant(20.0, 0.0, 0.0, 0.0, 0.0),
+                                      Cant.superelevation(40.0, 0.0, 0.1, "right"),
+                                      Cant.superelevation(20.0, 0.1, 0.1, "right")]))
+    for rail in kinked:
+        mesh = rail.to_ancf(5.0, c2=False, element="beam")
+        assert_allclose(rail.station(mesh.x[mesh.joints]), [20.0, 60.0], atol=1e-9)
+        assert mesh.continuity[mesh.continuity == 0].size == 2
+        for i in mesh.joints:
+            u = float(rail.station(mesh.x[i]))
+            for node, side in ((i, -1.0), (i + 1, 1.0)):
+                P = rail.profile_frame(u + side * 1e-7)  # the one-sided exact frame
+                assert_allclose(mesh.r_y[node], P[:, 1], atol=1e-6)
+                assert_allclose(mesh.r_z[node], P[:, 2], atol=1e-6)
+            # a real kink of the frame (here of the tangent and up axis: the rail's rise
+            # rate jumps), not round-off
+            assert np.linalg.norm(mesh.r_z[i + 1] - mesh.r_z[i]) > 1e-5
+        # the rigid joints carry the rail across the kinks: clamped at both ends under a small
+        # gravity it sags as the clamped-clamped beam q x^2 (L - x)^2 / (24 EI) (straight-beam
+        # theory; the rail's plan curvature, (40 / 300)^2, explains the remaining ~1 %)
+        sec = ancf.Section.rectangle(0.07, 0.15, E=2.1e11, nu=0.3, rho=7850)
+        g = 9.81e-4
+        res = ancf.solve_static(ancf.Model(mesh, sec).clamp(0).clamp(-1).gravity(g), steps=1)
+        L = mesh.x[-1]
+        ref = sec.rho * sec.A * g * mesh.x**2 * (L - mesh.x) ** 2 / (24 * sec.E * sec.I_y)
+        assert np.abs(res.mesh.r[:, 2] - mesh.r[:, 2] + ref).max() < 2e-2 * ref.max()
+        # the c2 beam of the rail: a C2 model leaves it in place (chains end at the joints)
+        c2 = rail.to_ancf(5.0, element="beam")
+        assert np.abs(ancf.Model(c2, sec, c2=True).mesh.q - c2.q).max() < 1e-10
+
+
+def test_rail_surface_over_a_beam_rail_converges_to_the_exact_surface():
+    from track.beam_rail import BeamRailSweep
+    from track.profiles import RailProfile
+    from track.surface import RailSurface
+
+    pair = _smooth_cant_pair()
+    rail = pair.right
+    prof = RailProfile.uic60()
+    exact = RailSurface(rail, prof)
+    u = np.repeat(np.linspace(1.0, 119.0, 61), 3)
+    s = np.tile(np.array([0.2, 0.5, 0.8]) * prof.length, 61)
+    hs, err = [4.0, 2.0, 1.0], []
+    for h in hs:
+        surf = RailSurface(BeamRailSweep.from_rail(rail, h, c2=True), prof)
+        err.append(np.abs(surf.point(u, s) - exact.point(u, s)).max())
+    assert np.polyfit(np.log(hs), np.log(err), 1)[0] > 1.8
+    assert err[-1] < 1e-5
+
+
+def test_beam_rails_of_the_default_track():
+    """The built-in default track (linear cant ramps: four kinks per rail, two C1
+    breakpoints): beam rails with joints whose profile frames, surfaces and B-splines follow
+    the exact rail."""
+    from track.beam_rail import BeamRailSweep
+    from track.profiles import RailProfile
+    from track.scenarios import default_alignment
+    from track.surface import RailSurface
+
+    pair = RailPair(default_alignment())
+    prof = RailProfile.uic60()
+    u = np.linspace(1.0, 579.0, 800)
+    s = np.full(u.size, 0.03)
+    for rail in pair:
+        mesh = rail.to_ancf(10.0, element="beam")
+        assert mesh.joints.size == 4 and mesh.c1_nodes.size == 2
+        sw = BeamRailSweep(mesh, rail)
+        assert np.abs(sw.sweep(u, 0).frame - rail.profile_frame(u)).max() < 5e-6
+        surf, exact = RailSurface(sw, prof), RailSurface(rail, prof)
+        assert np.abs(surf.point(u, s) - exact.point(u, s)).max() < 5e-6
+        sp = mesh.to_bspline()
+        x = np.linspace(0.0, mesh.x[-1], 3001)
+        assert np.abs(sp["r"](x) - mesh.evaluate(x)).max() < 1e-12 * np.abs(mesh.r).max()
+        assert np.abs(sp["r_z"](x) - mesh.evaluate_gradient(x, "z")).max() < 1e-14
+        inner, counts = np.unique(sp["r"].t[4:-4], return_counts=True)
+        assert (counts == 3).sum() == 4 and (counts == 2).sum() == 2
