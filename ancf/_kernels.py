@@ -1121,7 +1121,13 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     log_tol = np.log(tol_abs) if tol_abs > 0.0 else -np.inf
     # a cable with a diagonal axial rule and no other force: the iterations between tangent
     # evaluations take the set-up-free residual kernel (tables computed once here)
-    fast = diag and not (da > 0.0 or db > 0.0) and jd.shape[0] == 0 and md.shape[0] == 0
+    no_joints = True  # jd / md None (pruned before typing, see _system_eval) or empty
+    if jd is not None:
+        no_joints = jd.shape[0] == 0
+    no_moments = True
+    if md is not None:
+        no_moments = md.shape[0] == 0
+    fast = diag and not (da > 0.0 or db > 0.0) and no_joints and no_moments
     ne = edofs.shape[0] if fast else 0
     nf = lorders.size
     A1 = np.empty((ne, xa.size, nf))
@@ -1135,7 +1141,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     m_start, m_rows, m_vals = _band_nonzeros(Mb, kl, ku)
     # the iteration matrix is symmetric without end moments: Cholesky while it is definite
     # (the mass term dominates), the pivoted LU from the first matrix that is not
-    use_chol = md.shape[0] == 0 and kl == ku and state[5] >= 0.0
+    use_chol = no_moments and kl == ku and state[5] >= 0.0
     is_chol = state[5] > 0.0  # the factorisation in ab is a Cholesky factor
     diag_copy = np.empty(n)
     mpiv = 0  # largest pivot offset of the factorisation in ab
