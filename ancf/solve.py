@@ -4,8 +4,9 @@ All solvers take a :class:`~ancf.Model` or its :class:`~ancf.System` and work in
 coordinates ``d`` of the exact constraint elimination ``q = q_p + T d``. Residuals and tangents
 come from the System's one fused numba kernel over its force contributions, assembled straight
 into LAPACK band storage (the reduced stiffness of a chain of elements is banded) and
-factorised by a banded LU with partial pivoting in numba; the static Newton iterations and the
-whole generalised-alpha time loop run inside numba. Eigenproblems use LAPACK's dense
+factorised in numba (banded LU with partial pivoting; banded Cholesky for the symmetric
+definite iteration matrices of the time loop); the static Newton iterations and the whole
+generalised-alpha time loop run inside numba. Eigenproblems use LAPACK's dense
 symmetric solver for small models and ``scipy.sparse.linalg.eigsh`` in shift-invert mode for
 large ones.
 
@@ -18,6 +19,7 @@ large ones.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -288,13 +290,26 @@ def solve_static(
 
 
 # ------------------------------------------------------------------------------ eigen
+def _band_to_dense(ab: NDArray[np.float64], kl: int, ku: int) -> NDArray[np.float64]:
+    """The dense (n, n) matrix of LAPACK band storage ``ab`` (``A[i, j]`` at
+    ``ab[kl + ku + i - j, j]``)."""
+    nr, n = ab.shape
+    rows = np.arange(kl, nr)[:, None]
+    j = np.broadcast_to(np.arange(n), (rows.size, n))
+    i = j + rows - (kl + ku)
+    ok = (i >= 0) & (i < n)
+    out = np.zeros((n, n))
+    out[i[ok], j[ok]] = ab[kl:][ok]
+    return out
+
+
 def eigen(
     model,
     n: int = 6,
     q: ArrayLike | None = None,
     *,
     loaded: bool = False,
-    dense_limit: int = 600,
+    dense_limit: int = 300,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Natural frequencies and mode shapes, ``K phi = omega^2 M phi`` in the free coordinates.
 
@@ -310,8 +325,9 @@ def eigen(
     loaded : bool
         Include the load stiffness of configuration-dependent loads (end moments) at full load.
     dense_limit : int
-        Up to this many free coordinates use a dense LAPACK solve (all modes), above it
-        ``scipy.sparse.linalg.eigsh`` in shift-invert mode about ``sigma`` slightly below 0.
+        Up to this many free coordinates use a dense LAPACK solve (default 300), above it
+        ``scipy.sparse.linalg.eigsh`` in shift-invert mode about ``sigma`` slightly below 0
+        (faster from about 300 free coordinates on: benchmarks/bench_eigen.py).
 
     Returns
     -------
@@ -336,11 +352,12 @@ def eigen(
     d = system.project(qv)
     _, Kb, _, _ = system.evaluate(d, 1.0 if loaded else 0.0, jac=True)
     Mb = system.mass_band()
-    K = system.band_to_sparse(Kb)
-    M = system.band_to_sparse(Mb)
-    K = 0.5 * (K + K.T)
     if system.n <= dense_limit:
-        Kd, Md = K.toarray(), M.toarray()
+        # dense matrices straight from the band storage (no sparse-matrix round trip, which
+        # cost more than the eigensolver itself on small models)
+        Kd = _band_to_dense(Kb, system.kl, system.ku)
+        Md = _band_to_dense(Mb, system.kl, system.ku)
+        Kd = 0.5 * (Kd + Kd.T)
         # dense shift-invert: eigenpairs of M phi = mu (K + s M) phi, mu = 1 / (lambda + s),
         # keeps the small eigenvalues accurate relative to themselves (the stiff axial modes
         # make K badly conditioned); plain eigh(K, M) when K + s M is not definite (unstable)
@@ -355,6 +372,9 @@ def eigen(
     else:
         from scipy.sparse.linalg import eigsh
 
+        K = system.band_to_sparse(Kb)
+        M = system.band_to_sparse(Mb)
+        K = 0.5 * (K + K.T)
         scale = abs(K.diagonal()).max() / abs(M.diagonal()).max()
         sigma = -1e-6 * scale * 1e-6
         lam, phi = eigsh(K, k=int(n), M=M, sigma=sigma, which="LM")
@@ -370,6 +390,12 @@ def eigen(
 
 
 # ------------------------------------------------------------------------------ dynamics
+#: Cost charged for forming and factorising the iteration matrix, in residual iterations
+#: (residual, mass product, banded back-substitution), by the modified-Newton refresh rules
+#: of solve_dynamic. Measured 6-8 for cables of 8-512 elements (benchmarks/bench_flops.py);
+#: smaller on purpose since a refresh also shortens the steps after it (docs/mechanics.md).
+_JAC_COST = 4.0
+
 @dataclass
 class DynamicResult:
     """Result of :func:`solve_dynamic` (states at the output times).
@@ -426,6 +452,8 @@ def solve_dynamic(
     max_iter: int = 20,
     newton: str = "modified",
     max_steps: int = 10_000_000,
+    callback: Callable[[float, NDArray[np.float64], NDArray[np.float64]], object] | None = None,
+    callback_stride: int = 1,
 ) -> DynamicResult:
     """Time integration with the generalised-alpha method (Chung & Hulbert 1993).
 
@@ -444,9 +472,9 @@ def solve_dynamic(
     alpha x_n``. Second-order accurate; ``rho_inf = 1`` has no numerical dissipation
     (trapezoidal rule with midpoint forces), smaller values damp the high frequencies. The
     initial acceleration is consistent, ``a_0 = M^-1 (F - f(q_0))``. Each step runs Newton
-    iterations with the iteration matrix (kept from an earlier iterate unless ``newton="full"``) ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
-    gamma/(beta dt) C)`` (the ``q``-dependence of ``C`` left out) until the update is below
-    ``tol * L``. The whole loop, end moments (configuration-dependent, non-symmetric tangent)
+    iterations with the iteration matrix ``(1 - alpha_m)/(beta dt^2) M + (1 - alpha_f) (K +
+    gamma/(beta dt) C)`` (the ``q``-dependence of ``C`` left out; kept from an earlier iterate
+    unless ``newton="full"``) until the update is below ``tol * L``. The whole loop, end moments (configuration-dependent, non-symmetric tangent)
     included, runs in one numba kernel with a banded LU with partial pivoting
     (:func:`ancf._kernels._ga_run`).
 
@@ -470,17 +498,35 @@ def solve_dynamic(
     max_iter : int
     newton : {"modified", "full"}
         ``"modified"`` (default): keep the factorised iteration matrix across iterations and
-        steps and refresh it at the next iterate when the iteration contracts slowly: an
-        update ``|du_k|_inf > 0.25 |du_{k-1}|_inf`` (contraction rate above 1/4) or a 7th
-        iteration in a step (fewer Jacobians, more but cheaper iterations; Exudyn's modified
-        Newton with restarts). ``"full"``: the exact iteration matrix at every iteration.
-        Both stop when the update ``|du|_inf <= tol * L``; with a contraction rate ``<= 1/4``
-        the remaining error is at most a third of the last update (docs/mechanics.md relates
-        this to Exudyn's residual-based relative tolerance).
+        steps (fewer matrix evaluations, more but cheaper iterations; the simplified Newton
+        iteration of Hairer & Wanner, *Solving ODEs II*, 2nd ed., sec. IV.8, and Exudyn's
+        modified Newton) and form it anew at the next iterate when, with ``theta =
+        |du_k|_inf / |du_{k-1}|_inf`` its measured contraction rate,
+
+        - within a step: ``theta >= 1``, or the predicted iterations left,
+          ``log(tol L / |du_k|) / log(theta)``, exceed ``c + 1`` (``c`` the cost of forming
+          and factorising the matrix in residual iterations, ``_JAC_COST`` = 4) or the
+          iterations left before ``max_iter``;
+        - between steps: the iterations spent beyond those of the step that formed the
+          matrix, summed over the steps since, reach ``c`` (a converged step alone never
+          triggers a refresh).
+
+        ``"full"``: the exact iteration matrix at every iteration. Both stop when the update
+        ``|du|_inf <= tol * L`` (docs/mechanics.md relates this to Exudyn's residual-based
+        relative tolerance).
     max_steps : int
         Largest number of time steps ``ceil(t_end / dt)`` accepted (default 10 000 000); a run
         needing more is refused before anything is allocated. Raise it deliberately for long
         runs (and use ``stride`` to keep the stored states small).
+
+    callback : callable, optional
+        ``callback(t, q, v)`` with the time [s] and the full coordinates and velocities
+        ``(n_dofs,)`` (fresh arrays), called after every ``callback_stride``-th step and after
+        the last one; its return value is ignored. The run is advanced in pieces of
+        ``callback_stride`` steps in between, the iteration matrix kept across them. With a
+        large ``stride`` a long run streams its states without storing them.
+    callback_stride : int
+        Steps between two callback calls (default 1).
 
     Returns
     -------
@@ -493,6 +539,22 @@ def solve_dynamic(
         When a step's Newton iteration does not converge; the message names the step and
         time, ``.residual`` is the last absolute residual norm ``|M a + T^T (f - F)|`` (free
         coordinates) and ``.history`` the residual norms of that step's iterations.
+
+    Examples
+    --------
+    A pinned pendulum falling for 0.1 s; the tip position streamed every 10 steps, only the
+    first and last states stored:
+
+    >>> import ancf
+    >>> sec = ancf.Section(E=1e7, A=2.5e-3, I=5.2e-7, rho=4000.0)
+    >>> model = ancf.Model(ancf.CableMesh.straight(1.0, 4), sec).pin(0).gravity((0.0, -9.81, 0.0))
+    >>> tips = []
+    >>> res = ancf.solve_dynamic(model, 0.1, 1e-3, stride=100, callback_stride=10,
+    ...                          callback=lambda t, q, v: tips.append(q[-6:-3]))
+    >>> len(tips), res.t.size
+    (10, 2)
+    >>> bool(tips[-1][1] < tips[0][1] < 0.0)  # the tip falls
+    True
     """
     t_end = _real("t_end", t_end)
     dt = _real("dt", dt)
@@ -503,6 +565,9 @@ def solve_dynamic(
     max_iter = _count("max_iter", max_iter)
     tol = _real("tol", tol)
     max_steps = _count("max_steps", max_steps)
+    callback_stride = _count("callback_stride", callback_stride)
+    if callback is not None and not callable(callback):
+        raise ParameterError(f"callback must be callable, got {type(callback).__name__}")
     if newton not in ("full", "modified"):
         raise ParameterError(f"newton must be 'full' or 'modified', got {_plain(newton)!r}")
     system = as_system(model)
@@ -540,24 +605,40 @@ def solve_dynamic(
     U = np.empty(len(rows))
     D[0], Vd[0], U[0] = d, vd, U0
     iters = np.zeros(n_steps, dtype=np.int64)
-    njac = np.zeros(1, dtype=np.int64)
     hist = np.full(max_iter, np.nan)
     e = system.elastic
     dd, vv, aa = d.copy(), vd.copy(), ad.copy()
-    try:
-        if not getattr(system, "fused", True):  # a beam system steps itself (ancf.beam)
-            status = system.ga_run(dd, vv, aa, Mb, n_steps, float(dt), am, af, beta, gamma,
-                                   tol * system.length, int(max_iter), int(stride), D, Vd, U,
-                                   iters, newton == "modified", njac, hist)
-        else:
-            status = _kernels._ga_run(
-            dd, vv, aa, Mb, system.kl, system.ku, *system._args(), n_steps, float(dt), am, af,
-            beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
-            e.damping_axial, e.damping_bending, newton == "modified", njac, hist,
-        )
-    except ZeroDivisionError:
-        raise ConvergenceError("generalised-alpha: a slope collapsed to zero length "
-                               "(time step too large for the motion?)") from None
+    fused = getattr(system, "fused", True)  # a beam system steps itself (ancf.beam)
+    ab = system.band()  # the iteration matrix and its LU, kept across steps (and pieces)
+    ipiv = np.zeros(system.n, dtype=np.int64)
+    # has LU, it_ref, extra iterations, matrix evaluations, next output row, Cholesky
+    state = np.array([0.0, -1.0, 0.0, 0.0, 1.0, 0.0])
+    modified = newton == "modified"
+    every = n_steps if callback is None else callback_stride
+    s0 = 0
+    while s0 < n_steps:
+        k = min(every, n_steps - s0)
+        try:
+            if not fused:
+                status = system.ga_run(dd, vv, aa, Mb, k, float(dt), am, af, beta, gamma,
+                                       tol * system.length, int(max_iter), int(stride), D, Vd, U,
+                                       iters, modified, _JAC_COST, ab, ipiv, state, s0, n_steps,
+                                       hist)
+            else:
+                status = _kernels._ga_run(
+                    dd, vv, aa, Mb, system.kl, system.ku, *system._args(), k, float(dt), am, af,
+                    beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
+                    e.damping_axial, e.damping_bending, modified, _JAC_COST, ab, ipiv, state, s0,
+                    n_steps, hist)
+        except ZeroDivisionError:
+            raise ConvergenceError("generalised-alpha: a slope collapsed to zero length "
+                                   "(time step too large for the motion?)") from None
+        if status != 0:
+            break
+        s0 += k
+        if callback is not None:
+            t_now = t_end if s0 == n_steps else s0 * dt
+            callback(t_now, system.expand(dd), np.asarray(red.T @ vv))
     if status != 0:
         step = abs(int(status))
         h = [float(x) for x in hist if np.isfinite(x)] or [float("nan")]
@@ -571,10 +652,10 @@ def solve_dynamic(
     T = red.T
     Q = np.asarray((T @ D.T).T) + red.q_p
     V = np.asarray((T @ Vd.T).T)
-    Mr = system.band_to_sparse(Mb)
-    EK = 0.5 * np.einsum("ij,ij->i", Vd, np.asarray((Mr @ Vd.T).T))
+    EK = np.empty(len(rows))
+    _kernels._band_half_quadratic(Mb, system.kl, system.ku, Vd, EK)
     EV = -(Q @ system.dead.F)
     ts = np.array(rows, dtype=float) * dt
     ts[-1] = t_end
     return DynamicResult(t=ts, q=Q, v=V, kinetic=EK, strain=U, potential=EV, iterations=iters,
-                         jacobians=int(njac[0]), dt=dt, reference=model.mesh)
+                         jacobians=int(state[3]), dt=dt, reference=model.mesh)
