@@ -913,6 +913,17 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     status = 0
     it = 0
     U = 0.0
+    # work arrays and unit-length shape tables, once for all iterations
+    ne = edofs.shape[0]
+    nd = edofs.shape[1]
+    nf = nd // 3
+    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
+    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
+    ce = np.empty((nf, 3))
+    fe = np.empty(nd)
+    ke = np.empty((nd, nd))
+    ve = np.empty((nf, 3))
+    off = kl + ku
     while True:
         if use_jac:
             for j in range(ab_out.shape[1]):
@@ -933,7 +944,6 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
                     for p in range(indptr[i], indptr[i + 1]):
                         s += data[p] * vd[indices[p]]
                     qd[i] = s
-        ve = np.empty((edofs.shape[1] // 3, 3))
         for i in range(q_p.size):
             s = q_p[i]
             for p in range(indptr[i], indptr[i + 1]):
@@ -941,15 +951,6 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
             q_out[i] = s
         for j in range(r_out.size):
             r_out[j] = 0.0
-        ne = edofs.shape[0]
-        nd = edofs.shape[1]
-        nf = nd // 3
-        n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-        tabs, sc = _cable_tables(kernel, lorders, xa, xb)
-        ce = np.empty((nf, 3))
-        fe = np.empty(nd)
-        ke = np.empty((nd, nd))
-        off = kl + ku
         energy = 0.0
         for e in range(ne):
             for i in range(nf):

@@ -259,7 +259,7 @@ class System:
         # that is both C- and F-contiguous as C, which would compile a second kernel
         ab = self.band() if jac else np.zeros((2, 2), order="F")
         e = self.elastic
-        # no velocities: None, so that the kernel prunes the damping (see _cable_system)
+        # no velocities: None, so that the kernel prunes the damping (see _system_eval)
         vd = None if v is None else np.ascontiguousarray(v, dtype=float)
         U = _kernels._system_eval(np.ascontiguousarray(d), float(lam), *self._args(), bool(jac),
                                   self.kl, self.ku, q, r, ab, vd, e.damping_axial,
