@@ -70,6 +70,9 @@ def bench_run(length: float, step: float, element_length: float, grid: int, naiv
     ws = default_wheelset()
     surf = {s: RailSurface(sweeps[s], sc.profile) for s in ("left", "right")}
     idx = np.linspace(0, n - 1, naive).astype(int)
+    # warm-up: the per-station kernels compile on their first call (not counted)
+    equilibrium(ws, TrackSection(surf, float(u[idx[0]])), (80e3, 80e3),
+                pose=WheelsetPose(station=float(u[idx[0]])))
     c0, t0 = time.process_time(), time.perf_counter()
     dN, dY = [], []
     for i in idx:
@@ -181,7 +184,7 @@ def main(argv: list[str] | None = None) -> dict:
                     help="stations of the naive per-station reference (default: %(default)s)")
     ap.add_argument("--repeat", type=int, default=3,
                     help="repetitions of the run, best kept (default: %(default)s)")
-    ap.add_argument("--cases", type=int, default=8,
+    ap.add_argument("--cases", type=int, default=48,
                     help="cases of the sweep benchmark (default: %(default)s)")
     ap.add_argument("--max-workers", type=int, default=os.cpu_count(),
                     help="largest process pool of the sweep benchmark (default: the core "
@@ -233,22 +236,21 @@ def main(argv: list[str] | None = None) -> dict:
               f"{q['naive_cpu_per_station']:.3f} s CPU per station; failed at "
               f"{q['naive_failed_at']} m")
         r["quasistatic"] = q
-    if args.skip_kinematic:
-        return r
-    r.update(bench_run(args.length, args.step, args.element_length, args.grid, args.naive,
-                       args.repeat))
-    n = r["stations"]
-    print(f"kinematic run, {r['length']:.0f} m every {args.step} m: {n} stations, exact and "
-          f"shared geometry, FASTSIM {args.grid}x{args.grid}")
-    for label in ("prepared", "full"):
-        print(f"  {label:9s}: {n / r[label + '_cpu']:8.0f} stations/s CPU "
-              f"({r[label + '_cpu']:.3f} s), {n / r[label + '_wall']:8.0f} stations/s wall")
-    print(f"  naive per-station API (TrackSection + equilibrium, one geometry): "
-          f"{1e3 * r['naive_cpu_per_station']:.1f} ms CPU per station -> speed-up "
-          f"{r['naive_cpu_per_station'] * n / r['prepared_cpu']:.0f}x (for two geometries "
-          f"{2 * r['naive_cpu_per_station'] * n / r['prepared_cpu']:.0f}x)")
-    print(f"  agreement at {args.naive} stations: normal force {r['naive_max_rel_N']:.2e} of "
-          f"the load, contact position on the rail {1e6 * r['naive_max_rail_y']:.2f} um")
+    if not args.skip_kinematic:
+        r.update(bench_run(args.length, args.step, args.element_length, args.grid, args.naive,
+                           args.repeat))
+        n = r["stations"]
+        print(f"kinematic run, {r['length']:.0f} m every {args.step} m: {n} stations, exact and "
+              f"shared geometry, FASTSIM {args.grid}x{args.grid}")
+        for label in ("prepared", "full"):
+            print(f"  {label:9s}: {n / r[label + '_cpu']:8.0f} stations/s CPU "
+                  f"({r[label + '_cpu']:.3f} s), {n / r[label + '_wall']:8.0f} stations/s wall")
+        print(f"  naive per-station API (TrackSection + equilibrium, one geometry): "
+              f"{1e3 * r['naive_cpu_per_station']:.1f} ms CPU per station -> speed-up "
+              f"{r['naive_cpu_per_station'] * n / r['prepared_cpu']:.0f}x (for two geometries "
+              f"{2 * r['naive_cpu_per_station'] * n / r['prepared_cpu']:.0f}x)")
+        print(f"  agreement at {args.naive} stations: normal force {r['naive_max_rel_N']:.2e} of "
+              f"the load, contact position on the rail {1e6 * r['naive_max_rail_y']:.2f} um")
     if not args.skip_sweep:
         rows = bench_sweep(args.cases, args.max_workers, args.sweep_step)
         t1 = rows[0][1]

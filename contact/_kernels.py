@@ -135,7 +135,9 @@ def _locus_point(yw, zw, dzw, rnom, e, M, o, ca, sa, kty):
     return X, Y, Z, sth, cth, rho
 
 
-@numba.jit(**JIT, inline="always")
+# not inline="always": the refinement calls it at nine places, and numba-level inlining
+# copies it into each (the main job's first run took 108 s instead of 34 s)
+@numba.jit(**JIT)
 def _gap_at(yw, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row):
     """Gap of the locus point of wheel coordinate ``yw``; fills ``row`` when given (length
     > 0).  ``rkl`` the rail's longitudinal curvature per sample (empty: a straight rail).

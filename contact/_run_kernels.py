@@ -9,7 +9,7 @@ function that validates its input:
 
 The gap along the contact locus and the refinement of its minima are those of the
 per-station search, shared with it (:func:`contact._kernels._gap_at`,
-:func:`contact._kernels._refine_minimum`, inlined into these kernels); the tables are uniform
+:func:`contact._kernels._refine_minimum`); the tables are uniform
 (the interval lookup is then direct) and the rail is straight in its profile frame (no
 longitudinal curvature).  What is specific here: the scan with a linear-time merge of the gap
 minima, the tracking of known minima between small steps, the height-and-roll iteration of
