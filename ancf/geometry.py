@@ -37,10 +37,6 @@ def curvature(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     """Curvature ``kappa(x) = |r' x r''| / |r'|^3`` of the mesh curve, shape of ``x``."""
     check_mesh("mesh", mesh)
     x = _real_array("x", x)
-    check_mesh("mesh", mesh)
-    x = _real_array("x", x)
-    check_mesh("mesh", mesh)
-    x = _real_array("x", x)
     d1 = mesh.evaluate(x, 1)
     d2 = mesh.evaluate(x, 2)
     sp = np.linalg.norm(d1, axis=-1)
@@ -57,10 +53,6 @@ def _check_regular(speed, x):
 
 def torsion(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     """Torsion ``tau(x)``; zero where the curvature vanishes (straight parts, by convention)."""
-    check_mesh("mesh", mesh)
-    x = _real_array("x", x)
-    check_mesh("mesh", mesh)
-    x = _real_array("x", x)
     check_mesh("mesh", mesh)
     x = _real_array("x", x)
     d1 = mesh.evaluate(x, 1)
@@ -86,10 +78,6 @@ def frenet(mesh: CableMesh, x: ArrayLike) -> NDArray[np.float64]:
     MeshError
         Where the curvature vanishes (the normal is undefined), naming the parameter.
     """
-    check_mesh("mesh", mesh)
-    x = _real_array("x", x)
-    check_mesh("mesh", mesh)
-    x = _real_array("x", x)
     check_mesh("mesh", mesh)
     x = _real_array("x", x)
     d1 = mesh.evaluate(x, 1)
