@@ -167,6 +167,36 @@ def _add_diag(comp, mod, w, eps, B, G, jac, f, K):
 
 
 @nb.njit(**JIT)
+def _add_normal(Dv, mod, w, E, B, G, jac, f, K):
+    """Energy ``w/2 sum_pr (Dv_pr + mod delta_pr) E_p E_r`` of the three normal strains
+    ``E[:3]`` (gradients ``B[:3]``, Hessians ``G[:3]``): adds to ``f`` (24,) and ``K``
+    (24, 24); returns the energy (:func:`_add_diag` for the coupled block)."""
+    U = 0.0
+    for p in range(3):
+        for r in range(3):
+            dd = Dv[p, r] + (mod if p == r else 0.0)
+            if dd == 0.0:
+                continue
+            s = w * dd * E[r]
+            U += 0.5 * w * dd * E[p] * E[r]
+            for m in range(24):
+                f[m] += s * B[p, m]
+            if jac:
+                for m in range(24):
+                    bm = w * dd * B[p, m]
+                    if bm != 0.0:
+                        for n in range(24):
+                            K[m, n] += bm * B[r, n]
+                for k in range(8):
+                    for l in range(8):
+                        v = s * G[p, k, l]
+                        if v != 0.0:
+                            for a in range(3):
+                                K[3 * k + a, 3 * l + a] += v
+    return U
+
+
+@nb.njit(**JIT)
 def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Wsz, Emod, Gmod, Dv, ks_y, ks_z, k_t, poisson_split,
                   jac, f_out, k_out, u_out):
     """St. Venant-Kirchhoff elastic forces of Beam3243 elements (see :mod:`ancf.beam`).
@@ -208,27 +238,7 @@ def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Wsz, Emod, Gmod, Dv, ks_y, ks_
             _kinematics(c, Hc[e, i], F0, E0, B0, G0)
             w0 = Wc[e, i]
             if poisson_split:  # the Poisson coupling on the centreline only
-                for p in range(3):
-                    for r in range(3):
-                        dv = Dv[p, r]
-                        if dv == 0.0:
-                            continue
-                        s = w0 * dv * E0[r]
-                        U += 0.5 * w0 * dv * E0[p] * E0[r]
-                        for m in range(24):
-                            f[m] += s * B0[p, m]
-                        if jac:
-                            for m in range(24):
-                                bm = w0 * dv * B0[p, m]
-                                if bm != 0.0:
-                                    for n in range(24):
-                                        K[m, n] += bm * B0[r, n]
-                            for k in range(8):
-                                for l in range(8):
-                                    v = s * G0[p, k, l]
-                                    if v != 0.0:
-                                        for a in range(3):
-                                            K[3 * k + a, 3 * l + a] += v
+                U += _add_normal(Dv, 0.0, w0, E0, B0, G0, jac, f, K)
             for j in range(ns):
                 _kinematics(c, Hv[e, i, j], F, E, B, G)
                 w = Wv[e, i, j]
@@ -236,25 +246,7 @@ def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Wsz, Emod, Gmod, Dv, ks_y, ks_
                     for comp in range(3):
                         U += _add_diag(comp, Emod, w, E[comp], B, G, jac, f, K)
                 else:
-                    for p in range(3):
-                        for r in range(3):
-                            dd = Dv[p, r] + (Emod if p == r else 0.0)
-                            s = w * dd * E[r]
-                            U += 0.5 * w * dd * E[p] * E[r]
-                            for m in range(24):
-                                f[m] += s * B[p, m]
-                            if jac:
-                                for m in range(24):
-                                    bm = w * dd * B[p, m]
-                                    if bm != 0.0:
-                                        for n in range(24):
-                                            K[m, n] += bm * B[r, n]
-                                for k in range(8):
-                                    for l in range(8):
-                                        v = s * G[p, k, l]
-                                        if v != 0.0:
-                                            for a in range(3):
-                                                K[3 * k + a, 3 * l + a] += v
+                    U += _add_normal(Dv, Emod, w, E, B, G, jac, f, K)
                 U += _add_diag(3, Gmod, w, E[3], B, G, jac, f, K)
                 # deviation of the transverse shear from its centreline value (torsion)
                 for comp in (4, 5):
