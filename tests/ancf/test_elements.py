@@ -138,3 +138,26 @@ def test_generated_code_matches_regeneration(name):
     strip = lambda s: "\n".join(l for l in s.splitlines() if not l.startswith("sympy: "))
     assert strip(on_disk) == strip(fresh)
     assert "derivation sha256: " in on_disk
+
+
+@pytest.mark.parametrize("el", ELEMENTS)
+def test_table_kernel_equals_generated_expressions(el):
+    """The numba leaf (monomial table ``SHAPE_TABLE``, ``ancf._kernels``) equals the generated
+    expressions at random points, every derivative order and element lengths 1e-3..1e3, to
+    rounding of each function's scale ``L**(k_i - der) sum_j |SHAPE_TABLE[der][i][j]|``."""
+    import importlib
+
+    from ancf import _kernels
+
+    table = np.array(importlib.import_module(f"ancf._generated.{el.name.lower()}").SHAPE_TABLE)
+    rng = np.random.default_rng(7)
+    k = np.asarray(el.function_length_orders(), dtype=float)
+    out = np.empty(el.n_functions())
+    worst = 0.0
+    for _ in range(500):
+        xi, L, der = rng.uniform(0.0, 1.0), 10.0 ** rng.uniform(-3, 3), int(rng.integers(0, 6))
+        _kernels._shape(el.kernel, xi, L, der, out)
+        ref = el.shape_functions([xi], L, der)[0]
+        scale = L ** (k - der) * np.maximum(np.abs(table[der]).sum(axis=1), 1.0)
+        worst = max(worst, float(np.max(np.abs(out - ref) / scale)))
+    assert worst < 1e-13
