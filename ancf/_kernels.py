@@ -17,8 +17,8 @@ from ancf._generated import cable5 as _g5
 # Leaf kernels called from many kernels get one explicit signature: without it numba compiles
 # one specialisation per literal ``der`` a caller passes (0, 1, 2 and a variable: 4 copies).
 # They evaluate the generated monomial tables (``SHAPE_TABLE``, ``LENGTH_ORDERS``): a short
-# loop over the functions compiles in a quarter of the time of the generated expressions and
-# agrees with them to rounding (tests/ancf/test_elements.py).
+# loop over the functions compiles faster than the generated expressions and agrees with them
+# to rounding (tests/ancf/test_elements.py).
 _SHAPE_SIG = "void(float64, float64, int64, float64[::1])"
 _TABLE3 = np.array(_g3.SHAPE_TABLE)
 _ORDERS3 = np.array(_g3.LENGTH_ORDERS, dtype=np.int64)
