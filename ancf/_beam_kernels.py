@@ -314,21 +314,6 @@ def _section_moments(q, mdofs, moments, alpha, beta, lam, jac, f_out, k_out):
                     k_out[m, 3 + i, 3 + j] = -lam * (mx + alpha * e2[i] * b[j])
 
 
-@nb.njit(**JIT)
-def _banded_matvec(ab, kl, ku, x, out):
-    """``out = A x`` for ``A`` in LAPACK ``gbtrf`` storage (see ``ancf._kernels._reduce_banded``)."""
-    n = x.size
-    off = kl + ku
-    for i in range(n):
-        out[i] = 0.0
-    for j in range(n):
-        xj = x[j]
-        lo = max(0, j - ku)
-        hi = min(n, j + kl + 1)
-        for i in range(lo, hi):
-            out[i] += ab[off + i - j, j] * xj
-
-
 # ---------------------------------------------------------------------- structural beam
 #: input vectors of the structural strains at a point: 0 r_x, 1 r_l (linear interpolation of
 #: the nodal slopes), 2 d2 = r_y, 3 d3 = r_z, 4 d2', 5 d3', 6 b = r_x - r_l, 7 b'

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+from ancf import _beam_kernels as _bk
 from ancf._config import JIT
 from ancf._generated import cable3 as _g3
 from ancf._generated import cable5 as _g5
@@ -874,10 +875,40 @@ def _end_moments(q, mdofs, moments, lam, jac, f_out, k_out):
 
 
 @nb.njit(**JIT)
+def _beam_assemble(bs, bc, q, edofs, indptr, indices, data, jac, kl, ku, coords, f, k, u, r_out,
+                   ab_out):
+    """Elastic forces of all Beam3243 elements at full coordinates ``q`` added into the reduced
+    residual ``r_out += T^T f`` and, when ``jac``, the band ``ab_out += band(T^T K T)``;
+    returns the strain energy. One of ``bs`` (structural,
+    :func:`ancf._beam_kernels._beam_structural`) and ``bc`` (continuum,
+    :func:`ancf._beam_kernels._beam_elastic`) is a tuple ``(alpha, beta, kernel arrays in
+    the kernel's order)``, the other None (pruned). Work arrays ``coords`` (ne, 8, 3), ``f``
+    (ne, 24), ``k`` (ne, 24, 24), ``u`` (ne,)."""
+    ne = edofs.shape[0]
+    for e in range(ne):
+        for i in range(8):
+            for c in range(3):
+                coords[e, i, c] = q[edofs[e, 3 * i + c]]
+    if bs is not None:
+        _bk._beam_structural(coords, bs[2], bs[3], bs[4], bs[5], bs[6], bs[7], bs[8], bs[9],
+                             bs[10], bs[11], bs[12], bs[13], bs[14], bs[15], jac, f, k, u)
+    if bc is not None:
+        _bk._beam_elastic(coords, bc[2], bc[3], bc[4], bc[5], bc[6], bc[7], bc[8], bc[9], bc[10],
+                          bc[11], bc[12], bc[13], bc[14], bc[15], jac, f, k, u)
+    _reduce_vector(f, edofs, indptr, indices, data, r_out)
+    if jac:
+        _reduce_banded(k, edofs, indptr, indices, data, kl, ku, ab_out)
+    U = 0.0
+    for e in range(ne):
+        U += u[e]
+    return U
+
+
+@nb.njit(**JIT)
 def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
                  xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, jac, kl, ku,
                  q_out, r_out, ab_out, vd, da, db, cfac,
-                 max_iter, tol_abs, step_abs, stall_abs, hist, info):
+                 max_iter, tol_abs, step_abs, stall_abs, hist, info, bs, bc):
     """Reduced residual ``T^T (f_int(q) + C(q) v - lam F - lam Q(q))`` at ``q = q_p + T d`` and,
     when ``jac``, its band tangent ``T^T (K + cfac C - lam dQ/dq) T`` written into ``ab_out``
     (zeroed here); returns the strain energy (elements and kink joints). With ``max_iter`` > 0,
@@ -897,6 +928,14 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     most ``stall_abs`` (3); 0 is a failure (no convergence in ``max_iter``, divergence, a
     singular tangent or a non-finite value). The residual norms go to ``hist`` (max_iter + 2,),
     their number to ``info[1]``.
+
+    The fully parameterised beam (``ancf.beam.BeamSystem``) takes the same path with its
+    element data in ``bs`` (structural formulation) or ``bc`` (continuum formulation), tuples
+    ``(alpha, beta, kernel arrays...)`` of :func:`_beam_assemble`; the cable arguments are
+    then unused and ``md`` (m, 6) holds the cross-section dofs ``r_y``, ``r_z`` of the
+    moments (:func:`ancf._beam_kernels._section_moments` with ``alpha``, ``beta``). For a
+    cable both are None, which prunes the beam code before typing (and the cable loop for a
+    beam).
 
     One function for evaluation and iteration, with the cable's element loop written out here
     rather than called: numba re-optimises and re-emits a callee's code in every caller it is
@@ -924,6 +963,11 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     ke = np.empty((nd, nd))
     ve = np.empty((nf, 3))
     off = kl + ku
+    nb_ = ne if (bs is not None or bc is not None) else 0  # beam element arrays
+    bcoords = np.empty((nb_, 8, 3))
+    bf = np.empty((nb_, 24))
+    bk = np.empty((nb_ if jac else min(nb_, 1), 24, 24))
+    bu = np.empty(nb_)
     while True:
         if use_jac:
             for j in range(ab_out.shape[1]):
@@ -952,37 +996,44 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
         for j in range(r_out.size):
             r_out[j] = 0.0
         energy = 0.0
-        for e in range(ne):
-            for i in range(nf):
-                for c in range(3):
-                    ce[i, c] = q_out[edofs[e, 3 * i + c]]
-            energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
-                                     kap0[e], use_jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
-            if vd is not None:
-                if damped:
-                    for i in range(nf):
-                        for c in range(3):
-                            ve[i, c] = qd[edofs[e, 3 * i + c]]
-                    _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
-                                   cfac if use_jac else 0.0, fe, ke, n1, n2, m33)
-            for i in range(nd):
-                g = edofs[e, i]
-                for p in range(indptr[g], indptr[g + 1]):
-                    r_out[indices[p]] += data[p] * fe[i]
-            if use_jac:
+        if bs is not None:
+            energy = _beam_assemble(bs, None, q_out, edofs, indptr, indices, data, use_jac, kl,
+                                    ku, bcoords, bf, bk, bu, r_out, ab_out)
+        elif bc is not None:
+            energy = _beam_assemble(None, bc, q_out, edofs, indptr, indices, data, use_jac, kl,
+                                    ku, bcoords, bf, bk, bu, r_out, ab_out)
+        else:
+            for e in range(ne):
+                for i in range(nf):
+                    for c in range(3):
+                        ce[i, c] = q_out[edofs[e, 3 * i + c]]
+                energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
+                                         kap0[e], use_jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
+                if vd is not None:
+                    if damped:
+                        for i in range(nf):
+                            for c in range(3):
+                                ve[i, c] = qd[edofs[e, 3 * i + c]]
+                        _cable_damping(ce, ve, lens[e], kernel, xa, Ga[e], xb, wb, da, db,
+                                       cfac if use_jac else 0.0, fe, ke, n1, n2, m33)
                 for i in range(nd):
-                    gi = edofs[e, i]
-                    for j in range(nd):
-                        v = ke[i, j]
-                        if v == 0.0:
-                            continue
-                        gj = edofs[e, j]
-                        for p in range(indptr[gi], indptr[gi + 1]):
-                            ri = indices[p]
-                            vi = data[p] * v
-                            for s in range(indptr[gj], indptr[gj + 1]):
-                                rj = indices[s]
-                                ab_out[off + ri - rj, rj] += vi * data[s]
+                    g = edofs[e, i]
+                    for p in range(indptr[g], indptr[g + 1]):
+                        r_out[indices[p]] += data[p] * fe[i]
+                if use_jac:
+                    for i in range(nd):
+                        gi = edofs[e, i]
+                        for j in range(nd):
+                            v = ke[i, j]
+                            if v == 0.0:
+                                continue
+                            gj = edofs[e, j]
+                            for p in range(indptr[gi], indptr[gi + 1]):
+                                ri = indices[p]
+                                vi = data[p] * v
+                                for s in range(indptr[gj], indptr[gj + 1]):
+                                    rj = indices[s]
+                                    ab_out[off + ri - rj, rj] += vi * data[s]
         U = energy
         # ``jd is None`` (no kink joints) and ``md is None`` (no end moments) prune those
         # contributions before typing, as ``vd is None`` prunes the damping
@@ -997,9 +1048,14 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
         if md is not None:
             if lam != 0.0:
                 nm = md.shape[0]
-                fm = np.empty((nm, 3))
-                km = np.empty((nm, 3, 3))
-                _end_moments(q_out, md, mM, lam, use_jac, fm, km)
+                fm = np.empty((nm, md.shape[1]))
+                km = np.empty((nm, md.shape[1], md.shape[1]))
+                if bs is not None:
+                    _bk._section_moments(q_out, md, mM, bs[0], bs[1], lam, use_jac, fm, km)
+                elif bc is not None:
+                    _bk._section_moments(q_out, md, mM, bc[0], bc[1], lam, use_jac, fm, km)
+                else:
+                    _end_moments(q_out, md, mM, lam, use_jac, fm, km)
                 _reduce_vector(fm, md, indptr, indices, data, r_out)
                 if use_jac:
                     _reduce_banded(km, md, indptr, indices, data, kl, ku, ab_out)
@@ -1059,7 +1115,7 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
 def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
             diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, n_steps, dt, am, af, beta,
             gamma, tol_abs, max_iter, stride, D_out, V_out, U_out, it_out, da, db, modified,
-            jac_cost, ab, ipiv, state, s0, n_total, hist_out):
+            jac_cost, ab, ipiv, state, s0, n_total, hist_out, bs, bc):
     """Generalised-alpha time loop (Chung & Hulbert 1993) with Newton iterations per step.
 
     Free coordinates ``d``, velocities ``v`` and accelerations ``a`` (n_free,) are advanced in
@@ -1095,7 +1151,8 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     (n_total,) gets the iterations per step; ``hist_out`` (max_iter,) the residual norms
     ``|M a + r|`` of the iterations of the last step (NaN after the last iteration done).
     Returns 0, ``-(step + 1)`` for a global step that did not converge, or ``step + 1`` for a
-    singular iteration matrix.
+    singular iteration matrix. ``bs``, ``bc``: the beam element data of :func:`_system_eval`
+    (None for a cable).
     """
     n = d.size
     nq = q_p.size
@@ -1181,7 +1238,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                     _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
                                  xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
                                  refresh, kl, ku, q, r, ab, v_mid, da, db, cfac, 0, 0.0, 0.0, 0.0,
-                                 nohist, noinfo)
+                                 nohist, noinfo, bs, bc)
                 # res = M acc + r ; S = c_m M + (1 - af) K
                 for i in range(n):
                     res[i] = r[i]
@@ -1281,7 +1338,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
                                       lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0,
                                       jk, md, mM, F_r, no_jac, kl, ku, q, r, ab, v_mid[:0], 0.0,
-                                      0.0, 0.0, 0, 0.0, 0.0, 0.0, nohist, noinfo)
+                                      0.0, 0.0, 0, 0.0, 0.0, 0.0, nohist, noinfo, bs, bc)
             row += 1
     state[0] = 1.0 if have_lu else 0.0
     state[1] = it_ref

@@ -834,8 +834,6 @@ class BeamSystem(System):
     (54, True)
     """
 
-    fused = False
-
     def __init__(self, model):
         from ancf import forces
         from ancf.model import Model
@@ -844,8 +842,15 @@ class BeamSystem(System):
             raise ParameterError("BeamSystem needs an ancf.Model of a BeamMesh")
         self._set_reduction(model)
         mesh = model.mesh
+        sec = model.section
+        if sec.damping_axial or sec.damping_bending:
+            raise ParameterError(
+                f"the beam has no strain-rate damping: damping_axial = {sec.damping_axial:g}, "
+                f"damping_bending = {sec.damping_bending:g} (use a cable, or Rayleigh damping "
+                "outside the element)")
         self.options = model.beam_options
-        self.elastic = (_structural_data(model, self.options) if self.options.formulation == "structural"
+        structural = self.options.formulation == "structural"
+        self.elastic = (_structural_data(model, self.options) if structural
                         else _elastic_data(model, self.options))
         self.joints = model.kink_joints
         self.dead = DeadLoads(forces._dead_loads(model))
@@ -859,162 +864,29 @@ class BeamSystem(System):
         self._mass_e = None
         self._mass_band = None
         self._no_vel = np.zeros(0)
+        # the share of the torque between e2 and e3 (see above); a structural beam carries it
+        # by the rotation of its directors alone: an equal share, no work on the section shear
+        ip = sec.I_y + sec.I_z
+        share = (0.5, 0.5) if structural else (sec.I_z / ip, sec.I_y / ip)
+        el = self.elastic
+        if structural:
+            self._beam = (share + (el.Nin, el.inv_j, el.C, el.W, el.eps0) + tuple(el.terms), None)
+        else:
+            self._beam = (None, share + (el.Hv, el.Wv, el.Hc, el.Wc, el.Hs, el.Ws, el.Wsz, el.E,
+                                         el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split))
+        # the cable arguments of the kernels, unused (the beam branch replaces the cable loop)
+        ne = mesh.n_elements
+        self._cable_none = (0, np.zeros(0), np.zeros(0), np.zeros((ne, 0, 0)), False, np.zeros(0),
+                            np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)))
 
     def _args(self):
-        raise ParameterError("the fused cable kernels do not apply to beams (BeamSystem.evaluate)")
-
-    def evaluate(self, d: ArrayLike, lam: float = 1.0, jac: bool = True, v: ArrayLike | None = None,
-                 cfac: float = 0.0):
-        """Residual ``T^T (f_int - lam (F + Q))``, band tangent, strain energy and ``q``
-        (as :meth:`ancf.System.evaluate`; beams have no strain-rate damping, ``v`` is unused)."""
-        d = np.asarray(d, dtype=float)
-        if d.size == self.q_p.size and d.size != self.n:
-            d = self.project(d)
-        q = self.expand(d)
-        coords = q[self.edofs].reshape(self.edofs.shape[0], 8, 3)
-        f_e, k_e, u = _element_forces(self.elastic, coords, jac)
-        f = np.bincount(self.edofs.ravel(), weights=f_e.ravel(), minlength=q.size)
-        f -= lam * self.dead.F
         m = self.moments
-        fm = np.empty((len(m), 6))
-        km = np.empty((len(m), 6, 6))
-        if len(m):
-            sec = self.model.section
-            ip = sec.I_y + sec.I_z
-            # a structural beam carries the torque by the rotation of its directors alone: an
-            # equal share, no work on the section shear (ancf.beam.StructuralBeam)
-            al, be = (0.5, 0.5) if isinstance(self.elastic, StructuralBeam) else (sec.I_z / ip, sec.I_y / ip)
-            _beam_kernels._section_moments(q, m.dofs, m.moments, al, be, float(lam), bool(jac), fm, km)
-            np.add.at(f, m.dofs.ravel(), fm.ravel())
-        r = self.reduce(f)
-        ab = None
-        if jac:
-            ab = self.band()
-            _kernels._reduce_banded(k_e, self.edofs, self.indptr, self.indices, self.data,
-                                    self.kl, self.ku, ab)
-            if len(m):
-                _kernels._reduce_banded(km, m.dofs, self.indptr, self.indices, self.data,
-                                        self.kl, self.ku, ab)
-        return r, ab, float(u.sum()), q
+        return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens,
+                *self._cable_none, None, np.zeros((0, 3, 3)), np.zeros(0),
+                m.dofs if len(m) else None, m.moments, self.F_dead_r)
 
-    def newton(self, d, lam, tol, step_tol, max_iter, scale):
-        """Newton iterations at load factor ``lam`` (the beam counterpart of the fused cable
-        kernel): returns ``(ok, d, residual history, how)``."""
-        d = np.array(d, dtype=float)
-        hist: list[float] = []
-        for _ in range(int(max_iter) + 1):
-            r, ab, _, _ = self.evaluate(d, lam, True)
-            rn = float(np.linalg.norm(r))
-            hist.append(rn)
-            if not np.isfinite(rn):
-                return False, d, hist, None
-            if rn <= tol * scale:
-                return True, d, hist, "residual"
-            try:
-                dx = self.factor_solve(ab, -r)
-            except np.linalg.LinAlgError:
-                return False, d, hist, None
-            d = d + dx
-            if float(np.linalg.norm(dx)) <= step_tol * self.length:
-                return True, d, hist, "update"
-        return False, d, hist, None
-
-    def ga_run(self, d, v, a, Mb, n_steps, dt, am, af, beta, gamma, tol_abs, max_iter, stride,
-               D_out, V_out, U_out, it_out, modified, jac_cost, ab, ipiv, state, s0, n_total,
-               hist_out) -> int:
-        """Generalised-alpha time loop (Chung & Hulbert 1993), the beam counterpart of
-        :func:`ancf._kernels._ga_run` with the same arguments, refresh rules of the modified
-        Newton iteration, carried ``state`` and return codes (0, ``-(step + 1)`` no
-        convergence, ``step + 1`` singular matrix). The loop over time steps is Python; each
-        iteration is one vectorised :meth:`evaluate` plus a banded LU."""
-        n = d.size
-        bdt2 = beta * dt * dt
-        c_m = (1.0 - am) / bdt2
-        have_lu, it_ref, excess, njac, row = bool(state[0]), state[1], state[2], int(state[3]), int(state[4])
-        log_tol = np.log(tol_abs) if tol_abs > 0.0 else -np.inf
-        status = 0
-        for step in range(s0, s0 + n_steps):
-            d_pred = d + dt * v + dt * dt * (0.5 - beta) * a
-            ok = False
-            used = 0
-            fresh_at = -1
-            for attempt in range(2 if modified else 1):  # retry a failed step with full Newton
-                exact = (not modified) or attempt == 1
-                dn = d_pred + bdt2 * a
-                hist_out[:] = np.nan
-                prev = 0.0
-                for it in range(max_iter):
-                    a_new = (dn - d_pred) / bdt2
-                    d_mid = (1.0 - af) * dn + af * d
-                    acc = (1.0 - am) * a_new + am * a
-                    refresh = exact or not have_lu
-                    r, K, _, _ = self.evaluate(d_mid, 1.0, jac=refresh)
-                    res = r.copy()
-                    _beam_kernels._banded_matvec(Mb, self.kl, self.ku, acc, res)
-                    res += r
-                    if refresh:
-                        ab[:] = (1.0 - af) * K + c_m * Mb
-                        njac += 1
-                        have_lu = False
-                        if _kernels._band_lu(ab, self.kl, self.ku, ipiv) != 0:
-                            status = step + 1
-                            break
-                        have_lu = True
-                        fresh_at = it
-                    hist_out[it] = float(np.linalg.norm(res))
-                    dx = -res
-                    _kernels._band_lu_solve(ab, self.kl, self.ku, ipiv, dx)
-                    dn = dn + dx
-                    dmax = float(np.abs(dx).max()) if n else 0.0
-                    if not np.isfinite(dmax):
-                        break
-                    if dmax <= tol_abs:
-                        ok = True
-                        break
-                    if not exact and it > 0 and it > fresh_at:
-                        theta = dmax / prev
-                        if theta >= 1.0:
-                            have_lu = False
-                        else:
-                            more = (log_tol - np.log(dmax)) / np.log(theta)
-                            if more > jac_cost + 1.0 or it + 1 + more > max_iter:
-                                have_lu = False
-                    prev = dmax
-                used += it + 1
-                if ok or status != 0:
-                    break
-            if status != 0:
-                break
-            if not ok:
-                status = -(step + 1)
-                break
-            nit = it + 1
-            it_out[step] = used
-            if modified:
-                if attempt == 1:
-                    it_ref, excess = -1.0, 0.0
-                elif fresh_at == 0:
-                    it_ref, excess = nit, 0.0
-                elif fresh_at > 0:
-                    it_ref, excess = -1.0, 0.0
-                elif it_ref < 0.0:
-                    it_ref = nit
-                else:
-                    excess += max(0.0, nit - it_ref)
-                    if excess >= jac_cost:
-                        have_lu = False
-            an = (dn - d_pred) / bdt2
-            v += dt * ((1.0 - gamma) * a + gamma * an)
-            a[:] = an
-            d[:] = dn
-            if (step + 1) % stride == 0 or step == n_total - 1:
-                D_out[row] = d
-                V_out[row] = v
-                U_out[row] = self.evaluate(d, 0.0, jac=False)[2]
-                row += 1
-        state[:5] = (1.0 if have_lu else 0.0, it_ref, excess, njac, row)
-        state[5] = -1.0  # the beam's factorisation is always the pivoted LU
-        return status
+    def _beam_args(self):
+        return self._beam
 
     def element_mass(self) -> NDArray[np.float64]:
         """Consistent element mass ``rho int_V S^T S dV`` (ne, 24, 24), exact for the

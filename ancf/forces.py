@@ -305,9 +305,9 @@ def element_forces(model, q: ArrayLike, jacobian: bool = True):
         Strain energy of each element.
     """
     sys_ = _system(model)
-    if not getattr(sys_, "fused", True):  # a fully parameterised beam (ancf.beam)
-        from ancf.beam import beam_element_forces
+    from ancf.beam import BeamSystem, beam_element_forces
 
+    if isinstance(sys_, BeamSystem):  # a fully parameterised beam
         return beam_element_forces(sys_, q, jacobian)
     c = _coords_of(sys_.edofs, _full("q", q, sys_.mesh.n_dofs))
     ne, nf, _ = c.shape

@@ -143,8 +143,6 @@ def _newton(system: System, d, lam, tol, step_tol, max_iter, scale):
     """Newton iterations at load factor ``lam`` (:func:`ancf._kernels._system_eval`);
     returns (ok, d, residual history, how) with ``how`` the acceptance ("residual",
     "update", "round-off floor"; None on failure)."""
-    if not getattr(system, "fused", True):  # a beam system iterates itself (ancf.beam)
-        return system.newton(d, lam, tol, step_tol, max_iter, scale)
     hist = np.empty(max_iter + 2)
     info = np.zeros(2, dtype=np.int64)
     dn = np.array(d, dtype=float)
@@ -153,7 +151,7 @@ def _newton(system: System, d, lam, tol, step_tol, max_iter, scale):
             dn, float(lam), *system._args(), True, system.kl, system.ku,
             np.empty(system.q_p.size), np.empty(system.n), system.band(), None, 0.0, 0.0, 0.0,
             int(max_iter), tol * scale, step_tol * system.length,
-            TOL.newton_stall * system.length, hist, info)
+            TOL.newton_stall * system.length, hist, info, *system._beam_args())
     except ZeroDivisionError:  # a slope collapsed to zero length: reject the step
         return False, d, [float("inf")], None
     status, nh = int(info[0]), int(info[1])
@@ -608,7 +606,6 @@ def solve_dynamic(
     hist = np.full(max_iter, np.nan)
     e = system.elastic
     dd, vv, aa = d.copy(), vd.copy(), ad.copy()
-    fused = getattr(system, "fused", True)  # a beam system steps itself (ancf.beam)
     ab = system.band()  # the iteration matrix and its LU, kept across steps (and pieces)
     ipiv = np.zeros(system.n, dtype=np.int64)
     # has LU, it_ref, extra iterations, matrix evaluations, next output row, Cholesky
@@ -619,17 +616,11 @@ def solve_dynamic(
     while s0 < n_steps:
         k = min(every, n_steps - s0)
         try:
-            if not fused:
-                status = system.ga_run(dd, vv, aa, Mb, k, float(dt), am, af, beta, gamma,
-                                       tol * system.length, int(max_iter), int(stride), D, Vd, U,
-                                       iters, modified, _JAC_COST, ab, ipiv, state, s0, n_steps,
-                                       hist)
-            else:
-                status = _kernels._ga_run(
-                    dd, vv, aa, Mb, system.kl, system.ku, *system._args(), k, float(dt), am, af,
-                    beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
-                    e.damping_axial, e.damping_bending, modified, _JAC_COST, ab, ipiv, state, s0,
-                    n_steps, hist)
+            status = _kernels._ga_run(
+                dd, vv, aa, Mb, system.kl, system.ku, *system._args(), k, float(dt), am, af,
+                beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
+                e.damping_axial, e.damping_bending, modified, _JAC_COST, ab, ipiv, state, s0,
+                n_steps, hist, *system._beam_args())
         except ZeroDivisionError:
             raise ConvergenceError("generalised-alpha: a slope collapsed to zero length "
                                    "(time step too large for the motion?)") from None

@@ -225,6 +225,11 @@ class System:
                 j.dofs if len(j) else None, j.rotations, j.stiffness,
                 m.dofs if len(m) else None, m.moments, self.F_dead_r)
 
+    def _beam_args(self):
+        """The beam element data ``(bs, bc)`` of :func:`ancf._kernels._system_eval`: None
+        for a cable (``ancf.beam.BeamSystem`` gives its own)."""
+        return None, None
+
     def evaluate(self, d: ArrayLike, lam: float = 1.0, jac: bool = True, v: ArrayLike | None = None,
                  cfac: float = 0.0):
         """Residual ``T^T (f_int + C v - lam (F + Q))`` and its band tangent at ``q_p + T d``.
@@ -264,7 +269,7 @@ class System:
         U = _kernels._system_eval(np.ascontiguousarray(d), float(lam), *self._args(), bool(jac),
                                   self.kl, self.ku, q, r, ab, vd, e.damping_axial,
                                   e.damping_bending, float(cfac), 0, 0.0, 0.0, 0.0,
-                                  _NO_HISTORY, _NO_INFO)
+                                  _NO_HISTORY, _NO_INFO, *self._beam_args())
         return r, (ab if jac else None), float(U), q
 
     def residual(self, d: ArrayLike, lam: float = 1.0) -> NDArray[np.float64]:

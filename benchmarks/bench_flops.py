@@ -70,7 +70,7 @@ def _loop_tangent(N, d, args, kl, ku, q, r, ab, vd):
     noinfo = np.zeros(2, dtype=np.int64)
     for _ in range(N):
         K._system_eval(d, 1.0, *args, N > 0, kl, ku, q, r, ab, vd, 0.0, 0.0, 0.0, 0, 0.0, 0.0,
-                       0.0, nohist, noinfo)
+                       0.0, nohist, noinfo, None, None)
 
 
 @nb.njit(cache=False)
