@@ -1,4 +1,4 @@
-"""Static, dynamic and eigenvalue solvers for ANCF cable models.
+"""Static, dynamic and eigenvalue solvers for ANCF cable and beam models.
 
 All solvers take a :class:`~ancf.Model` or its :class:`~ancf.System` and work in the free
 coordinates ``d`` of the exact constraint elimination ``q = q_p + T d``. Residuals and tangents

@@ -1,4 +1,4 @@
-"""The assembled system of an ANCF cable model, shared by every solver.
+"""The assembled system of an ANCF cable or beam model, shared by every solver.
 
 A :class:`~ancf.Model` describes the problem (mesh, section, formulation, constraints, loads);
 a :class:`System` built from it owns what the solvers compute with: the exact elimination of

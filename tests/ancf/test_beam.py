@@ -116,6 +116,66 @@ def test_moment_tangent_equals_finite_differences():
     assert_allclose(K, Kfd, rtol=0, atol=1e-6 * abs(K).max())
 
 
+@pytest.mark.parametrize("opts", [STRUCT, CONT], ids=["structural", "continuum"])
+def test_system_residual_and_tangent_equal_a_naive_assembly(opts):
+    """The beam's residual and band tangent from the cables' fused kernel equal a plain numpy
+    assembly of the element forces (``beam_element_forces``), the dead loads and the moment
+    work ``Q2 = M x e2 - beta (M . e1) e3``, ``Q3 = M x e3 + alpha (M . e1) e2`` (its tangent by
+    finite differences), reduced by ``T``, with a clamp, a C0 joint and a load factor."""
+    sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)
+    x = np.array([0.0, 0.4, 0.4, 1.0, 1.5])
+    t = np.array([[1.0, 0.0, 0.0]] * 2 + [[np.cos(0.3), np.sin(0.3), 0.0]] * 3)
+    r = np.vstack([np.zeros(3), 0.4 * t[0], 0.4 * t[0], 0.4 * t[0] + 0.6 * t[2], 0.4 * t[0] + 1.1 * t[2]])
+    mesh = BeamMesh.from_curve(ancf.CableMesh(x, r, t))
+    M = np.array([3e3, -2e3, 5e3])
+    model = (ancf.Model(mesh, sec, beam=opts).clamp(0).end_moment(-1, M).gravity((0, -9.81, 0))
+             .point_force(3, (1e3, 2e3, -4e3)))
+    S = model.system()
+    lam = 0.7
+    q = _random_state(model, 0.03, seed=11)
+    d = S.project(q)
+    q = S.expand(d)
+    r_k, ab, U, _ = S.evaluate(d, lam, True)
+    f_e, k_e, u_e = beam_element_forces(model, q)
+    ed = mesh.element_dofs
+    f = np.zeros(q.size)
+    np.add.at(f, ed, f_e)
+    K = np.zeros((q.size, q.size))
+    np.add.at(K, (ed[:, :, None], ed[:, None, :]), k_e)
+    # the moment on the last node's e2 = r_y, e3 = r_z (dofs 6..11 of the node)
+    md = 12 * (mesh.n_nodes - 1) + 6 + np.arange(6)
+    ip = sec.I_y + sec.I_z
+    al, be = (0.5, 0.5) if opts.formulation == "structural" else (sec.I_z / ip, sec.I_y / ip)
+
+    def work(qq):
+        e2, e3 = qq[md[:3]], qq[md[3:]]
+        m1 = M @ np.cross(e2, e3)
+        return np.r_[np.cross(M, e2) - be * m1 * e3, np.cross(M, e3) + al * m1 * e2]
+
+    f[md] -= lam * work(q)
+    h = 1e-7
+    for j, g in enumerate(md):
+        qp, qm = q.copy(), q.copy()
+        qp[g] += h
+        qm[g] -= h
+        K[md, g] -= lam * (work(qp) - work(qm)) / (2 * h)
+    T = model.reduction().T
+    # dead loads: the point force on node 3's position and gravity as the consistent mass
+    # times the uniform translation field (positions g, gradients 0: S q_g = g everywhere)
+    Mf = np.zeros((q.size, q.size))
+    np.add.at(Mf, (ed[:, :, None], ed[:, None, :]), S.element_mass())
+    q_g = np.zeros(q.size)
+    for i in range(mesh.n_nodes):
+        q_g[12 * i:12 * i + 3] = (0, -9.81, 0)
+    F = Mf @ q_g
+    F[36:39] += (1e3, 2e3, -4e3)
+    r_ref = T.T @ (f - lam * F)
+    K_ref = (T.T @ K @ T)
+    assert_allclose(r_k, r_ref, rtol=0, atol=1e-12 * abs(r_ref).max())
+    assert_allclose(S.band_to_sparse(ab).toarray(), K_ref, rtol=0, atol=1e-7 * abs(K_ref).max())
+    assert_allclose(U, u_e.sum(), rtol=1e-13)
+
+
 def test_rigid_motion_gives_zero_force():
     """A rigid rotation and translation of a straight and of a curved reference: no force."""
     sec = ancf.Section.rectangle(0.3, 0.2, E=2e11, nu=0.3, rho=7800)
@@ -435,6 +495,9 @@ def test_mesh_helpers_and_bad_input():
     sec = ancf.Section(E=1e9, A=0.01, I=1e-5)
     with pytest.raises(ParameterError, match="Poisson"):
         ancf.Model(BeamMesh.straight(1.0, 2), sec).system()
+    damped = ancf.Section.rectangle(0.1, 0.1, E=1e9, nu=0.3, rho=1.0, damping_axial=2.5)
+    with pytest.raises(ParameterError, match="damping_axial = 2.5"):
+        ancf.Model(BeamMesh.straight(1.0, 2), damped).system()
 
 
 def test_dynamics_suddenly_applied_gravity():
