@@ -6,6 +6,9 @@ from dataclasses import dataclass
 
 #: Options for every numba kernel of the package (``fastmath`` stays off).
 JIT = dict(cache=True, nogil=True, fastmath=False)
+#: kernels called only from other kernels: no CPython or C wrapper is generated (their
+#: argument unboxing costs compile time, most of all for long argument lists)
+JIT_INNER = dict(JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 
 @dataclass(frozen=True)

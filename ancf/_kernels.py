@@ -11,7 +11,7 @@ import numba as nb
 import numpy as np
 
 from ancf import _beam_kernels as _bk
-from ancf._config import JIT
+from ancf._config import JIT, JIT_INNER
 from ancf._generated import cable3 as _g3
 from ancf._generated import cable5 as _g5
 
@@ -27,7 +27,7 @@ _TABLE5 = np.array(_g5.SHAPE_TABLE)
 _ORDERS5 = np.array(_g5.LENGTH_ORDERS, dtype=np.int64)
 
 
-@nb.njit(_SHAPE_SIG, **JIT)
+@nb.njit(_SHAPE_SIG, **JIT_INNER)
 def _shape3(xi, L, der, out):
     """Cable3 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``:
     ``L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j``."""
@@ -46,7 +46,7 @@ def _shape3(xi, L, der, out):
                    + x3 * _TABLE3[der, i, 3]) * inv * (1.0 if k == 0 else L))
 
 
-@nb.njit(_SHAPE_SIG, **JIT)
+@nb.njit(_SHAPE_SIG, **JIT_INNER)
 def _shape5(xi, L, der, out):
     """Cable5 shape functions (``der`` = 0) or their ``der``-th x-derivative at ``xi``:
     ``L**(k_i - der) sum_j SHAPE_TABLE[der][i][j] xi**j``."""
@@ -266,15 +266,18 @@ def _cable_strains(coords, lens, kernel, xa, xb, eps_out, kap_out):
             kap_out[e, p, 2] = (a[0] * b[1] - a[1] * b[0]) / ss
 
 
-@nb.njit(**JIT)
-def _cable_element(ce, L, kernel, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f, k,
+@nb.njit(**JIT_INNER)
+def _cable_element(ce, L, kernel, xa, Ga, gram, xb, wb, EA, EI, eps0, kap0, jac, f, k,
                    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc):
     """Elastic force ``f`` (nd,), tangent ``k`` (nd, nd) and strain energy of one element.
 
     ``ce`` (nf, 3) nodal vectors, ``L`` length, axial samples ``xa`` with Gram matrix ``Ga``
-    (na, na; ``diag`` true when it is diagonal, i.e. a plain quadrature), bending rule ``xb``,
-    ``wb``; ``eps0`` (na,), ``kap0`` (nb, 3) reference strains. The remaining arguments are
-    work arrays. Energy ``1/2 EA L sum_pq Ga_pq d_p d_q + 1/2 EI int |K - K0|^2 dx`` with
+    (na, na; ``gram`` None when it is diagonal, i.e. a plain quadrature: the general-Gram
+    branch is then pruned before typing; any other value selects it), bending rule ``xb``,
+    ``wb``; ``eps0`` (na,), ``kap0`` (nb, 3) reference strains; ``tabs`` the unit-length
+    shape-function derivative tables (``N'`` at ``xa`` (na, nf); ``N'``, ``N''`` at ``xb``
+    (nb, nf); ``ancf.system.ElasticCable.tables``). The remaining arguments are work arrays
+    (:func:`_cable_work`). Energy ``1/2 EA L sum_pq Ga_pq d_p d_q + 1/2 EI int |K - K0|^2 dx`` with
     ``d_p = |r'(xa_p)| - 1 - eps0_p`` and ``K = (r' x r'') / |r'|^2``.
     """
     nf = ce.shape[0]
@@ -316,7 +319,7 @@ def _cable_element(ce, L, kernel, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac,
         tvec[p, 2] = a2 / nrm
         for i in range(nf):
             N1a[p, i] = n1[i]
-    if diag:
+    if gram is None:
         for p in range(na):
             w = Ga[p, p] * L
             N = EA * dstr[p]
@@ -519,7 +522,7 @@ def _cable_element(ce, L, kernel, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac,
     return energy
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _cable_damping(ce, ve, L, kernel, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2, m33):
     """Add the strain-rate damping force of one element to ``f`` and ``cfac * C`` to ``k``.
 
@@ -657,55 +660,34 @@ def _cable_damping(ce, ve, L, kernel, xa, Ga, xb, wb, da, db, cfac, f, k, n1, n2
                                                                 + n2[i] * n1[j] * B[m, c] + n2[i] * n2[j] * Cm[c, m])
 
 
-@nb.njit(**JIT)
-def _cable_work(nf, na):
-    return (np.empty(nf), np.empty(nf), np.empty(na), np.empty(na), np.empty(na),
-            np.empty((na, nf)), np.empty((na, 3 * nf)), np.empty((na, 3 * nf)), np.empty((na, 3)),
-            np.empty((5, 3, 3)))
-
-
-@nb.njit(**JIT)
-def _cable_tables(kernel, lorders, xa, xb):
-    """Unit-length shape-function derivative tables (r' at ``xa``; r', r'' at ``xb``) and a
-    (3, nf) scale buffer whose last row holds the length orders ``lorders`` (nf,)."""
-    nf = lorders.size
-    Ta1 = np.empty((xa.size, nf))
-    Tb1 = np.empty((xb.size, nf))
-    Tb2 = np.empty((xb.size, nf))
-    buf = np.empty(nf)
-    for p in range(xa.size):
-        _shape(kernel, xa[p], 1.0, 1, buf)
-        for i in range(nf):
-            Ta1[p, i] = buf[i]
-    for p in range(xb.size):
-        _shape(kernel, xb[p], 1.0, 1, buf)
-        for i in range(nf):
-            Tb1[p, i] = buf[i]
-        _shape(kernel, xb[p], 1.0, 2, buf)
-        for i in range(nf):
-            Tb2[p, i] = buf[i]
+@nb.njit(**JIT_INNER)
+def _cable_work(nf, na, lorders):
+    """Work arrays of :func:`_cable_element` for ``nf`` functions and ``na`` axial samples,
+    and its (3, nf) scale buffer whose last row holds the length orders ``lorders`` (nf,)."""
     sc = np.empty((3, nf))
     for i in range(nf):
         sc[2, i] = lorders[i]
-    return (Ta1, Tb1, Tb2), sc
+    return (np.empty(nf), np.empty(nf), np.empty(na), np.empty(na), np.empty(na),
+            np.empty((na, nf)), np.empty((na, 3 * nf)), np.empty((na, 3 * nf)), np.empty((na, 3)),
+            np.empty((5, 3, 3)), sc)
 
 
 @nb.njit(**JIT)
-def _cable_elastic(coords, lens, kernel, lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jac, f_out, k_out, u_out):
+def _cable_elastic(coords, lens, kernel, lorders, tabs, xa, Ga, gram, xb, wb, EA, EI, eps0, kap0, jac, f_out,
+                   k_out, u_out):
     """Elastic forces, exact tangent stiffness and strain energy of every cable element.
 
-    ``coords`` (ne, nf, 3), ``Ga`` (ne, na, na), ``eps0`` (ne, na), ``kap0`` (ne, nb, 3);
-    writes ``f_out`` (ne, nd) = dU/dq_e, ``k_out`` (ne, nd, nd) = d2U/dq_e2 when ``jac`` is
+    ``coords`` (ne, nf, 3), ``tabs`` the unit-length tables, ``Ga`` (ne, na, na), ``eps0``
+    (ne, na), ``kap0`` (ne, nb, 3); writes ``f_out`` (ne, nd) = dU/dq_e, ``k_out`` (ne, nd, nd) = d2U/dq_e2 when ``jac`` is
     true (otherwise it may be a dummy), ``u_out`` (ne,). See :func:`_cable_element`.
     """
     ne = coords.shape[0]
     nf = coords.shape[1]
-    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
+    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, sc = _cable_work(nf, xa.size, lorders)
     kbuf = np.empty((3 * nf, 3 * nf))
     for e in range(ne):
         kk = k_out[e] if jac else kbuf
-        u_out[e] = _cable_element(coords[e], lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI,
+        u_out[e] = _cable_element(coords[e], lens[e], kernel, xa, Ga[e], gram, xb, wb, EA, EI,
                                   eps0[e], kap0[e], jac, f_out[e], kk,
                                   n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
 
@@ -745,29 +727,6 @@ def _reduce_banded(k_e, edofs, indptr, indices, data, kl, ku, ab):
                     for s in range(indptr[gj], indptr[gj + 1]):
                         rj = indices[s]
                         ab[off + ri - rj, rj] += vi * data[s]
-
-
-@nb.njit(**JIT)
-def _csr_expand(indptr, indices, data, q_p, d, out):
-    """``out = q_p + T d`` for ``T`` in CSR arrays."""
-    for i in range(q_p.size):
-        s = q_p[i]
-        for p in range(indptr[i], indptr[i + 1]):
-            s += data[p] * d[indices[p]]
-        out[i] = s
-
-
-@nb.njit(**JIT)
-def _csr_tmatvec(indptr, indices, data, x, out):
-    """``out = T^T x`` for ``T`` in CSR arrays (``out`` zeroed here)."""
-    for j in range(out.size):
-        out[j] = 0.0
-    for i in range(indptr.size - 1):
-        xi = x[i]
-        if xi == 0.0:
-            continue
-        for p in range(indptr[i], indptr[i + 1]):
-            out[indices[p]] += data[p] * xi
 
 
 @nb.njit(**JIT)
@@ -874,7 +833,7 @@ def _end_moments(q, mdofs, moments, lam, jac, f_out, k_out):
             k_out[m, 2, 2] = h * c2 * a2
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _beam_assemble(bs, bc, q, edofs, indptr, indices, data, jac, kl, ku, coords, f, k, u, r_out,
                    ab_out):
     """Elastic forces of all Beam3243 elements at full coordinates ``q`` added into the reduced
@@ -905,7 +864,7 @@ def _beam_assemble(bs, bc, q, edofs, indptr, indices, data, jac, kl, ku, coords,
 
 
 @nb.njit(**JIT)
-def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga, diag,
+def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, tabs, xa, Ga, gram,
                  xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, jac, kl, ku,
                  q_out, r_out, ab_out, vd, da, db, cfac,
                  max_iter, tol_abs, step_abs, stall_abs, hist, info, bs, bc):
@@ -915,7 +874,7 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     Newton iterations on that residual instead (``ancf.solve_static``).
 
     The force contributions of :class:`ancf.System`: the elastic cable (:func:`_cable_element`
-    per element, with strain-rate damping :func:`_cable_damping` ``da``, ``db`` at free
+    per element, unit-length shape tables ``tabs``, with strain-rate damping :func:`_cable_damping` ``da``, ``db`` at free
     velocities ``vd``; ``vd is None`` prunes it), the rigid kink joints
     ``jd``, ``jR0``, ``jk`` (:func:`_kink_joints`), the end moments on the slope dofs ``md``
     (m, 3) with moments ``mM`` (m, 3) (:func:`_end_moments`) and the reduced dead loads
@@ -956,8 +915,7 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     ne = edofs.shape[0]
     nd = edofs.shape[1]
     nf = nd // 3
-    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33 = _cable_work(nf, xa.size)
-    tabs, sc = _cable_tables(kernel, lorders, xa, xb)
+    n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, sc = _cable_work(nf, xa.size, lorders)
     ce = np.empty((nf, 3))
     fe = np.empty(nd)
     ke = np.empty((nd, nd))
@@ -1007,7 +965,7 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
                 for i in range(nf):
                     for c in range(3):
                         ce[i, c] = q_out[edofs[e, 3 * i + c]]
-                energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], diag, xb, wb, EA, EI, eps0[e],
+                energy += _cable_element(ce, lens[e], kernel, xa, Ga[e], gram, xb, wb, EA, EI, eps0[e],
                                          kap0[e], use_jac, fe, ke, n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
                 if vd is not None:
                     if damped:
@@ -1068,6 +1026,7 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
         res = 0.0
         for i in range(n):
             res += r_out[i] * r_out[i]
+            dd[i] = -r_out[i]
         res = np.sqrt(res)
         hist[nh] = res
         nh += 1
@@ -1084,19 +1043,16 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
             break
         if _band_lu(ab_out, kl, ku, ipiv) != 0:
             break
-        for i in range(n):
-            dd[i] = -r_out[i]
         _band_lu_solve(ab_out, kl, ku, ipiv, dd)
         step = 0.0
         finite = True
-        for i in range(n):
+        for i in range(n):  # (a failed iteration's d is discarded by the caller)
             if not np.isfinite(dd[i]):
                 finite = False
             step = max(step, abs(dd[i]))
+            d[i] += dd[i]
         if not finite:
             break
-        for i in range(n):
-            d[i] += dd[i]
         stalled = nh >= 3 and hist[nh - 1] > 0.5 * hist[nh - 2] and hist[nh - 2] > 0.5 * hist[nh - 3]
         small = step <= step_abs
         if small or (stalled and step <= stall_abs):
@@ -1112,8 +1068,8 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
 
 
 @nb.njit(**JIT)
-def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, xa, Ga,
-            diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, n_steps, dt, am, af, beta,
+def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel, lorders, tabs, xa, Ga,
+            gram, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, n_steps, dt, am, af, beta,
             gamma, tol_abs, max_iter, stride, D_out, V_out, U_out, it_out, da, db, modified,
             jac_cost, ab, ipiv, state, s0, n_total, hist_out, bs, bc):
     """Generalised-alpha time loop (Chung & Hulbert 1993) with Newton iterations per step.
@@ -1185,7 +1141,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     no_moments = True
     if md is not None:
         no_moments = md.shape[0] == 0
-    fast = diag and not (da > 0.0 or db > 0.0) and no_joints and no_moments
+    fast = gram is None and not (da > 0.0 or db > 0.0) and no_joints and no_moments
     ne = edofs.shape[0] if fast else 0
     nf = lorders.size
     A1 = np.empty((ne, xa.size, nf))
@@ -1236,7 +1192,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                                     EA, EI, eps0, kap0, F_r, q, r, fw)
                 else:
                     _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
-                                 xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
+                                 tabs, xa, Ga, gram, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
                                  refresh, kl, ku, q, r, ab, v_mid, da, db, cfac, 0, 0.0, 0.0, 0.0,
                                  nohist, noinfo, bs, bc)
                 # res = M acc + r ; S = c_m M + (1 - af) K
@@ -1336,7 +1292,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                 D_out[row, i] = d[i]
                 V_out[row, i] = v[i]
             U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
-                                      lorders, xa, Ga, diag, xb, wb, EA, EI, eps0, kap0, jd, jR0,
+                                      lorders, tabs, xa, Ga, gram, xb, wb, EA, EI, eps0, kap0, jd, jR0,
                                       jk, md, mM, F_r, no_jac, kl, ku, q, r, ab, v_mid[:0], 0.0,
                                       0.0, 0.0, 0, 0.0, 0.0, 0.0, nohist, noinfo, bs, bc)
             row += 1

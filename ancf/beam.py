@@ -879,7 +879,8 @@ class BeamSystem(System):
                                          el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split))
         # the cable arguments of the kernels, unused (the beam branch replaces the cable loop)
         ne = mesh.n_elements
-        self._cable_none = (0, np.zeros(0), np.zeros(0), np.zeros((ne, 0, 0)), False, np.zeros(0),
+        self._cable_none = (0, np.zeros(0), (np.zeros((0, 0)),) * 3, np.zeros(0), np.zeros((ne, 0, 0)),
+                            None, np.zeros(0),
                             np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)))
 
     def _args(self):

@@ -316,8 +316,9 @@ def element_forces(model, q: ArrayLike, jacobian: bool = True):
     f = np.empty((ne, nd))
     k = np.empty((ne, nd, nd)) if jacobian else np.empty((1, 1, 1))
     u = np.empty(ne)
-    _kernels._cable_elastic(c, sys_.lens, e.kernel, e.lorders, e.xa, e.Ga, e.diagonal, e.xb, e.wb,
-                            e.EA, e.EI, e.eps0, e.kap0, jacobian, f, k, u)
+    gram = None if e.diagonal else True  # None prunes the general-Gram branch
+    _kernels._cable_elastic(c, sys_.lens, e.kernel, e.lorders, e.tables, e.xa, e.Ga, gram, e.xb,
+                            e.wb, e.EA, e.EI, e.eps0, e.kap0, jacobian, f, k, u)
     return f, (k if jacobian else None), u
 
 

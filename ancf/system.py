@@ -37,12 +37,15 @@ _NO_INFO = np.zeros(2, dtype=np.int64)
 @dataclass(frozen=True)
 class ElasticCable:
     """Elastic-line cable forces of every element (``ancf.forces``): element kernel id and
-    length orders, axial samples ``xa`` (na,) with Gram matrices ``Ga`` (ne, na, na),
+    length orders, the unit-length shape-function derivative tables ``tables`` (``N'`` at
+    ``xa`` (na, nf); ``N'``, ``N''`` at ``xb`` (nb, nf)), axial samples ``xa`` (na,) with Gram
+    matrices ``Ga`` (ne, na, na),
     bending rule ``xb``, ``wb`` (nb,), stiffnesses, reference strains ``eps0`` (ne, na) and
     ``kap0`` (ne, nb, 3), strain-rate damping coefficients."""
 
     kernel: int
     lorders: NDArray[np.float64]
+    tables: tuple
     xa: NDArray[np.float64]
     Ga: NDArray[np.float64]
     diagonal: bool
@@ -137,6 +140,7 @@ class System:
         self.mesh = mesh
         self.reduction = red = _build_reduction(model)
         T = red.T
+        self._T_t = T.T.tocsr()
         self.indptr = T.indptr.astype(np.int64)
         self.indices = T.indices.astype(np.int64)
         self.data = T.data.astype(float)
@@ -173,7 +177,10 @@ class System:
             eps0 = np.zeros((mesh.n_elements, model.axial_points.size))
             kap0 = np.zeros((mesh.n_elements, xb.size, 3))
         self.elastic = ElasticCable(
-            kernel=el.kernel, lorders=el.function_length_orders(), xa=model.axial_points,
+            kernel=el.kernel, lorders=el.function_length_orders(),
+            tables=(el.shape_functions(model.axial_points, 1.0, 1), el.shape_functions(xb, 1.0, 1),
+                    el.shape_functions(xb, 1.0, 2)),
+            xa=model.axial_points,
             Ga=model.axial_gram, diagonal=model.axial_diagonal, xb=xb, wb=wb, EA=sec.EA,
             EI=sec.EI, eps0=eps0, kap0=kap0, damping_axial=sec.damping_axial,
             damping_bending=sec.damping_bending,
@@ -195,16 +202,11 @@ class System:
     # ------------------------------------------------------------ coordinates
     def expand(self, d: ArrayLike) -> NDArray[np.float64]:
         """Full coordinates ``q = q_p + T d`` (n_dofs,)."""
-        out = np.empty(self.q_p.size)
-        _kernels._csr_expand(self.indptr, self.indices, self.data, self.q_p,
-                             np.ascontiguousarray(d, dtype=float), out)
-        return out
+        return self.reduction.T @ np.asarray(d, dtype=float) + self.q_p
 
     def reduce(self, f: ArrayLike) -> NDArray[np.float64]:
         """Reduced vector ``T^T f`` (n_free,) of a full one (n_dofs,)."""
-        out = np.empty(self.n)
-        _kernels._csr_tmatvec(self.indptr, self.indices, self.data, np.ascontiguousarray(f, dtype=float), out)
-        return out
+        return self._T_t @ np.asarray(f, dtype=float)
 
     def project(self, q: ArrayLike) -> NDArray[np.float64]:
         """Free coordinates ``d`` nearest to ``q`` (least squares; exact when ``q`` satisfies
@@ -220,8 +222,11 @@ class System:
 
     def _args(self):
         e, j, m = self.elastic, self.joints, self.moments
+        # a diagonal axial rule passes None for the Gram flag: the kernels prune the
+        # general-Gram branch before typing (see ancf._kernels._cable_element)
+        gram = None if e.diagonal else True
         return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens, e.kernel,
-                e.lorders, e.xa, e.Ga, e.diagonal, e.xb, e.wb, e.EA, e.EI, e.eps0, e.kap0,
+                e.lorders, e.tables, e.xa, e.Ga, gram, e.xb, e.wb, e.EA, e.EI, e.eps0, e.kap0,
                 j.dofs if len(j) else None, j.rotations, j.stiffness,
                 m.dofs if len(m) else None, m.moments, self.F_dead_r)
 
