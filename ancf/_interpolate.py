@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import make_interp_spline
 
 from ancf._config import TOL
 from ancf.errors import MeshError, ParameterError
@@ -164,6 +163,8 @@ def interpolate(
             xc = xv[a:b_end]
             # relative to the first node and its parameter: the slopes then carry no rounding
             # from large coordinates (railway positions are often 1e5 m from the origin)
+            from scipy.interpolate import make_interp_spline
+
             spl = make_interp_spline(
                 xc - xc[0], vecs[0][a:b_end] - vecs[0][a], k=3,
                 bc_type=([(1, vecs[1][a])], [(1, vecs[1][b_end - 1])]),

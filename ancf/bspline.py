@@ -26,11 +26,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from math import comb, factorial
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.sparse as sps
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline, make_interp_spline
 
 from ancf._config import TOL
 from ancf.elements import cable_for_order
@@ -38,6 +38,9 @@ from ancf._validate import check_mesh, check_size, integer, option, real_array, 
 from ancf.errors import BSplineError, ParameterError
 from ancf.errors import plain as _plain
 from ancf.mesh import CableMesh, _c1_nodes
+
+if TYPE_CHECKING:  # scipy.interpolate is imported where it is used (import ancf stays light)
+    from scipy.interpolate import BSpline
 
 __all__ = [
     "to_bspline",
@@ -66,6 +69,7 @@ class RationalBSpline:
     weights: NDArray[np.float64]
 
     def __post_init__(self):
+        from scipy.interpolate import BSpline
         if not isinstance(self.spline, BSpline):
             raise BSplineError(f"spline must be a scipy BSpline, got {type(self.spline).__name__}")
         w = real_array("weights", self.weights, BSplineError)
@@ -80,6 +84,8 @@ class RationalBSpline:
     @classmethod
     def from_points(cls, t: ArrayLike, points: ArrayLike, weights: ArrayLike, k: int) -> "RationalBSpline":
         """Build from control points ``P_i`` (n, 3) and weights ``w_i`` (n,)."""
+        from scipy.interpolate import BSpline
+
         p = real_array("points", points, BSplineError)
         w = real_array("weights", weights, BSplineError)
         k = integer("k", k, 1, 5, BSplineError)
@@ -110,6 +116,8 @@ class RationalBSpline:
 
     def __call__(self, x: ArrayLike, nu: int = 0) -> NDArray[np.float64]:
         """``nu``-th derivative of ``C(x) = A(x) / w(x)`` (Leibniz rule, Piegl & Tiller 4.8)."""
+        from scipy.interpolate import BSpline
+
         x = real_array("x", x, BSplineError)
         nu = integer("nu", nu, 0, None, BSplineError)
         check_size("x", x.size, "max_points", x.shape)
@@ -344,6 +352,8 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
     >>> ancf.to_bspline(mesh).c.shape
     (7, 3)
     """
+    from scipy.interpolate import BSpline, make_interp_spline
+
     if not isinstance(mesh, CableMesh):
         raise BSplineError(f"expected a CableMesh, got {type(mesh).__name__}")
     if mesh.element.section_vectors:  # a beam: its curve is the centreline
@@ -374,6 +384,7 @@ def to_bspline(mesh: CableMesh, rel: float | None = None, reduce: bool = True) -
 
 # ------------------------------------------------------------------------ spline -> mesh
 def _check_spline(spline) -> tuple[NDArray, NDArray, int]:
+    from scipy.interpolate import BSpline
     if not isinstance(spline, BSpline):
         raise BSplineError(f"expected a scipy BSpline or RationalBSpline, got {type(spline).__name__}")
     t = real_array("knots", spline.t, BSplineError, finite=None)
@@ -478,6 +489,8 @@ def from_bspline(spline, order: int | None = None, tol: float = 1e-10) -> CableM
         (:attr:`CableMesh.continuity`; C1-only nodes of a cubic mesh in
         :attr:`CableMesh.c1_nodes`), so :func:`to_bspline` gives the same knots back.
     """
+    from scipy.interpolate import BSpline
+
     if order is not None:
         order = option("order", order, (3, 5), BSplineError)
     tol = real_number("tol", tol, BSplineError)
@@ -624,6 +637,8 @@ def c2_constraints(mesh: CableMesh, c1_at: ArrayLike | None = None) -> sps.csr_m
 def _spline_node_maps(x: NDArray[np.float64], double=()):
     """Matrices mapping cubic B-spline control points (simple knots at ``x``, double knots at
     the interior node indices ``double``) to the values and first derivatives at ``x``."""
+    from scipy.interpolate import BSpline
+
     mult = np.ones(x.size - 2, dtype=np.int64)
     mult[np.asarray(double, dtype=np.int64) - 1] = 2
     t = np.concatenate([[x[0]] * 4, np.repeat(x[1:-1], mult), [x[-1]] * 4])

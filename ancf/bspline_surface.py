@@ -16,7 +16,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline
 
 from ancf._validate import check_size, integer, real_array
 from ancf.errors import BSplineError, plain
@@ -144,6 +143,8 @@ class BSplineSurface:
         if np.any(bad):
             raise BSplineError(f"{which} parameter {float(x[bad][0])} outside the surface "
                                f"domain [{lo}, {hi}]")
+        from scipy.interpolate import BSpline
+
         return BSpline(t, np.eye(n), k, extrapolate=False)(np.clip(x, lo, hi), nu=der)
 
     def __call__(self, u: ArrayLike, v: ArrayLike, du: int = 0, dv: int = 0
