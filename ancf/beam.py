@@ -883,11 +883,11 @@ class BeamSystem(System):
                             None, np.zeros(0),
                             np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)))
 
-    def _args(self):
+    def _args(self, prune: bool = True):
         m = self.moments
         return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens,
                 *self._cable_none, None, np.zeros((0, 3, 3)), np.zeros(0),
-                m.dofs if len(m) else None, m.moments, self.F_dead_r)
+                m.dofs if len(m) or not prune else None, m.moments, self.F_dead_r)
 
     def _beam_args(self):
         return self._beam

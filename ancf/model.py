@@ -469,7 +469,9 @@ class Model:
             xa, Gs = forces.c2_spline_rule(mesh)
         else:
             xa, Ga = forces.strain_gram(*self._axial_rule)
-            Gs = np.ascontiguousarray(np.broadcast_to(Ga, (ne,) + Ga.shape))
+            # a writable copy per element (a broadcast view of one element is read-only, and
+            # numba compiles its kernels again for a read-only array)
+            Gs = np.repeat(Ga[None], ne, axis=0)
         if axial_blend is None:
             self.axial_points = xa
             self.axial_gram = np.ascontiguousarray(Gs)

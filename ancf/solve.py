@@ -616,9 +616,10 @@ def solve_dynamic(
     while s0 < n_steps:
         k = min(every, n_steps - s0)
         try:
+            # absent joints and moments as empty arrays: one time loop for every cable model
             status = _kernels._ga_run(
-                dd, vv, aa, Mb, system.kl, system.ku, *system._args(), k, float(dt), am, af,
-                beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
+                dd, vv, aa, Mb, system.kl, system.ku, *system._args(prune=False), k, float(dt), am,
+                af, beta, gamma, tol * system.length, int(max_iter), int(stride), D, Vd, U, iters,
                 e.damping_axial, e.damping_bending, modified, _JAC_COST, ab, ipiv, state, s0,
                 n_steps, hist, *system._beam_args())
         except ZeroDivisionError:

@@ -220,15 +220,20 @@ class System:
         """A zero band matrix (2 kl + ku + 1, n_free), Fortran order."""
         return np.zeros((2 * self.kl + self.ku + 1, self.n), order="F")
 
-    def _args(self):
+    def _args(self, prune: bool = True):
+        """The kernel arguments of the model (:func:`ancf._kernels._system_eval`). With
+        ``prune`` absent kink joints and end moments are None, and the kernels leave their
+        code out (the static path compiles only what the model has); without it they are
+        empty arrays, so that every cable model shares one time loop (``_ga_run``, whose
+        compile is the largest)."""
         e, j, m = self.elastic, self.joints, self.moments
         # a diagonal axial rule passes None for the Gram flag: the kernels prune the
         # general-Gram branch before typing (see ancf._kernels._cable_element)
         gram = None if e.diagonal else True
         return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens, e.kernel,
                 e.lorders, e.tables, e.xa, e.Ga, gram, e.xb, e.wb, e.EA, e.EI, e.eps0, e.kap0,
-                j.dofs if len(j) else None, j.rotations, j.stiffness,
-                m.dofs if len(m) else None, m.moments, self.F_dead_r)
+                j.dofs if len(j) or not prune else None, j.rotations, j.stiffness,
+                m.dofs if len(m) or not prune else None, m.moments, self.F_dead_r)
 
     def _beam_args(self):
         """The beam element data ``(bs, bc)`` of :func:`ancf._kernels._system_eval`: None
