@@ -884,10 +884,12 @@ class BeamSystem(System):
                             np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)))
 
     def _args(self, prune: bool = True):
+        # the moments always as an array (empty without moments): one beam specialisation
+        # of the kernels per formulation, with or without moments
         m = self.moments
         return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens,
                 *self._cable_none, None, np.zeros((0, 3, 3)), np.zeros(0),
-                m.dofs if len(m) or not prune else None, m.moments, self.F_dead_r)
+                m.dofs, m.moments, self.F_dead_r)
 
     def _beam_args(self):
         return self._beam

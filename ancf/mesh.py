@@ -454,6 +454,8 @@ class CableMesh:
         """
         _check_der(der)
         flat, shape = self._params(x)
+        if not flat.flags.writeable:  # (a read-only array would compile the kernel again)
+            flat = flat.copy()
         out = np.empty((flat.size, 3))
         _kernels._cable_eval(self._x0, self._lens, self._coords, self._element.kernel,
                              _NO_ELEMENTS, flat, der, out)

@@ -678,6 +678,10 @@ class Alignment:
         fs = np.empty(m)
         dummy3 = np.empty((1, 3, 3))
         dummy = np.empty((1, 3))
+        # the kernel takes C-contiguous outputs (a strided view would compile it a second
+        # time, for layout 'A'); a view is filled through a contiguous copy
+        fr = frame if frame is None or frame.flags.c_contiguous else np.empty(frame.shape)
+        pt = point if point is None or point.flags.c_contiguous else np.empty(point.shape)
         nf = K._placement(
             u, frame is not None, point is not None,
             hs, hlo, hhi, h["types"], h["length"], h["x0"], h["y0"], h["psi0"], h["xe"],
@@ -687,9 +691,13 @@ class Alignment:
             vs, vlo, vhi, v["z0"], v["g0"], v["c"],
             cs, clo, chi, c["length"], c["d0"], c["d1"], c["law"],
             self._inv_cell, 1.0 / self._b,
-            dummy3 if frame is None else frame, dummy if point is None else point,
+            dummy3 if fr is None else fr, dummy if pt is None else pt,
             fi, fg, fs,
         )
+        if fr is not frame:
+            frame[...] = fr
+        if pt is not point:
+            point[...] = pt
         if nf:
             i, g = fi[:nf], fg[:nf]
             lx, ly = self._fresnel_eval(g, fs[:nf])
