@@ -115,7 +115,8 @@ class RailSection:
         F_loc = F @ D
         L = (ev.point - r) @ F_loc
         dL = ev.s_s @ F_loc
-        Y, Z = L[:, 1], L[:, 2]
+        # contiguous columns: the kernels are compiled once, for C-contiguous arrays
+        Y, Z = np.ascontiguousarray(L[:, 1]), np.ascontiguousarray(L[:, 2])
         if np.any(np.diff(Y) <= 0.0):
             raise ContactError(f"the {surface.rail.side} rail cross-section at u={u} is not a "
                                "graph over its lateral coordinate")

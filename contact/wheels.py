@@ -279,7 +279,10 @@ class WheelProfile(PlaneProfile):
             d2 = self._d2(s)
             dz = d1[:, 1] / d1[:, 0]
             ddz = (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / d1[:, 0] ** 3
-            self._table[step] = ProfileTable(y=y, z=self._spline(s)[:, 1], dz=dz, ddz=ddz)
+            self._table[step] = ProfileTable(y=np.ascontiguousarray(y),
+                                             z=np.ascontiguousarray(self._spline(s)[:, 1]),
+                                             dz=np.ascontiguousarray(dz),
+                                             ddz=np.ascontiguousarray(ddz))
         return self._table[step]
 
     # ------------------------------------------------------------------ constructors
