@@ -12,6 +12,8 @@ Runs, each in a fresh Python process from the repository root:
 
 Each case gets its own new, empty ``NUMBA_CACHE_DIR`` and runs once (cold: it compiles all it
 needs) and once more (warm). Interpreter start-up and imports are included. Run by hand: ``python benchmarks/bench_cold_start.py [--cases geometry job]``.
+``--profile CASE`` instead runs one cold ``CASE`` under numba's compile-event recorder and lists
+each kernel's own compile time and number of compiles (its specialisations).
 """
 
 from __future__ import annotations
@@ -68,6 +70,58 @@ def _timed(cmd: list[str], env: dict, cwd: Path) -> tuple[float, float]:
     return dt, _cpu() - c0
 
 
+#: run in a child process by ``--profile``: the case under numba's compile-event recorder,
+#: then each kernel's own compile time (its callees' compiles subtracted) and its number of
+#: compiles (specialisations, nested ones included)
+_PROFILER = r"""
+import collections, contextlib, io, sys
+from numba.core.event import install_recorder
+case, code = sys.argv[1], sys.argv[2]
+with install_recorder("numba:compile") as rec, contextlib.redirect_stdout(io.StringIO()):
+    if case == "suite":
+        import pytest
+        pytest.main(["-q", "-p", "no:cacheprovider"])
+    else:
+        exec(compile(code, "<case>", "exec"), {"__name__": "__main__"})
+stack, own, count = [], collections.Counter(), collections.Counter()
+for ts, ev in rec.buffer:
+    f = ev.data["dispatcher"].py_func
+    if ev.is_start:
+        stack.append([f.__module__ + "." + f.__qualname__, ts, 0.0])
+    else:
+        key, t0, inner = stack.pop()
+        own[key] += ts - t0 - inner
+        count[key] += 1
+        if stack:
+            stack[-1][2] += ts - t0
+mods = collections.Counter()
+for k, v in own.items():
+    mods[k.rsplit(".", 1)[0]] += v
+print(f"compile time {sum(own.values()):.1f} s; by module:")
+for m, v in mods.most_common(8):
+    print(f"  {v:7.2f} s  {m}")
+print("by kernel (own time, compiles):")
+for k, v in own.most_common(25):
+    print(f"  {v:7.2f} s  x{count[k]:<3d} {k}")
+"""
+
+
+def profile(case: str) -> None:
+    """Print where the compile time of one cold run of ``case`` goes."""
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba"),
+                   PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""),
+                   MPLBACKEND="Agg")
+        code = ""
+        if case in ("geometry", "static", "mechanics"):
+            code = _command(case, Path(tmp))[2]
+        elif case == "job":
+            code = ("import sys\nfrom contact.cli import main\n"
+                    f"main(['run', '--quiet', '--out', {str(Path(tmp) / 'out')!r}])")
+        subprocess.run([sys.executable, "-c", _PROFILER, case, code], env=env,
+                       cwd=ROOT if case == "suite" else tmp, check=True)
+
+
 def main(cases: list[str]) -> dict[str, tuple[tuple[float, float], tuple[float, float]]]:
     """Cold and warm (wall, CPU) times (s) of each case."""
     out: dict = {}
@@ -91,7 +145,13 @@ if __name__ == "__main__":
                     help="cases to time (default: geometry static mechanics job)")
     ap.add_argument("--suite", action="store_true",
                     help="also time the test suite cold and warm (several minutes; default off)")
+    ap.add_argument("--profile", choices=("geometry", "static", "mechanics", "job", "suite"),
+                    help="instead of timing, one cold run of this case with the compile time "
+                         "of each kernel and its number of compiles (default: off)")
     args = ap.parse_args()
+    if args.profile:
+        profile(args.profile)
+        raise SystemExit(0)
     cases = list(args.cases) + (["suite"] if args.suite else [])
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
     for case, ((cold, cold_cpu), (warm, warm_cpu)) in main(cases).items():
