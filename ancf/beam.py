@@ -881,15 +881,15 @@ class BeamSystem(System):
         ne = mesh.n_elements
         self._cable_none = (0, np.zeros(0), (np.zeros((0, 0)),) * 3, np.zeros(0), np.zeros((ne, 0, 0)),
                             None, np.zeros(0),
-                            np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)))
+                            np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)),
+                            None, np.zeros((0, 3, 3)), np.zeros(0))  # ... and no kink joints
 
     def _args(self, prune: bool = True):
         # the moments always as an array (empty without moments): one beam specialisation
         # of the kernels per formulation, with or without moments
         m = self.moments
         return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens,
-                *self._cable_none, None, np.zeros((0, 3, 3)), np.zeros(0),
-                m.dofs, m.moments, self.F_dead_r)
+                *self._cable_none, m.dofs, m.moments, self.F_dead_r)
 
     def _beam_args(self):
         return self._beam

@@ -435,6 +435,8 @@ class CableMesh:
         check_size("parameter array", xa.size, "max_points", xa.shape)
         shape = xa.shape
         flat = np.ascontiguousarray(xa.ravel())
+        if not flat.flags.writeable:  # a read-only array would compile the kernels again
+            flat = flat.copy()
         _check_params(flat, self._x[0], self._x[-1])
         return flat, shape
 
@@ -454,8 +456,6 @@ class CableMesh:
         """
         _check_der(der)
         flat, shape = self._params(x)
-        if not flat.flags.writeable:  # (a read-only array would compile the kernel again)
-            flat = flat.copy()
         out = np.empty((flat.size, 3))
         _kernels._cable_eval(self._x0, self._lens, self._coords, self._element.kernel,
                              _NO_ELEMENTS, flat, der, out)
