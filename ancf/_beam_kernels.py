@@ -66,8 +66,10 @@ def _point_gradients(lens, ref, xi, ys, zs, H, detJ):
     for e in range(lens.size):
         L = lens[e]
         for i in range(xi.size):
-            _axial(xi[i], L, 0, a)
-            _axial(xi[i], L, 1, da)
+            # np.int64: run-time integers (a literal argument compiles one copy of the callee
+            # per value; so for _add_diag below)
+            _axial(xi[i], L, np.int64(0), a)
+            _axial(xi[i], L, np.int64(1), da)
             for j in range(ys.size):
                 y = ys[j]
                 z = zs[j]
@@ -247,7 +249,7 @@ def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Wsz, Emod, Gmod, Dv, ks_y, ks_
                         U += _add_diag(comp, Emod, w, E[comp], B, G, jac, f, K)
                 else:
                     U += _add_normal(Dv, Emod, w, E, B, G, jac, f, K)
-                U += _add_diag(3, Gmod, w, E[3], B, G, jac, f, K)
+                U += _add_diag(np.int64(3), Gmod, w, E[3], B, G, jac, f, K)
                 # deviation of the transverse shear from its centreline value (torsion)
                 for comp in (4, 5):
                     for m in range(24):
@@ -258,8 +260,8 @@ def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Wsz, Emod, Gmod, Dv, ks_y, ks_
                     U += _add_diag(comp, k_t * Gmod, w, E[comp] - E0[comp], Bd, Gd, jac, f, K)
         for i in range(nq):
             _kinematics(c, Hs[e, i], F0, E0, B0, G0)
-            U += _add_diag(4, ks_z * Gmod, Wsz[e, i], E0[4], B0, G0, jac, f, K)
-            U += _add_diag(5, ks_y * Gmod, Ws[e, i], E0[5], B0, G0, jac, f, K)
+            U += _add_diag(np.int64(4), ks_z * Gmod, Wsz[e, i], E0[4], B0, G0, jac, f, K)
+            U += _add_diag(np.int64(5), ks_y * Gmod, Ws[e, i], E0[5], B0, G0, jac, f, K)
         for i in range(24):
             f_out[e, i] = f[i]
             if jac:

@@ -1132,6 +1132,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     no_jac = n_steps < 0  # a run-time flag, not a literal (see _system_eval)
     nohist = np.empty(0)  # _system_eval evaluates only (no Newton history, no status)
     noinfo = np.zeros(2, dtype=np.int64)
+    izero = stride * 0  # no Newton iterations, as a run-time zero (a literal would specialise)
     log_tol = np.log(tol_abs) if tol_abs > 0.0 else -np.inf
     # a cable with a diagonal axial rule and no other force: the iterations between tangent
     # evaluations take the set-up-free residual kernel (tables computed once here)
@@ -1141,7 +1142,10 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     no_moments = True
     if md is not None:
         no_moments = md.shape[0] == 0
-    fast = gram is None and not (da > 0.0 or db > 0.0) and no_joints and no_moments
+    fast = False
+    if bs is None:  # (a beam prunes this before typing: never the cable's residual kernel)
+        if bc is None:
+            fast = gram is None and not (da > 0.0 or db > 0.0) and no_joints and no_moments
     ne = edofs.shape[0] if fast else 0
     nf = lorders.size
     A1 = np.empty((ne, xa.size, nf))
@@ -1150,15 +1154,19 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     wa = np.empty((ne, xa.size))
     wbl = np.empty((ne, xb.size))
     fw = np.empty((nf, 3))
-    if fast:
-        _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl)
+    if bs is None:
+        if bc is None:
+            if fast:
+                _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl)
     m_start, m_rows, m_vals = _band_nonzeros(Mb, kl, ku)
     # the iteration matrix is symmetric without end moments: Cholesky while it is definite
     # (the mass term dominates), the pivoted LU from the first matrix that is not
     use_chol = no_moments and kl == ku and state[5] >= 0.0
     is_chol = state[5] > 0.0  # the factorisation in ab is a Cholesky factor
     diag_copy = np.empty(n)
-    mpiv = 0  # largest pivot offset of the factorisation in ab
+    # largest pivot offset of the factorisation in ab (np.int64: a literal 0 would make a
+    # second specialisation of _band_lu_solve_cols)
+    mpiv = np.int64(0)
     for i in range(n):
         mpiv = max(mpiv, ipiv[i] - i)
     status = 0
@@ -1187,13 +1195,17 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                     acc[i] = (1.0 - am) * a_new + am * a[i]
                     v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new)) + af * v[i]
                 refresh = exact or (not have_lu)
-                if fast and not refresh:
-                    _cable_residual(d_mid, q_p, indptr, indices, data, edofs, A1, B1, B2, wa, wbl,
-                                    EA, EI, eps0, kap0, F_r, q, r, fw)
-                else:
+                done = False
+                if bs is None:
+                    if bc is None:
+                        if fast and not refresh:
+                            _cable_residual(d_mid, q_p, indptr, indices, data, edofs, A1, B1, B2,
+                                            wa, wbl, EA, EI, eps0, kap0, F_r, q, r, fw)
+                            done = True
+                if not done:
                     _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
                                  tabs, xa, Ga, gram, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,
-                                 refresh, kl, ku, q, r, ab, v_mid, da, db, cfac, 0, 0.0, 0.0, 0.0,
+                                 refresh, kl, ku, q, r, ab, v_mid, da, db, cfac, izero, 0.0, 0.0, 0.0,
                                  nohist, noinfo, bs, bc)
                 # res = M acc + r ; S = c_m M + (1 - af) K
                 for i in range(n):
@@ -1224,7 +1236,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                         break
                     have_lu = True
                     fresh_at = it
-                    mpiv = 0
+                    mpiv = np.int64(0)
                     for i in range(n):
                         mpiv = max(mpiv, ipiv[i] - i)
                 rn = 0.0
@@ -1294,7 +1306,7 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
             U_out[row] = _system_eval(d, 0.0, q_p, indptr, indices, data, edofs, lens, kernel,
                                       lorders, tabs, xa, Ga, gram, xb, wb, EA, EI, eps0, kap0, jd, jR0,
                                       jk, md, mM, F_r, no_jac, kl, ku, q, r, ab, v_mid[:0], 0.0,
-                                      0.0, 0.0, 0, 0.0, 0.0, 0.0, nohist, noinfo, bs, bc)
+                                      0.0, 0.0, izero, 0.0, 0.0, 0.0, nohist, noinfo, bs, bc)
             row += 1
     state[0] = 1.0 if have_lu else 0.0
     state[1] = it_ref

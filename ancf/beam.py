@@ -866,7 +866,6 @@ class BeamSystem(System):
         self.F_dead_r = self.reduce(self.dead.F)
         self._mass_e = None
         self._mass_band = None
-        self._no_vel = np.zeros(0)
         # the share of the torque between e2 and e3 (see above); a structural beam carries it
         # by the rotation of its directors alone: an equal share, no work on the section shear
         ip = sec.I_y + sec.I_z
@@ -883,6 +882,9 @@ class BeamSystem(System):
                             None, np.zeros(0),
                             np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)),
                             None, np.zeros((0, 3, 3)), np.zeros(0))  # ... and no kink joints
+
+    def _plain(self, prune: bool) -> bool:
+        return False  # never: one beam specialisation per formulation, static or dynamic
 
     def _args(self, prune: bool = True):
         # the moments always as an array (empty without moments): one beam specialisation

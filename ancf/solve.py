@@ -149,7 +149,8 @@ def _newton(system: System, d, lam, tol, step_tol, max_iter, scale):
     try:
         _kernels._system_eval(
             dn, float(lam), *system._args(), True, system.kl, system.ku,
-            np.empty(system.q_p.size), np.empty(system.n), system.band(), None, 0.0, 0.0, 0.0,
+            np.empty(system.q_p.size), np.empty(system.n), system.band(), system._velocities(None),
+            0.0, 0.0, 0.0,
             int(max_iter), tol * scale, step_tol * system.length,
             TOL.newton_stall * system.length, hist, info, *system._beam_args())
     except ZeroDivisionError:  # a slope collapsed to zero length: reject the step
@@ -592,7 +593,7 @@ def solve_dynamic(
     qs = model.mesh.q if q0 is None else np.asarray(q0, dtype=float)
     d = system.project(qs)
     vd = np.zeros(system.n) if v0 is None else system.project(np.asarray(v0, dtype=float) + red.q_p)
-    r0, _, U0, _ = system.evaluate(d, 1.0, False)
+    r0, _, U0, _ = system.evaluate(d, 1.0, False, v=vd)  # (with the damping force C v0)
     try:
         ad = system.factor_solve(Mb.copy(order="F"), -r0)  # consistent initial acceleration
     except np.linalg.LinAlgError as exc:

@@ -31,6 +31,7 @@ __all__ = ["System", "ElasticCable", "KinkJoints", "DeadLoads", "EndMoments"]
 #: the Newton outputs of :func:`ancf._kernels._system_eval` when it only evaluates
 _NO_HISTORY = np.empty(0)
 _NO_INFO = np.zeros(2, dtype=np.int64)
+_NO_VELOCITY = np.zeros(0)
 
 
 # ------------------------------------------------------------------ force contributions
@@ -220,20 +221,34 @@ class System:
         """A zero band matrix (2 kl + ku + 1, n_free), Fortran order."""
         return np.zeros((2 * self.kl + self.ku + 1, self.n), order="F")
 
+    def _plain(self, prune: bool) -> bool:
+        """True when the kernels get None for the kink joints, the end moments and the
+        velocities (``prune`` and a cable model with none of them): they then leave that code
+        out, so the first static solve of a plain model compiles only what it needs. Every
+        other call passes arrays (empty where absent): one specialisation of the kernels then
+        serves every other cable model, static or dynamic."""
+        return prune and not len(self.joints) and not len(self.moments)
+
     def _args(self, prune: bool = True):
-        """The kernel arguments of the model (:func:`ancf._kernels._system_eval`). With
-        ``prune`` absent kink joints and end moments are None, and the kernels leave their
-        code out (the static path compiles only what the model has); without it they are
-        empty arrays, so that every cable model shares one time loop (``_ga_run``, whose
-        compile is the largest)."""
+        """The kernel arguments of the model (:func:`ancf._kernels._system_eval`), the kink
+        joints and end moments None when :meth:`_plain`."""
         e, j, m = self.elastic, self.joints, self.moments
+        plain = self._plain(prune)
         # a diagonal axial rule passes None for the Gram flag: the kernels prune the
         # general-Gram branch before typing (see ancf._kernels._cable_element)
         gram = None if e.diagonal else True
         return (self.q_p, self.indptr, self.indices, self.data, self.edofs, self.lens, e.kernel,
                 e.lorders, e.tables, e.xa, e.Ga, gram, e.xb, e.wb, e.EA, e.EI, e.eps0, e.kap0,
-                j.dofs if len(j) or not prune else None, j.rotations, j.stiffness,
-                m.dofs if len(m) or not prune else None, m.moments, self.F_dead_r)
+                None if plain else j.dofs, j.rotations, j.stiffness,
+                None if plain else m.dofs, m.moments, self.F_dead_r)
+
+    def _velocities(self, v: ArrayLike | None, prune: bool = True):
+        """The velocity argument of :func:`ancf._kernels._system_eval`: ``v`` as a contiguous
+        array; without velocities None when :meth:`_plain` (the damping code is left out),
+        else an empty array."""
+        if v is not None:
+            return np.ascontiguousarray(v, dtype=float)
+        return None if self._plain(prune) else _NO_VELOCITY
 
     def _beam_args(self):
         """The beam element data ``(bs, bc)`` of :func:`ancf._kernels._system_eval`: None
@@ -274,10 +289,10 @@ class System:
         # that is both C- and F-contiguous as C, which would compile a second kernel
         ab = self.band() if jac else np.zeros((2, 2), order="F")
         e = self.elastic
-        # no velocities: None, so that the kernel prunes the damping (see _system_eval)
-        vd = None if v is None else np.ascontiguousarray(v, dtype=float)
-        U = _kernels._system_eval(np.ascontiguousarray(d), float(lam), *self._args(), bool(jac),
-                                  self.kl, self.ku, q, r, ab, vd, e.damping_axial,
+        prune = v is None  # with velocities: the specialisation of the time loop
+        vd = self._velocities(v, prune)
+        U = _kernels._system_eval(np.ascontiguousarray(d), float(lam), *self._args(prune),
+                                  bool(jac), self.kl, self.ku, q, r, ab, vd, e.damping_axial,
                                   e.damping_bending, float(cfac), 0, 0.0, 0.0, 0.0,
                                   _NO_HISTORY, _NO_INFO, *self._beam_args())
         return r, (ab if jac else None), float(U), q

@@ -331,9 +331,10 @@ def _kalker(table, ratio, nu, out):
 @nb.jit(**JIT)
 def _flex_one(table, xi, eta, phi, a, b, N, mu, G, nu, kind):
     """Flexibilities ``(L1, L2, L3)``; ``kind`` 0 three, 1 weighted mean, 2 blended."""
-    c11 = _kalker_one(table, a / b, nu, 0)
-    c22 = _kalker_one(table, a / b, nu, 1)
-    c23 = _kalker_one(table, a / b, nu, 2)
+    # np.int64: run-time integers (a literal argument compiles one copy of the callee per value)
+    c11 = _kalker_one(table, a / b, nu, np.int64(0))
+    c22 = _kalker_one(table, a / b, nu, np.int64(1))
+    c23 = _kalker_one(table, a / b, nu, np.int64(2))
     L1 = 8.0 * a / (3.0 * c11 * G)
     L2 = 8.0 * a / (3.0 * c22 * G)
     L3 = math.pi * a * math.sqrt(a / b) / (4.0 * c23 * G)
@@ -468,7 +469,11 @@ def _tangential(table, n, R, direction, P, c, v, w, V, a, b, N, mu, G, nu, kind,
     bad = _contact_frames(n, R, direction, frames)
     if bad >= 0:
         return bad
-    _creepages(P, frames, c, v, w, V, out[:, 0:3])
+    cr = np.empty((P.shape[0], 3))  # C-contiguous, as from Python: one _creepages
+    _creepages(P, frames, c, v, w, V, cr)
+    for k in range(P.shape[0]):  # (a slice assignment would link numba's shape-error code)
+        for j in range(3):
+            out[k, j] = cr[k, j]
     for k in range(P.shape[0]):
         xi, eta, phi = out[k, 0], out[k, 1], out[k, 2]
         L1, L2, L3 = _flex_one(table, xi, eta, phi, a[k], b[k], N[k], mu[k], G[k], nu[k], kind)

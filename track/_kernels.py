@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 import numba
+import numpy as np
 
 from track._config import JIT, JIT_INLINE
 
@@ -25,6 +26,10 @@ _T_CUBIC = 4  # cubic parabola y = a x^3 / 6 in the local tangent frame at the s
 _T_CUBIC_REV = 5  # the same, measured backwards from the tangent point at the segment end
 
 _PI = math.pi
+#: the ``der`` arguments of :func:`_blend` as run-time integers: a literal argument would
+#: compile one copy of the callee per value
+_V = np.int64(0)
+_D = np.int64(1)
 
 
 @numba.jit(**JIT)
@@ -184,7 +189,7 @@ def _h_point(
         t = si / L
         return (pan_x[pan_ptr[g] + p] + half * ax, pan_y[pan_ptr[g] + p] + half * ay,
                 _quad_heading(psi0[g], k0[g], dk, L, code, si),
-                k0[g] + dk * _blend(code, t, 0), dk * _blend(code, t, 1) / L)
+                k0[g] + dk * _blend(code, t, _V), dk * _blend(code, t, _D) / L)
     if typ == _T_CUBIC:  # y = a x^3 / 6 with a = k_end / L
         a = k1[g] / L
         x = _cubic_abscissa(a, si, gc_x, gc_w, tol, maxiter)
@@ -270,8 +275,8 @@ def _horizontal(
             out_y[i] = pan_y[pan_ptr[g] + p] + half * ay
             t = si / L
             out_psi[i] = _quad_heading(psi0[g], k0[g], dk, L, code, si)
-            out_k[i] = k0[g] + dk * _blend(code, t, 0)
-            out_dk[i] = dk * _blend(code, t, 1) / L
+            out_k[i] = k0[g] + dk * _blend(code, t, _V)
+            out_dk[i] = dk * _blend(code, t, _D) / L
         elif typ == _T_CUBIC:  # y = a x^3 / 6 with a = k_end / L
             a = k1[g] / L
             x = _cubic_abscissa(a, si, gc_x, gc_w, tol, maxiter)
@@ -375,7 +380,7 @@ def _placement(
         kc = _locate(ui, c_start, c_lo, c_hi, inv_cell[2])
         L = c_length[kc]
         t = min(max((ui - c_start[kc]) / L, 0.0), 1.0)
-        f = _blend(c_law[kc], t, 0)
+        f = _blend(c_law[kc], t, _V)
         dl = d0[kc, 0] + (d1[kc, 0] - d0[kc, 0]) * f
         dr = d0[kc, 1] + (d1[kc, 1] - d0[kc, 1]) * f
         if do_frame:
@@ -483,6 +488,6 @@ def _arc_length(
             x = a + half * (gl_x[q] + 1.0)
             g = g0[kv] + c[kv] * (x - v_start[kv])
             t = min(max((x - c_start[kc]) / L, 0.0), 1.0)
-            dz = g + dmean * _blend(law[kc], t, 1)
+            dz = g + dmean * _blend(law[kc], t, _D)
             acc += gl_w[q] * math.sqrt(1.0 + dz * dz)
         out[i] = p_cum[p] + half * acc

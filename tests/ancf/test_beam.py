@@ -518,6 +518,20 @@ def test_dynamics_suddenly_applied_gravity():
     assert np.ptp(E) < 1e-6 * res.strain.max()
 
 
+def test_dynamics_modified_newton_iterates_on_the_beam_residual():
+    """The default modified Newton of a beam evaluates the beam's own residual between matrix
+    refreshes (not the cable's residual kernel, which would miss the beam's elastic force and
+    leave every step to the full-Newton retry): the same states as full Newton, in a few
+    iterations per step."""
+    s = ancf.Section.rectangle(0.05, 0.05, E=2e11, nu=0.3, rho=7800)
+    m = ancf.Model(BeamMesh.straight(1.0, 8), s).clamp(0).gravity((0, -9.81, 0))
+    dt = 2e-4  # about 1/100 of the first period
+    full = ancf.solve_dynamic(m, t_end=40 * dt, dt=dt, rho_inf=1.0, newton="full")
+    mod = ancf.solve_dynamic(m, t_end=40 * dt, dt=dt, rho_inf=1.0)
+    assert_allclose(mod.q, full.q, rtol=0, atol=1e-9)
+    assert mod.iterations.max() <= 6  # (the retry after max_iter = 20 failed ones: 22)
+
+
 def test_to_bspline_reproduces_the_fields():
     """The B-splines equal the mesh's centreline and section fields (a bent, twisted state)."""
     sec = ancf.Section.rectangle(0.3, 0.2, E=1e9, nu=0.3, rho=7800)

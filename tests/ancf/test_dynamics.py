@@ -162,6 +162,33 @@ def test_bending_damping_gives_modal_damping_ratio():
     assert x[-1] < 0.65  # really damped (undamped: 1)
 
 
+def test_damped_start_with_velocity_converges_with_order_two():
+    """The initial acceleration balances the damping force of the initial velocity too
+    (``M a0 = F - f_int(q0) - C(q0) v0``): a damped cable launched with a small first-mode
+    velocity follows the exact damped oscillator, ``v(t) = v0 exp(-zeta w t) (cos w_d t -
+    zeta / sqrt(1 - zeta^2) sin w_d t)``, with an error of order 2 in the step at
+    rho_inf = 0.8 (an acceleration without ``C v0`` leaves an error of order 1)."""
+    s = ancf.Section(E=1e7, A=0.05 * 0.05, I=0.05**4 / 12, rho=4000.0)
+    omega, phi = ancf.eigen(ancf.Model(ancf.CableMesh.straight(1.0, 6), s).clamp(0), 1)
+    w, zeta = omega[0], 0.1
+    model = ancf.Model(ancf.CableMesh.straight(1.0, 6),
+                       s.replace(damping_bending=2 * zeta * s.EI / w)).clamp(0)
+    v0 = 1e-6 * w * phi[:, 0] / np.abs(phi[:, 0]).max()
+    j = int(np.argmax(np.abs(v0)))
+    T = 2 * np.pi / w
+    wd = w * np.sqrt(1 - zeta**2)
+    ns = np.array([50, 100, 200])
+    errs = []
+    for n in ns:
+        res = ancf.solve_dynamic(model, T, T / n, rho_inf=0.8, v0=v0, tol=1e-14)
+        exact = np.exp(-zeta * w * res.t) * (np.cos(wd * res.t)
+                                             - zeta / np.sqrt(1 - zeta**2) * np.sin(wd * res.t))
+        errs.append(np.abs(res.v[:, j] / v0[j] - exact).max())
+    p = -np.polyfit(np.log(ns), np.log(errs), 1)[0]
+    assert 1.85 < p < 2.15, errs
+    assert errs[-1] < 3e-4
+
+
 def test_modified_newton_matches_full_newton():
     """Modified Newton (iteration matrix kept across steps) reaches the same states as full
     Newton to a tight tolerance with far fewer Jacobians."""
