@@ -9,7 +9,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from ancf._config import JIT
+from ancf._config import JIT, JIT_INNER
 from ancf._generated import beam3243 as _gb
 
 _axial = nb.njit(**JIT)(_gb.beam3243_axial)
@@ -270,6 +270,14 @@ def _beam_elastic(coords, Hv, Wv, Hc, Wc, Hs, Ws, Wsz, Emod, Gmod, Dv, ks_y, ks_
         u_out[e] = U
 
 
+@nb.njit(**JIT_INNER)
+def _cross(u, v, out):
+    """``out = u x v`` (3,) (np.cross would allocate and link numba's shape-error code)."""
+    out[0] = u[1] * v[2] - u[2] * v[1]
+    out[1] = u[2] * v[0] - u[0] * v[2]
+    out[2] = u[0] * v[1] - u[1] * v[0]
+
+
 @nb.njit(**JIT)
 def _section_moments(q, mdofs, moments, alpha, beta, lam, jac, f_out, k_out):
     """Moments on the cross-section vectors ``e2 = q[mdofs[m, :3]]``, ``e3 = q[mdofs[m, 3:]]``
@@ -279,21 +287,25 @@ def _section_moments(q, mdofs, moments, alpha, beta, lam, jac, f_out, k_out):
     e2 = np.empty(3)
     e3 = np.empty(3)
     M = np.empty(3)
+    e1 = np.empty(3)
+    me2 = np.empty(3)  # M x e2, also d(M . e1)/de3
+    me3 = np.empty(3)  # M x e3
+    a = np.empty(3)  # e3 x M = d(M . e1)/de2
     for m in range(mdofs.shape[0]):
         for c in range(3):
             e2[c] = q[mdofs[m, c]]
             e3[c] = q[mdofs[m, 3 + c]]
             M[c] = moments[m, c]
-        e1 = np.cross(e2, e3)
+        _cross(e2, e3, e1)
+        _cross(M, e2, me2)
+        _cross(M, e3, me3)
         me1 = M[0] * e1[0] + M[1] * e1[1] + M[2] * e1[2]
-        Q2 = np.cross(M, e2) - beta * me1 * e3
-        Q3 = np.cross(M, e3) + alpha * me1 * e2
         for c in range(3):
-            f_out[m, c] = -lam * Q2[c]
-            f_out[m, 3 + c] = -lam * Q3[c]
+            f_out[m, c] = -lam * (me2[c] - beta * me1 * e3[c])
+            f_out[m, 3 + c] = -lam * (me3[c] + alpha * me1 * e2[c])
         if jac:
-            a = np.cross(e3, M)  # d(M . e1)/de2
-            b = np.cross(M, e2)  # d(M . e1)/de3
+            _cross(e3, M, a)
+            b = me2
             for i in range(3):
                 for j in range(3):
                     mx = 0.0  # [M]x[i, j]

@@ -297,12 +297,19 @@ def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
     for c in range(ns):
         if g[stack[c]] < gmin:
             gmin = g[stack[c]]
-    # the lowest minima within the window, by increasing gap
-    order = np.argsort(np.array([g[stack[c]] for c in range(ns)]))
+    # the lowest minima within the window, by increasing gap (an insertion sort of the few
+    # minima; numba's sort would be compiled into every caller)
+    for c in range(1, ns):
+        m = stack[c]
+        k = c
+        while k > 0 and g[stack[k - 1]] > g[m]:
+            stack[k] = stack[k - 1]
+            k -= 1
+        stack[k] = m
     count = 0
     maxc = out.shape[0]
     for q in range(ns):
-        i = stack[order[q]]
+        i = stack[q]
         if g[i] > gmin + window or count >= maxc:
             break
         # refinement on [y_{i-1}, y_{i+1}] (the shared golden-section and parabolic search)
@@ -391,17 +398,29 @@ def _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, ry
     cz, sz = math.cos(yaw), math.sin(yaw)
     cx, sx = math.cos(roll), math.sin(roll)
     cy, sy = math.cos(pitch), math.sin(pitch)
-    Rz = np.array([[cz, -sz, 0.0], [sz, cz, 0.0], [0.0, 0.0, 1.0]])
-    Rx = np.array([[1.0, 0.0, 0.0], [0.0, cx, -sx], [0.0, sx, cx]])
-    Ry = np.array([[cy, 0.0, sy], [0.0, 1.0, 0.0], [-sy, 0.0, cy]])
-    B = Rz @ Rx @ Ry
-    c = np.array([0.0, y, rbar + z])
+    # B = Rz(yaw) Rx(roll) Ry(pitch), written out (numba's matrix product and nested-list
+    # arrays would be compiled into every caller); the wheelset centre (0, y, rbar + z)
+    zx = np.empty((3, 3))  # Rz Rx
+    zx[0, 0], zx[0, 1], zx[0, 2] = cz, -sz * cx, sz * sx
+    zx[1, 0], zx[1, 1], zx[1, 2] = sz, cz * cx, -cz * sx
+    zx[2, 0], zx[2, 1], zx[2, 2] = 0.0, sx, cx
+    B = np.empty((3, 3))
+    for i in range(3):
+        B[i, 0] = zx[i, 0] * cy - zx[i, 2] * sy
+        B[i, 1] = zx[i, 1]
+        B[i, 2] = zx[i, 0] * sy + zx[i, 2] * cy
+    cen = rbar + z
+    M = np.empty((3, 3))
+    o = np.empty(3)
     for w in range(2):
-        M = Q[w] @ B
+        Qw = Q[w]
+        for i in range(3):
+            for j in range(3):
+                M[i, j] = Qw[i, 0] * B[0, j] + Qw[i, 1] * B[1, j] + Qw[i, 2] * B[2, j]
+            o[i] = Qw[i, 1] * y + Qw[i, 2] * cen + q0[w, i]
         if w == 1:
             for i in range(3):
                 M[i, 1] = -M[i, 1]
-        o = Q[w] @ c + q0[w]
         nw = nws[w]
         nr = nrs[w]
         cnt = _search_wheel(wys[w, :nw], wzs[w, :nw], wdzs[w, :nw], wddzs[w, :nw], r0s[w], e,
@@ -431,7 +450,9 @@ def _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu,
                   elliptic):
     """Creepages and FASTSIM forces of every contact at the pitch rate ``rate``; returns the
     total rolling moment ``sum ((P - c) x (Fx t + Fy l) + Mz n) . axle`` of the loaded ones."""
-    w = w0 + rate * axle
+    w = np.empty(3)
+    for i in range(3):
+        w[i] = w0[i] + rate * axle[i]
     moment = 0.0
     for s in range(2):
         for k in range(counts[s]):
@@ -496,13 +517,18 @@ def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, 
     y, z, roll, yaw = pose[0], pose[1], pose[2], pose[3]
     cz, sz = math.cos(yaw), math.sin(yaw)
     cx, sx = math.cos(roll), math.sin(roll)
-    # axle direction B[:, 1] of B = Rz Rx Ry (pitch does not move the axle)
-    ax_loc = np.array([-sz * cx, cz * cx, sx])
-    axle = A @ ax_loc
-    c = R + A @ np.array([0.0, y, rbar + z])
+    # axle direction B[:, 1] of B = Rz Rx Ry (pitch does not move the axle), the centre, its
+    # velocity and the angular velocity without the pitch rate, in the global frame
     V = rates[0]
-    v = V * A[:, 0] + rates[1] * A[:, 1] + rates[2] * A[:, 2]
-    w0 = rates[4] * A[:, 0] + rates[3] * A[:, 2]
+    axle = np.empty(3)
+    c = np.empty(3)
+    v = np.empty(3)
+    w0 = np.empty(3)
+    for i in range(3):
+        axle[i] = -A[i, 0] * sz * cx + A[i, 1] * cz * cx + A[i, 2] * sx
+        c[i] = R[i] + A[i, 1] * y + A[i, 2] * (rbar + z)
+        v[i] = V * A[i, 0] + rates[1] * A[i, 1] + rates[2] * A[i, 2]
+        w0[i] = rates[4] * A[i, 0] + rates[3] * A[i, 2]
     rsum = 0.0
     nload = 0
     for s in range(2):
@@ -533,9 +559,9 @@ def _evaluate_creep(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, rys, 
             cr[K_L + 1] = n[2] * cr[K_T] - n[0] * cr[K_T + 2]
             cr[K_L + 2] = n[0] * cr[K_T + 1] - n[1] * cr[K_T]
             if row[C_N] > 0.0:
-                q = p - c
-                qa = q[0] * axle[0] + q[1] * axle[1] + q[2] * axle[2]
-                rsum += math.sqrt(max(0.0, q[0] * q[0] + q[1] * q[1] + q[2] * q[2] - qa * qa))
+                q0_, q1_, q2_ = p[0] - c[0], p[1] - c[1], p[2] - c[2]
+                qa = q0_ * axle[0] + q1_ * axle[1] + q2_ * axle[2]
+                rsum += math.sqrt(max(0.0, q0_ * q0_ + q1_ * q1_ + q2_ * q2_ - qa * qa))
                 nload += 1
     rate = rates[5]
     if solve:
