@@ -891,10 +891,13 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
     The fully parameterised beam (``ancf.beam.BeamSystem``) takes the same path with its
     element data in ``bs`` (structural formulation) or ``bc`` (continuum formulation), tuples
     ``(alpha, beta, kernel arrays...)`` of :func:`_beam_assemble`; the cable arguments are
-    then unused and ``md`` (m, 6) holds the cross-section dofs ``r_y``, ``r_z`` of the
-    moments (:func:`ancf._beam_kernels._section_moments` with ``alpha``, ``beta``). For a
-    cable both are None, which prunes the beam code before typing (and the cable loop for a
-    beam).
+    then unused, the shape tables ``tabs`` None, and ``md`` (m, 6) holds the cross-section
+    dofs ``r_y``, ``r_z`` of the moments (:func:`ancf._beam_kernels._section_moments` with
+    ``alpha``, ``beta``). For a cable both are None. Numba prunes a branch on ``x is None``
+    before typing only where ``x`` is None (for any other type the test is a run-time one),
+    so the beam code is left out of a cable's specialisation, and ``tabs is None`` leaves
+    the cable code (element, damping, end moments, the time loop's residual kernel) out of a
+    beam's.
 
     One function for evaluation and iteration, with the cable's element loop written out here
     rather than called: numba re-optimises and re-emits a callee's code in every caller it is
@@ -954,13 +957,16 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
         for j in range(r_out.size):
             r_out[j] = 0.0
         energy = 0.0
+        # numba prunes a branch on ``x is None`` only where ``x`` is None (for any other type
+        # the test stays a run-time one): the cable code is therefore under ``tabs is not
+        # None`` (None for a beam) and each beam formulation under its own tuple
         if bs is not None:
             energy = _beam_assemble(bs, None, q_out, edofs, indptr, indices, data, use_jac, kl,
                                     ku, bcoords, bf, bk, bu, r_out, ab_out)
-        elif bc is not None:
+        if bc is not None:
             energy = _beam_assemble(None, bc, q_out, edofs, indptr, indices, data, use_jac, kl,
                                     ku, bcoords, bf, bk, bu, r_out, ab_out)
-        else:
+        if tabs is not None:
             for e in range(ne):
                 for i in range(nf):
                     for c in range(3):
@@ -1010,9 +1016,9 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
                 km = np.empty((nm, md.shape[1], md.shape[1]))
                 if bs is not None:
                     _bk._section_moments(q_out, md, mM, bs[0], bs[1], lam, use_jac, fm, km)
-                elif bc is not None:
+                if bc is not None:
                     _bk._section_moments(q_out, md, mM, bc[0], bc[1], lam, use_jac, fm, km)
-                else:
+                if tabs is not None:
                     _end_moments(q_out, md, mM, lam, use_jac, fm, km)
                 _reduce_vector(fm, md, indptr, indices, data, r_out)
                 if use_jac:
@@ -1143,9 +1149,8 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     if md is not None:
         no_moments = md.shape[0] == 0
     fast = False
-    if bs is None:  # (a beam prunes this before typing: never the cable's residual kernel)
-        if bc is None:
-            fast = gram is None and not (da > 0.0 or db > 0.0) and no_joints and no_moments
+    if tabs is not None:  # a cable (a beam, tabs None, prunes the cable's residual kernel)
+        fast = gram is None and not (da > 0.0 or db > 0.0) and no_joints and no_moments
     ne = edofs.shape[0] if fast else 0
     nf = lorders.size
     A1 = np.empty((ne, xa.size, nf))
@@ -1154,10 +1159,9 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
     wa = np.empty((ne, xa.size))
     wbl = np.empty((ne, xb.size))
     fw = np.empty((nf, 3))
-    if bs is None:
-        if bc is None:
-            if fast:
-                _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl)
+    if tabs is not None:
+        if fast:
+            _cable_rule_tables(kernel, lens, xa, Ga, xb, wb, A1, B1, B2, wa, wbl)
     m_start, m_rows, m_vals = _band_nonzeros(Mb, kl, ku)
     # the iteration matrix is symmetric without end moments: Cholesky while it is definite
     # (the mass term dominates), the pivoted LU from the first matrix that is not
@@ -1196,12 +1200,11 @@ def _ga_run(d, v, a, Mb, kl, ku, q_p, indptr, indices, data, edofs, lens, kernel
                     v_mid[i] = (1.0 - af) * (v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a_new)) + af * v[i]
                 refresh = exact or (not have_lu)
                 done = False
-                if bs is None:
-                    if bc is None:
-                        if fast and not refresh:
-                            _cable_residual(d_mid, q_p, indptr, indices, data, edofs, A1, B1, B2,
-                                            wa, wbl, EA, EI, eps0, kap0, F_r, q, r, fw)
-                            done = True
+                if tabs is not None:
+                    if fast and not refresh:
+                        _cable_residual(d_mid, q_p, indptr, indices, data, edofs, A1, B1, B2, wa,
+                                        wbl, EA, EI, eps0, kap0, F_r, q, r, fw)
+                        done = True
                 if not done:
                     _system_eval(d_mid, 1.0, q_p, indptr, indices, data, edofs, lens, kernel, lorders,
                                  tabs, xa, Ga, gram, xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r,

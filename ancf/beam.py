@@ -876,9 +876,10 @@ class BeamSystem(System):
         else:
             self._beam = (None, share + (el.Hv, el.Wv, el.Hc, el.Wc, el.Hs, el.Ws, el.Wsz, el.E,
                                          el.G, el.Dv, el.k_y, el.k_z, el.k_t, el.split))
-        # the cable arguments of the kernels, unused (the beam branch replaces the cable loop)
+        # the cable arguments of the kernels, unused; the shape tables None, which prunes the
+        # cable code from the beam's kernels before typing (see ancf._kernels._system_eval)
         ne = mesh.n_elements
-        self._cable_none = (0, np.zeros(0), (np.zeros((0, 0)),) * 3, np.zeros(0), np.zeros((ne, 0, 0)),
+        self._cable_none = (0, np.zeros(0), None, np.zeros(0), np.zeros((ne, 0, 0)),
                             None, np.zeros(0),
                             np.zeros(0), 0.0, 0.0, np.zeros((ne, 0)), np.zeros((ne, 0, 3)),
                             None, np.zeros((0, 3, 3)), np.zeros(0))  # ... and no kink joints
