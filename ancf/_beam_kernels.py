@@ -112,7 +112,7 @@ def _point_gradients(lens, ref, xi, ys, zs, H, detJ):
                         H[e, i, j, k, I] = v
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _kinematics(c, h, F, E, B, G):
     """Deformation gradient ``F = sum_k e_k h_k^T``, Green-Lagrange strain ``E`` (6,) in
     Voigt order with engineering shears, ``B = dE/dq`` (6, 24) and the constant second
@@ -145,7 +145,7 @@ def _kinematics(c, h, F, E, B, G):
                     G[comp, k, l] = h[k, I] * h[l, J] + h[k, J] * h[l, I]
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _add_diag(comp, mod, w, eps, B, G, jac, f, K):
     """Energy ``w mod eps^2 / 2`` of one strain component ``eps`` with gradient ``B[comp]``
     and Hessian ``G[comp]``: adds to ``f`` (24,) and ``K`` (24, 24); returns the energy."""
@@ -168,7 +168,7 @@ def _add_diag(comp, mod, w, eps, B, G, jac, f, K):
     return 0.5 * w * mod * eps * eps
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _add_normal(Dv, mod, w, E, B, G, jac, f, K):
     """Energy ``w/2 sum_pr (Dv_pr + mod delta_pr) E_p E_r`` of the three normal strains
     ``E[:3]`` (gradients ``B[:3]``, Hessians ``G[:3]``): adds to ``f`` (24,) and ``K``
@@ -334,7 +334,7 @@ def _section_moments(q, mdofs, moments, alpha, beta, lam, jac, f_out, k_out):
 _N_IN = 8
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _term(X, typ, u, v, w, gp):
     """Value ``P`` of one strain term, ``X_u . X_v`` (``typ`` 0) or ``X_u . (X_v x X_w)``
     (1), and its gradients with respect to ``X_u``, ``X_v``, ``X_w`` in ``gp`` (3, 3)."""
@@ -358,7 +358,7 @@ def _term(X, typ, u, v, w, gp):
     return X[u, 0] * gp[0, 0] + X[u, 1] * gp[0, 1] + X[u, 2] * gp[0, 2]
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _norm_factor(X, i2, i3, al, be, gphi):
     """``phi = |X_i2|^-al |X_i3|^-be`` and its gradients ``gphi`` (2, 3) w.r.t. ``X_i2``,
     ``X_i3``; returns ``(phi, s2, s3)`` with ``s = X . X``."""
@@ -371,7 +371,7 @@ def _norm_factor(X, i2, i3, al, be, gphi):
     return phi, s2, s3
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _strains_structural(X, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, inv_j, eps, g):
     """Strains ``eps`` (9,) and their gradients ``g`` (9, 8, 3) with respect to the input
     vectors ``X`` (8, 3): each strain is a sum of terms ``coef P phi``, ``P = X_u . X_v``
@@ -418,7 +418,7 @@ def _structural_reference(coords, Nin, inv_j, ttype, tstr, tcoef, tscaled, tu, t
             _strains_structural(X, ttype, tstr, tcoef, tscaled, tu, tv, tw, tal, tbe, inv_j[e, p], eps0[e, p], g)
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _add_skew(H, p, r, sgn, x):
     """``H[p, :, r, :] += sgn [x]_x`` (``[x]_x y = x cross y``)."""
     H[p, 0, r, 1] -= sgn * x[2]
@@ -429,7 +429,7 @@ def _add_skew(H, p, r, sgn, x):
     H[p, 2, r, 1] += sgn * x[0]
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _term_hessian(X, typ, u, v, w, al, be, s, H):
     """``H += s d2(P phi)/dX2`` of one term (see :func:`_strains_structural`), ``H`` (8, 3, 8, 3)."""
     gp = np.empty((3, 3))

@@ -692,7 +692,7 @@ def _cable_elastic(coords, lens, kernel, lorders, tabs, xa, Ga, gram, xb, wb, EA
                                   n1, n2, dstr, nrms, Np, N1a, gvec, hvec, tvec, m33, tabs, sc)
 
 
-@nb.njit(**JIT)
+@nb.njit(**JIT_INNER)
 def _reduce_vector(f_e, edofs, indptr, indices, data, out):
     """``out += T^T f`` for element vectors ``f_e`` (ne, nd) with element dofs ``edofs``;
     ``T`` (n_dofs, n_free) in CSR arrays (``q = q_p + T d``)."""

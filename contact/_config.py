@@ -6,6 +6,9 @@ from dataclasses import dataclass
 
 #: Options for every numba kernel of :mod:`contact` (``fastmath`` stays off, results cached).
 JIT = dict(nopython=True, cache=True, nogil=True, fastmath=False)
+#: kernels called only from other kernels: no CPython or C wrapper is generated (unboxing
+#: their arguments would cost compile time for nothing)
+JIT_INNER = dict(JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 
 @dataclass(frozen=True)

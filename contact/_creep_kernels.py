@@ -19,7 +19,7 @@ import math
 import numba as nb
 import numpy as np
 
-from contact._config import JIT
+from contact._config import JIT, JIT_INNER
 
 
 @nb.jit(**JIT)
@@ -149,7 +149,7 @@ def _rd(x, y, z):
 
 
 # ------------------------------------------------------------------ Hertz
-@nb.jit(**JIT)
+@nb.jit(**JIT_INNER)
 def _log_ratio(t):
     """``log(B1/A1)`` of an ellipse with ``p = (minor/major)^2 = exp(t)``."""
     p = math.exp(t)
@@ -158,7 +158,7 @@ def _log_ratio(t):
     return math.log((3.0 * rf - rd) / (p * rd))
 
 
-@nb.jit(**JIT)
+@nb.jit(**JIT_INNER)
 def _hertz_p(ratio):
     """``p = (minor/major)^2`` of the Hertz ellipse for the curvature ratio ``B1/A1 >= 1``.
 
@@ -191,7 +191,7 @@ def _hertz_p(ratio):
     return min(math.exp(t), 1.0)
 
 
-@nb.jit(**JIT)
+@nb.jit(**JIT_INNER)
 def _hertz_one(A, B, N, Es):
     """Hertz ellipse of one contact: ``(a, b, pmax, approach, m, n)`` (``a`` along ``A``'s axis).
 
@@ -254,7 +254,7 @@ def _hertz_load(A, B, d, Es, out):
 
 
 # ------------------------------------------------------------------ Kalker's coefficients
-@nb.jit(**JIT)
+@nb.jit(**JIT_INNER)
 def _lagrange_inv(c0, c1, c2, nu):
     """Quadratic Lagrange in ``nu`` through 0, 0.25, 0.5 applied to ``1/C``."""
     inv = ((nu - 0.25) * (nu - 0.5) * 8.0 / c0 - (nu - 0.5) * nu * 16.0 / c1
@@ -262,7 +262,7 @@ def _lagrange_inv(c0, c1, c2, nu):
     return 1.0 / inv
 
 
-@nb.jit(**JIT)
+@nb.jit(**JIT_INNER)
 def _table_row(table, case, g, nu, j):
     """Coefficient ``j`` (0..3) from the table at ``g`` in [0.1, 1] (linear), ``nu`` (Lagrange)."""
     t = min(max(g, 0.1), 1.0) * 10.0 - 1.0
@@ -278,7 +278,7 @@ def _table_row(table, case, g, nu, j):
     return _lagrange_inv(c0, c1, c2, nu)
 
 
-@nb.jit(**JIT)
+@nb.jit(**JIT_INNER)
 def _asymptote(case, g, nu, j):
     """Kalker's asymptote of coefficient ``j`` for ``g -> 0`` (case 0: a << b, 1: a >> b)."""
     pi = math.pi
@@ -302,7 +302,7 @@ def _asymptote(case, g, nu, j):
     return 1.0
 
 
-@nb.jit(**JIT)
+@nb.jit(**JIT_INNER)
 def _kalker_one(table, ratio, nu, j):
     """Kalker's coefficient ``j`` (0: C11, 1: C22, 2: C23, 3: C33) at ``a/b = ratio``."""
     case = 1 if ratio > 1.0 else 0

@@ -23,7 +23,7 @@ import math
 import numba
 import numpy as np
 
-from contact._config import JIT
+from contact._config import JIT, JIT_INNER
 from contact._creep_kernels import _combined_one, _fastsim_one, _flex_one, _hertz_from_approach
 
 # columns of one contact row
@@ -225,7 +225,7 @@ def _refine_minimum(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, a,
     return _gap_at(xs, wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl, row)
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _search_wheel(wy, wz, wdz, wddz, rnom, e, M, o, ry, rz, rdz, rddz, rkl,
                   prominence, window, refine_abs, stride, out):
     """All gap minima of one wheel on one rail cross-section; returns their number.
@@ -347,7 +347,7 @@ C_PMAX = N_COLS + 11  # peak pressure (Pa)
 N_COLS_HERTZ = N_COLS + 12
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _hertz_row(row, yaw, Es, floor):
     """Relative curvatures, load from the penetration and the ellipse of one contact row."""
     dzr = row[C_DZR]
@@ -445,7 +445,7 @@ K_MT = 21  # spin moment Mz n in the track frame (3)
 N_CREEP = 24
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu, kind, nx, ny,
                   elliptic):
     """Creepages and FASTSIM forces of every contact at the pitch rate ``rate``; returns the

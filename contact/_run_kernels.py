@@ -25,7 +25,7 @@ import numba
 import numpy as np
 
 from contact import _kernels as K
-from contact._config import JIT
+from contact._config import JIT, JIT_INNER
 from contact._kernels import C_GAP, C_YW, N_COLS
 
 __all__ = ["_rigid_stations", "N_COLS"]
@@ -98,7 +98,7 @@ def _refine(w, r0, e, M, o, r, a, b, xs, gs, refine_abs, row):
                              r[4], a, b, xs, gs, refine_abs, row)
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _wheel_minima(w, r0, e, M, o, r, ns, prominence, window, refine_abs, out, g, ys):
     """All gap minima of one wheel (``ns`` scan points); rows by increasing gap; count."""
     empty = out[0, :0]
@@ -158,7 +158,7 @@ def _wheel_minima(w, r0, e, M, o, r, ns, prominence, window, refine_abs, out, g,
     return count
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _track_minima(w, r0, e, M, o, r, count, half, refine_abs, out):
     """Re-refine ``count`` known minima (rows of ``out``) within ``+-half`` of their wheel
     coordinate after a small change of the placement; rows re-sorted by gap."""
@@ -178,7 +178,7 @@ def _track_minima(w, r0, e, M, o, r, count, half, refine_abs, out):
     return count
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _cols(w, r0, e, M, o, r, count, step, out, col, parent):
     """Col of each gap minimum: the highest gap on the way to the nearest lower minimum.
 

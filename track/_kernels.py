@@ -16,7 +16,7 @@ import math
 import numba
 import numpy as np
 
-from track._config import JIT, JIT_INLINE
+from track._config import JIT, JIT_INLINE, JIT_INNER
 
 _T_LINE = 0
 _T_ARC = 1
@@ -32,7 +32,7 @@ _V = np.int64(0)
 _D = np.int64(1)
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _blend(code, t, der):
     """Blend of law ``code`` (index in :data:`track.transitions.LAWS`), derivative ``der``."""
     if code == 0:  # constant
@@ -80,7 +80,7 @@ def _blend(code, t, der):
     return t * (840.0 + t * (-5040.0 + t * (8400.0 - 4200.0 * t)))
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _blend_integral(code, t):
     """Integral from 0 to ``t`` of the blend of law ``code``."""
     if code == 0:
@@ -113,13 +113,13 @@ def _blend_vec(code, t, der, out):
             out[i] = _blend(code, t[i], der)
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _quad_heading(psi0, k0, dk, length, code, s):
     """Heading of a blend spiral at local arc length ``s``."""
     return psi0 + k0 * s + dk * length * _blend_integral(code, s / length)
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _cubic_arc_length(a, x, gl_x, gl_w):
     """Arc length from 0 to ``x`` of y = a x^3 / 6 (Gauss-Legendre on [0, x])."""
     acc = 0.0
@@ -143,7 +143,7 @@ def _cubic_abscissa(a, s, gl_x, gl_w, tol, maxiter):
     return x
 
 
-@numba.jit(**JIT)
+@numba.jit(**JIT_INNER)
 def _h_point(
     g, si, types, length, x0, y0, psi0, xe, ye, psie, k0, k1, law,
     pan_ptr, pan_n, pan_x, pan_y, gl_x, gl_w, gc_x, gc_w, tol, maxiter,
