@@ -95,6 +95,16 @@ def _linear(x, xs, f):
 
 
 @numba.jit(**JIT, inline="always")
+def _yaw_roll(yaw, roll, B):
+    """``B = R_z(yaw) R_x(roll)`` (3, 3), the wheelset axes relative to the track frame."""
+    cz, sz = math.cos(yaw), math.sin(yaw)
+    cx, sx = math.cos(roll), math.sin(roll)
+    B[0, 0], B[0, 1], B[0, 2] = cz, -sz * cx, sz * sx
+    B[1, 0], B[1, 1], B[1, 2] = sz, cz * cx, -cz * sx
+    B[2, 0], B[2, 1], B[2, 2] = 0.0, sx, cx
+
+
+@numba.jit(**JIT, inline="always")
 def _locus_constants(M):
     """``(cos alpha, sin alpha, t_y / R)`` of the contact locus for the placement ``M``:
     the rail axis in wheel coordinates is ``t = M[0]``, ``R = sqrt(t_x^2 + t_z^2)``,
@@ -395,15 +405,11 @@ def _evaluate_wheelset(pose, rbar, e, Q, q0, wys, wzs, wdzs, wddzs, nws, r0s, ry
     ``out (2, max_contacts, N_COLS_HERTZ)``.
     """
     y, z, roll, yaw, pitch = pose[0], pose[1], pose[2], pose[3], pose[4]
-    cz, sz = math.cos(yaw), math.sin(yaw)
-    cx, sx = math.cos(roll), math.sin(roll)
     cy, sy = math.cos(pitch), math.sin(pitch)
     # B = Rz(yaw) Rx(roll) Ry(pitch), written out (numba's matrix product and nested-list
     # arrays would be compiled into every caller); the wheelset centre (0, y, rbar + z)
-    zx = np.empty((3, 3))  # Rz Rx
-    zx[0, 0], zx[0, 1], zx[0, 2] = cz, -sz * cx, sz * sx
-    zx[1, 0], zx[1, 1], zx[1, 2] = sz, cz * cx, -cz * sx
-    zx[2, 0], zx[2, 1], zx[2, 2] = 0.0, sx, cx
+    zx = np.empty((3, 3))
+    _yaw_roll(yaw, roll, zx)
     B = np.empty((3, 3))
     for i in range(3):
         B[i, 0] = zx[i, 0] * cy - zx[i, 2] * sy
@@ -450,9 +456,9 @@ def _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu,
                   elliptic):
     """Creepages and FASTSIM forces of every contact at the pitch rate ``rate``; returns the
     total rolling moment ``sum ((P - c) x (Fx t + Fy l) + Mz n) . axle`` of the loaded ones."""
-    w = np.empty(3)
-    for i in range(3):
-        w[i] = w0[i] + rate * axle[i]
+    w_0 = w0[0] + rate * axle[0]  # angular velocity (scalars: this runs per root step)
+    w_1 = w0[1] + rate * axle[1]
+    w_2 = w0[2] + rate * axle[2]
     moment = 0.0
     for s in range(2):
         for k in range(counts[s]):
@@ -460,12 +466,12 @@ def _creep_forces(table, out, counts, creep, c, v, w0, axle, rate, V, mu, G, nu,
             r0 = cr[K_P] - c[0]
             r1 = cr[K_P + 1] - c[1]
             r2 = cr[K_P + 2] - c[2]
-            u0 = v[0] + w[1] * r2 - w[2] * r1
-            u1 = v[1] + w[2] * r0 - w[0] * r2
-            u2 = v[2] + w[0] * r1 - w[1] * r0
+            u0 = v[0] + w_1 * r2 - w_2 * r1
+            u1 = v[1] + w_2 * r0 - w_0 * r2
+            u2 = v[2] + w_0 * r1 - w_1 * r0
             xi = (u0 * cr[K_T] + u1 * cr[K_T + 1] + u2 * cr[K_T + 2]) / V
             eta = (u0 * cr[K_L] + u1 * cr[K_L + 1] + u2 * cr[K_L + 2]) / V
-            phi = (w[0] * cr[K_N] + w[1] * cr[K_N + 1] + w[2] * cr[K_N + 2]) / V
+            phi = (w_0 * cr[K_N] + w_1 * cr[K_N + 1] + w_2 * cr[K_N + 2]) / V
             cr[K_XI] = xi
             cr[K_ETA] = eta
             cr[K_PHI] = phi

@@ -26,7 +26,7 @@ import numpy as np
 
 from contact import _kernels as K
 from contact._config import JIT, JIT_INNER
-from contact._kernels import C_GAP, C_YW, N_COLS
+from contact._kernels import C_GAP, C_YW, N_COLS, _yaw_roll
 
 __all__ = ["_rigid_stations", "N_COLS"]
 
@@ -42,20 +42,8 @@ def _placement(A, R, F, r, sign, yaw, roll, y, zc, M, o):
     ``o = F_loc^T (R + A c - r)`` with ``F_loc = F diag(1, sign, 1)``,
     ``D_w = diag(1, sign, 1)``.
     """
-    cz = math.cos(yaw)
-    sz = math.sin(yaw)
-    cx = math.cos(roll)
-    sx = math.sin(roll)
     B = np.empty((3, 3))
-    B[0, 0] = cz
-    B[0, 1] = -sz * cx
-    B[0, 2] = sz * sx
-    B[1, 0] = sz
-    B[1, 1] = cz * cx
-    B[1, 2] = -cz * sx
-    B[2, 0] = 0.0
-    B[2, 1] = sx
-    B[2, 2] = cx
+    _yaw_roll(yaw, roll, B)
     # G = A B D_w: the wheelset's (mirrored) axes in global coordinates
     G = np.empty((3, 3))
     for i in range(3):
