@@ -4,6 +4,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from numba.core.registry import cpu_target as _cpu_target
+
+# Numba's typing registries are loaded here, before the first kernel compiles. Numba types
+# ``a[i]`` and ``a[i] = x`` by trying the templates of ``getitem`` / ``setitem`` in the order
+# they were installed until one accepts; the first compile of a process with ``cache=True``
+# installs the ``@overload`` templates of str, bytes, list, tuple and the typed dict and list
+# ahead of the array template, and every array index of every kernel was then typed through
+# all seven (twice: with and without literal arguments). Loaded in the typing context's own
+# order, the array template is tried first (tests/test_numba_setup.py; what it saves:
+# docs/mechanics.md, "First use"). track._config and contact._config do the same, for a
+# process that imports only those.
+_cpu_target.typing_context.refresh()
+
 #: Options for every numba kernel of the package (``fastmath`` stays off).
 JIT = dict(cache=True, nogil=True, fastmath=False)
 #: kernels called only from other kernels: no CPython or C wrapper is generated (their

@@ -4,6 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from numba.core.registry import cpu_target as _cpu_target
+
+# numba's typing registries loaded before the first kernel compiles (why: ancf._config)
+_cpu_target.typing_context.refresh()
+
 #: Options for every numba kernel of :mod:`contact` (``fastmath`` stays off, results cached).
 JIT = dict(nopython=True, cache=True, nogil=True, fastmath=False)
 #: kernels called only from other kernels: no CPython or C wrapper is generated (unboxing
