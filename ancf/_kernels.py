@@ -833,36 +833,6 @@ def _end_moments(q, mdofs, moments, lam, jac, f_out, k_out):
             k_out[m, 2, 2] = h * c2 * a2
 
 
-@nb.njit(**JIT_INNER)
-def _beam_assemble(bs, bc, q, edofs, indptr, indices, data, jac, kl, ku, coords, f, k, u, r_out,
-                   ab_out):
-    """Elastic forces of all Beam3243 elements at full coordinates ``q`` added into the reduced
-    residual ``r_out += T^T f`` and, when ``jac``, the band ``ab_out += band(T^T K T)``;
-    returns the strain energy. One of ``bs`` (structural,
-    :func:`ancf._beam_kernels._beam_structural`) and ``bc`` (continuum,
-    :func:`ancf._beam_kernels._beam_elastic`) is a tuple ``(alpha, beta, kernel arrays in
-    the kernel's order)``, the other None (pruned). Work arrays ``coords`` (ne, 8, 3), ``f``
-    (ne, 24), ``k`` (ne, 24, 24), ``u`` (ne,)."""
-    ne = edofs.shape[0]
-    for e in range(ne):
-        for i in range(8):
-            for c in range(3):
-                coords[e, i, c] = q[edofs[e, 3 * i + c]]
-    if bs is not None:
-        _bk._beam_structural(coords, bs[2], bs[3], bs[4], bs[5], bs[6], bs[7], bs[8], bs[9],
-                             bs[10], bs[11], bs[12], bs[13], bs[14], bs[15], jac, f, k, u)
-    if bc is not None:
-        _bk._beam_elastic(coords, bc[2], bc[3], bc[4], bc[5], bc[6], bc[7], bc[8], bc[9], bc[10],
-                          bc[11], bc[12], bc[13], bc[14], bc[15], jac, f, k, u)
-    _reduce_vector(f, edofs, indptr, indices, data, r_out)
-    if jac:
-        _reduce_banded(k, edofs, indptr, indices, data, kl, ku, ab_out)
-    U = 0.0
-    for e in range(ne):
-        U += u[e]
-    return U
-
-
 @nb.njit(**JIT)
 def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorders, tabs, xa, Ga, gram,
                  xb, wb, EA, EI, eps0, kap0, jd, jR0, jk, md, mM, F_r, jac, kl, ku,
@@ -890,7 +860,9 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
 
     The fully parameterised beam (``ancf.beam.BeamSystem``) takes the same path with its
     element data in ``bs`` (structural formulation) or ``bc`` (continuum formulation), tuples
-    ``(alpha, beta, kernel arrays...)`` of :func:`_beam_assemble`; the cable arguments are
+    ``(alpha, beta, kernel arrays in the order of the element kernel)``
+    (:func:`ancf._beam_kernels._beam_structural`, :func:`ancf._beam_kernels._beam_elastic`,
+    the other one None); the cable arguments are
     then unused, the shape tables ``tabs`` None, and ``md`` (m, 6) holds the cross-section
     dofs ``r_y``, ``r_z`` of the moments (:func:`ancf._beam_kernels._section_moments` with
     ``alpha``, ``beta``). For a cable both are None. Numba prunes a branch on ``x is None``
@@ -960,12 +932,33 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
         # numba prunes a branch on ``x is None`` only where ``x`` is None (for any other type
         # the test stays a run-time one): the cable code is therefore under ``tabs is not
         # None`` (None for a beam) and each beam formulation under its own tuple
+        # the beam's elements (written out here, not called: a level of calls between this
+        # kernel and the element kernels would optimise and emit their code once more)
         if bs is not None:
-            energy = _beam_assemble(bs, None, q_out, edofs, indptr, indices, data, use_jac, kl,
-                                    ku, bcoords, bf, bk, bu, r_out, ab_out)
+            for e in range(ne):
+                for i in range(8):
+                    for c in range(3):
+                        bcoords[e, i, c] = q_out[edofs[e, 3 * i + c]]
+            _bk._beam_structural(bcoords, bs[2], bs[3], bs[4], bs[5], bs[6], bs[7], bs[8], bs[9],
+                                 bs[10], bs[11], bs[12], bs[13], bs[14], bs[15], use_jac, bf, bk,
+                                 bu)
+            _reduce_vector(bf, edofs, indptr, indices, data, r_out)
+            if use_jac:
+                _reduce_banded(bk, edofs, indptr, indices, data, kl, ku, ab_out)
+            for e in range(ne):
+                energy += bu[e]
         if bc is not None:
-            energy = _beam_assemble(None, bc, q_out, edofs, indptr, indices, data, use_jac, kl,
-                                    ku, bcoords, bf, bk, bu, r_out, ab_out)
+            for e in range(ne):
+                for i in range(8):
+                    for c in range(3):
+                        bcoords[e, i, c] = q_out[edofs[e, 3 * i + c]]
+            _bk._beam_elastic(bcoords, bc[2], bc[3], bc[4], bc[5], bc[6], bc[7], bc[8], bc[9],
+                              bc[10], bc[11], bc[12], bc[13], bc[14], bc[15], use_jac, bf, bk, bu)
+            _reduce_vector(bf, edofs, indptr, indices, data, r_out)
+            if use_jac:
+                _reduce_banded(bk, edofs, indptr, indices, data, kl, ku, ab_out)
+            for e in range(ne):
+                energy += bu[e]
         if tabs is not None:
             for e in range(ne):
                 for i in range(nf):

@@ -807,7 +807,7 @@ class BeamSystem(System):
     residual, band tangent and consistent mass, with the beam's elastic force. The residual,
     tangent, static Newton iterations and generalised-alpha loop are the cables' numba kernels
     (:func:`ancf._kernels._system_eval`, :func:`ancf._kernels._ga_run`) with the beam's
-    element data as their optional beam argument (:func:`ancf._kernels._beam_assemble`).
+    element data as their optional beam arguments ``bs``, ``bc``.
 
     Contributions: :class:`ElasticBeam`, the dead loads (point forces, gravity ``rho A g``,
     distributed) and the moments. A moment ``M`` (global, dead) at a node works on the
