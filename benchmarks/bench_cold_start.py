@@ -12,6 +12,9 @@ Runs, each in a fresh Python process from the repository root:
 
 Each case gets its own new, empty ``NUMBA_CACHE_DIR`` and runs once (cold: it compiles all it
 needs) and once more (warm). Interpreter start-up and imports are included. Run by hand: ``python benchmarks/bench_cold_start.py [--cases geometry job]``.
+``--repeat N`` times N such pairs per case, each with a new cache, and reports each pair and
+the medians: on a machine whose speed drifts over minutes the ratio of a pair taken back to
+back is the robust figure.
 ``--profile CASE`` instead runs one cold ``CASE`` under numba's compile-event recorder and lists
 each kernel's own compile time and number of compiles (its specialisations).
 """
@@ -22,6 +25,7 @@ import argparse
 import os
 import re
 import resource
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -122,19 +126,24 @@ def profile(case: str) -> None:
                        cwd=ROOT if case == "suite" else tmp, check=True)
 
 
-def main(cases: list[str]) -> dict[str, tuple[tuple[float, float], tuple[float, float]]]:
-    """Cold and warm (wall, CPU) times (s) of each case."""
+def main(cases: list[str], repeat: int = 1) -> dict[str, list]:
+    """``repeat`` pairs of cold and warm (wall, CPU) times (s) of each case, each pair with its
+    own new cache."""
+    if repeat < 1:
+        raise SystemExit(f"--repeat must be at least 1, got {repeat}")
     out: dict = {}
     for case in cases:
-        with tempfile.TemporaryDirectory() as tmp:
-            env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba"),
-                       PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""),
-                       MPLBACKEND="Agg")
-            work = Path(tmp) / "work"
-            work.mkdir()
-            cmd = _command(case, work / "out")
-            cwd = ROOT if case == "suite" else work
-            out[case] = (_timed(cmd, env, cwd), _timed(cmd, env, cwd))
+        out[case] = []
+        for _ in range(repeat):
+            with tempfile.TemporaryDirectory() as tmp:
+                env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba"),
+                           PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""),
+                           MPLBACKEND="Agg")
+                work = Path(tmp) / "work"
+                work.mkdir()
+                cmd = _command(case, work / "out")
+                cwd = ROOT if case == "suite" else work
+                out[case].append((_timed(cmd, env, cwd), _timed(cmd, env, cwd)))
     return out
 
 
@@ -145,6 +154,9 @@ if __name__ == "__main__":
                     help="cases to time (default: geometry static mechanics job)")
     ap.add_argument("--suite", action="store_true",
                     help="also time the test suite cold and warm (several minutes; default off)")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="cold/warm pairs per case, each with a new cache; the medians are "
+                         "reported too (default 1)")
     ap.add_argument("--profile", choices=("geometry", "static", "mechanics", "job", "suite"),
                     help="instead of timing, one cold run of this case with the compile time "
                          "of each kernel and its number of compiles (default: off)")
@@ -154,7 +166,14 @@ if __name__ == "__main__":
         raise SystemExit(0)
     cases = list(args.cases) + (["suite"] if args.suite else [])
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
-    for case, ((cold, cold_cpu), (warm, warm_cpu)) in main(cases).items():
+    for case, pairs in main(cases, args.repeat).items():
         target = f"  (target cold <= {TARGETS[case]:g} s)" if case in TARGETS else ""
-        print(f"{case:>10}: cold {cold:7.1f} s (CPU {cold_cpu:5.1f} s)   warm {warm:6.1f} s "
-              f"(CPU {warm_cpu:5.1f} s)   ratio {cold / warm:5.1f}{target}")
+        for (cold, cold_cpu), (warm, warm_cpu) in pairs:
+            print(f"{case:>10}: cold {cold:7.1f} s (CPU {cold_cpu:5.1f} s)   warm {warm:6.1f} s "
+                  f"(CPU {warm_cpu:5.1f} s)   ratio {cold / warm:5.2f}{target}")
+        if len(pairs) > 1:
+            colds = [c[0] for c, _ in pairs]
+            ratios = [c[0] / w[0] for c, w in pairs]
+            print(f"{case:>10}: median of {len(pairs)}: cold {statistics.median(colds):7.1f} s, "
+                  f"ratio {statistics.median(ratios):5.2f} (range {min(ratios):.2f}-"
+                  f"{max(ratios):.2f})")
