@@ -13,8 +13,8 @@ from numba.core.registry import cpu_target as _cpu_target
 # ahead of the array template, and every array index of every kernel was then typed through
 # all seven (twice: with and without literal arguments). Loaded in the typing context's own
 # order, the array template is tried first (tests/test_numba_setup.py; what it saves:
-# docs/mechanics.md, "First use"). track._config and contact._config do the same, for a
-# process that imports only those.
+# docs/mechanics.md, "First use"). track._config and contact._config import this module
+# first, for a process that imports only those.
 _cpu_target.typing_context.refresh()
 
 #: Options for every numba kernel of the package (``fastmath`` stays off).

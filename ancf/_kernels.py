@@ -931,29 +931,22 @@ def _system_eval(d, lam, q_p, indptr, indices, data, edofs, lens, kernel, lorder
         energy = 0.0
         # numba prunes a branch on ``x is None`` only where ``x`` is None (for any other type
         # the test stays a run-time one): the cable code is therefore under ``tabs is not
-        # None`` (None for a beam) and each beam formulation under its own tuple
-        # the beam's elements (written out here, not called: a level of calls between this
-        # kernel and the element kernels would optimise and emit their code once more)
-        if bs is not None:
+        # None`` (None for a beam), the beam's under ``bs`` / ``bc`` (both None for a cable).
+        # The beam's element loop is written out here, not called: a level of calls between
+        # this kernel and the element kernels would optimise and emit their code once more
+        if bs is not None or bc is not None:
             for e in range(ne):
                 for i in range(8):
                     for c in range(3):
                         bcoords[e, i, c] = q_out[edofs[e, 3 * i + c]]
-            _bk._beam_structural(bcoords, bs[2], bs[3], bs[4], bs[5], bs[6], bs[7], bs[8], bs[9],
-                                 bs[10], bs[11], bs[12], bs[13], bs[14], bs[15], use_jac, bf, bk,
-                                 bu)
-            _reduce_vector(bf, edofs, indptr, indices, data, r_out)
-            if use_jac:
-                _reduce_banded(bk, edofs, indptr, indices, data, kl, ku, ab_out)
-            for e in range(ne):
-                energy += bu[e]
-        if bc is not None:
-            for e in range(ne):
-                for i in range(8):
-                    for c in range(3):
-                        bcoords[e, i, c] = q_out[edofs[e, 3 * i + c]]
-            _bk._beam_elastic(bcoords, bc[2], bc[3], bc[4], bc[5], bc[6], bc[7], bc[8], bc[9],
-                              bc[10], bc[11], bc[12], bc[13], bc[14], bc[15], use_jac, bf, bk, bu)
+            if bs is not None:
+                _bk._beam_structural(bcoords, bs[2], bs[3], bs[4], bs[5], bs[6], bs[7], bs[8],
+                                     bs[9], bs[10], bs[11], bs[12], bs[13], bs[14], bs[15],
+                                     use_jac, bf, bk, bu)
+            if bc is not None:
+                _bk._beam_elastic(bcoords, bc[2], bc[3], bc[4], bc[5], bc[6], bc[7], bc[8],
+                                  bc[9], bc[10], bc[11], bc[12], bc[13], bc[14], bc[15], use_jac,
+                                  bf, bk, bu)
             _reduce_vector(bf, edofs, indptr, indices, data, r_out)
             if use_jac:
                 _reduce_banded(bk, edofs, indptr, indices, data, kl, ku, ab_out)

@@ -4,10 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from numba.core.registry import cpu_target as _cpu_target
-
-# numba's typing registries loaded before the first kernel compiles (why: ancf._config)
-_cpu_target.typing_context.refresh()
+import ancf._config  # noqa: F401  (numba's typing registries loaded before any kernel compiles)
 
 #: Options for every numba kernel of :mod:`track` (``fastmath`` stays off, results are cached).
 JIT = dict(nopython=True, cache=True, nogil=True, fastmath=False)
